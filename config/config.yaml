@@ -1,0 +1,96 @@
+# gncrepro configuration: every parameter of every study.
+# Validated against workflow/schemas/config.schema.yaml before any job runs; a change here
+# reruns exactly the jobs that read the changed section.
+
+# Library of plants in 2x2 block modal form (Campbell & Crawley, Eq. 1).  Per mode:
+# omega (rad/s, > 0), zeta (>= 0), b_u / b_w (input coefficients: one per mode, or a list
+# over inputs per mode), c_zq / c_zqd (performance z), c_yq / c_yqd (sensor y).
+plants:
+  single_mode_position:
+    description: "One mode (omega = 1) with position performance z = q: the cheap-control limit sends both poles to infinity (relative degree two)."
+    omega: [1.0]
+    zeta: [0.01]
+    b_u: [1.0]
+    b_w: [1.0]
+    c_zq: [1.0]
+    c_zqd: [0.0]
+    c_yq: [1.0]
+    c_yqd: [0.0]
+  single_mode_velocity:
+    description: "One mode with velocity performance z = qdot: the zero at s = 0 captures one pole in the cheap-control limit."
+    omega: [1.0]
+    zeta: [0.01]
+    b_u: [1.0]
+    b_w: [1.0]
+    c_zq: [0.0]
+    c_zqd: [1.0]
+    c_yq: [0.0]
+    c_yqd: [1.0]
+  single_mode_mixed:
+    description: "One mode with mixed performance z = q + qdot (relative degree one, minimum-phase zero at s = -1)."
+    omega: [1.0]
+    zeta: [0.01]
+    b_u: [1.0]
+    b_w: [1.0]
+    c_zq: [1.0]
+    c_zqd: [1.0]
+    c_yq: [1.0]
+    c_yqd: [1.0]
+  three_mode_spaced:
+    description: "Three widely spaced modes (a factor 5 apart) with 1% damping: the block-diagonal gramian assumption should hold."
+    omega: [1.0, 5.0, 25.0]
+    zeta: [0.01, 0.01, 0.01]
+    b_u: [1.0, 0.8, 0.6]
+    b_w: [1.0, 1.0, 1.0]
+    c_zq: [1.0, 1.0, 1.0]
+    c_zqd: [0.0, 0.0, 0.0]
+    c_yq: [1.0, 0.8, 0.6]
+    c_yqd: [0.0, 0.0, 0.0]
+  three_mode_dense:
+    description: "Three modally dense modes (5% apart, comparable to the damping bandwidth scale) with 1% damping: the block-diagonal assumption is strained."
+    omega: [1.0, 1.05, 1.1]
+    zeta: [0.01, 0.01, 0.01]
+    b_u: [1.0, 0.8, 0.6]
+    b_w: [1.0, 1.0, 1.0]
+    c_zq: [1.0, 1.0, 1.0]
+    c_zqd: [0.0, 0.0, 0.0]
+    c_yq: [1.0, 0.8, 0.6]
+    c_yqd: [0.0, 0.0, 0.0]
+  two_mode_collocated:
+    description: "Two modes, force actuator and position sensor collocated (c_yq = b_u): alternating poles and zeros, minimum phase."
+    omega: [1.0, 3.0]
+    zeta: [0.01, 0.01]
+    b_u: [1.0, 0.7]
+    b_w: [0.5, 1.0]
+    c_zq: [1.0, 0.5]
+    c_zqd: [0.0, 0.0]
+    c_yq: [1.0, 0.7]
+    c_yqd: [0.0, 0.0]
+  two_mode_noncollocated:
+    description: "Two modes, sensor not collocated (mode shapes of opposite sign at the sensor): g_yu has no finite zeros."
+    omega: [1.0, 3.0]
+    zeta: [0.01, 0.01]
+    b_u: [1.0, 0.7]
+    b_w: [0.5, 1.0]
+    c_zq: [1.0, 0.5]
+    c_zqd: [0.0, 0.0]
+    c_yq: [1.0, -0.7]
+    c_yqd: [0.0, 0.0]
+
+# The Riccati layer against the single-mode closed forms (gncrepro.lq.single_mode), for the
+# LQR weight rho and the Kalman noise ratio theta over the same range.
+riccati_check:
+  plants: [single_mode_position, single_mode_velocity, single_mode_mixed]
+  zeta: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+  weight: {min: 1.0e-10, max: 1.0e+10, points_per_decade: 4}
+  residual_tol: 1.0e-10
+
+# LQR root locus of the single mode (R_xx = Cz^T Cz, R_uu = rho, seed Eq. 4).
+root_locus:
+  plants: [single_mode_position, single_mode_velocity, single_mode_mixed]
+  zeta: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+  rho: {min: 1.0e-6, max: 1.0e+8, points_per_decade: 20}
+
+report:
+  title: "gncrepro: three JGCD control notes, regenerated and checked"
+  timestamp: false

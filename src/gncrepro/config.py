@@ -1,0 +1,232 @@
+"""Configuration validation: JSON schema with defaults, plus cross-field checks.
+
+Every problem found is reported at once, each naming the field (a dotted path into
+``config/config.yaml``) and what is allowed, before any job runs.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = [
+    "ConfigError",
+    "load_schema",
+    "validate_config",
+    "load_config",
+    "config_hash",
+    "SINGLE_MODE_STUDIES",
+]
+
+#: Studies whose plants must have exactly one mode.
+SINGLE_MODE_STUDIES = ("riccati_check", "root_locus")
+#: Studies that name plants under a ``plants`` list.
+PLANT_STUDIES = ("riccati_check", "root_locus")
+
+_SCHEMA_PATH = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+
+
+class ConfigError(ValueError):
+    """A configuration is invalid.  ``problems`` lists one message per offending field."""
+
+    def __init__(self, problems: list[str], source: str = "config"):
+        self.problems = problems
+        lines = "\n".join(f"  - {p}" for p in problems)
+        super().__init__(f"invalid {source} ({len(problems)} problem(s)):\n{lines}")
+
+
+def load_schema(path: str | Path | None = None) -> dict:
+    """Load the YAML schema (default: ``workflow/schemas/config.schema.yaml``)."""
+    with open(path or _SCHEMA_PATH) as fh:
+        return yaml.safe_load(fh)
+
+
+def _field(path: Iterable[Any]) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "(top level)"
+
+
+def _resolve(schema: dict, root: dict) -> dict:
+    while "$ref" in schema:
+        ref = schema["$ref"]
+        node = root
+        for part in ref.lstrip("#/").split("/"):
+            node = node[part]
+        merged = {**node, **{k: v for k, v in schema.items() if k != "$ref"}}
+        schema = merged
+    return schema
+
+
+def _allowed(err, root: dict) -> str:
+    v, val = err.validator, err.validator_value
+    schema = _resolve(err.schema, root)
+    if v == "minimum":
+        rule = f"must be >= {val}"
+    elif v == "exclusiveMinimum":
+        rule = f"must be > {val}"
+    elif v == "maximum":
+        rule = f"must be <= {val}"
+    elif v == "exclusiveMaximum":
+        rule = f"must be < {val}"
+    elif v == "type":
+        rule = f"must be of type {val if isinstance(val, str) else ' or '.join(val)}"
+    elif v == "enum":
+        rule = f"must be one of {', '.join(map(repr, val))}"
+    elif v == "required":
+        missing = err.message.split("'")[1] if "'" in err.message else err.message
+        return f"missing required key '{missing}'"
+    elif v == "additionalProperties":
+        allowed = sorted(schema.get("properties", {}))
+        return f"{err.message}; allowed keys: {', '.join(allowed)}"
+    elif v == "minItems":
+        rule = f"must have at least {val} item(s)"
+    elif v == "pattern":
+        rule = f"must match {val!r}"
+    elif v == "oneOf":
+        rule = "must be a number or a list of numbers"
+    else:
+        rule = err.message
+    desc = schema.get("description")
+    return f"{rule} ({desc.strip()})" if desc else rule
+
+
+def _with_defaults(validator_cls, root: dict):
+    """Extend a jsonschema validator class so that ``default`` values are filled in."""
+    from jsonschema import validators
+
+    validate_properties = validator_cls.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for prop, sub in properties.items():
+                sub = _resolve(sub, root)
+                if "default" in sub and prop not in instance:
+                    instance[prop] = copy.deepcopy(sub["default"])
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return validators.extend(validator_cls, {"properties": set_defaults})
+
+
+def _cross_checks(cfg: dict) -> list[str]:
+    problems: list[str] = []
+    plants = cfg.get("plants", {}) or {}
+    per_mode = ("zeta", "b_u", "b_w", "c_zq", "c_zqd", "c_yq", "c_yqd")
+    for name, p in plants.items():
+        if not isinstance(p, dict) or not isinstance(p.get("omega"), list):
+            continue
+        m = len(p["omega"])
+        for key in per_mode:
+            val = p.get(key)
+            if not isinstance(val, list):
+                continue
+            nested = any(isinstance(x, list) for x in val)
+            if key in ("b_u", "b_w"):
+                # (modes,) or (modes, inputs)
+                if len(val) != m:
+                    problems.append(
+                        f"plants.{name}.{key}: has {len(val)} entries but omega has {m} modes "
+                        f"(allowed: one entry per mode, each a number or a list over inputs)"
+                    )
+                elif nested and len({len(x) if isinstance(x, list) else -1 for x in val}) != 1:
+                    problems.append(f"plants.{name}.{key}: rows must all have the same length")
+            elif key.startswith("c_") and nested:
+                # (outputs, modes)
+                for j, row in enumerate(val):
+                    if not isinstance(row, list) or len(row) != m:
+                        problems.append(
+                            f"plants.{name}.{key}[{j}]: must be a list of {m} numbers "
+                            f"(one per mode, as omega)"
+                        )
+            elif len(val) != m:
+                problems.append(
+                    f"plants.{name}.{key}: has {len(val)} entries but omega has {m} modes "
+                    f"(allowed: one number per mode)"
+                )
+    names = sorted(plants)
+    for study in PLANT_STUDIES:
+        sect = cfg.get(study)
+        if not isinstance(sect, dict):
+            continue
+        for i, pname in enumerate(sect.get("plants", []) or []):
+            if pname not in plants:
+                problems.append(
+                    f"{study}.plants[{i}] = {pname!r}: unknown plant (allowed: one of "
+                    f"{', '.join(names)})"
+                )
+            elif study in SINGLE_MODE_STUDIES and len(plants[pname].get("omega", [])) != 1:
+                problems.append(
+                    f"{study}.plants[{i}] = {pname!r}: this study needs a single-mode plant, "
+                    f"{pname!r} has {len(plants[pname]['omega'])} modes"
+                )
+        for key, rng in sect.items():
+            if isinstance(rng, dict) and {"min", "max"} <= set(rng):
+                lo, hi = rng["min"], rng["max"]
+                if isinstance(lo, int | float) and isinstance(hi, int | float) and lo >= hi:
+                    problems.append(f"{study}.{key}: min ({lo}) must be < max ({hi})")
+    return problems
+
+
+def validate_config(config: dict, schema: dict | None = None, *, source: str = "config") -> dict:
+    """Validate ``config`` against the schema, fill in defaults, and cross-check fields.
+
+    Parameters
+    ----------
+    config : dict
+        The parsed configuration; it is modified in place (defaults filled in).
+    schema : dict, optional
+        The schema (default: :func:`load_schema`).
+    source : str
+        Name used in the error message (e.g. ``"config/config.yaml"``).
+
+    Returns
+    -------
+    dict
+        ``config`` itself, with defaults.
+
+    Raises
+    ------
+    ConfigError
+        Listing every problem, each with the field's dotted path and what is allowed.
+    """
+    from jsonschema import Draft202012Validator
+
+    schema = schema or load_schema()
+    cls = _with_defaults(Draft202012Validator, schema)
+    validator = cls(schema)
+    if not isinstance(config, dict):
+        raise ConfigError(["(top level): must be a mapping of sections"], source)
+    errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path)))
+    problems = []
+    for err in errors:
+        value = (
+            ""
+            if err.validator in ("required", "additionalProperties")
+            else (f" = {err.instance!r}" if not isinstance(err.instance, dict | list) else "")
+        )
+        problems.append(f"{_field(err.path)}{value}: {_allowed(err, schema)}")
+    if not problems:
+        problems = _cross_checks(config)
+    if problems:
+        raise ConfigError(problems, source)
+    return config
+
+
+def load_config(path: str | Path, schema: dict | None = None) -> dict:
+    """Read and validate a YAML configuration file (see :func:`validate_config`)."""
+    with open(path) as fh:
+        cfg = yaml.safe_load(fh) or {}
+    return validate_config(cfg, schema, source=str(path))
+
+
+def config_hash(config: dict) -> str:
+    """SHA-256 of the canonical JSON form of a (validated) configuration."""
+    blob = json.dumps(config, sort_keys=True, separators=(",", ":")).encode()
+    return hashlib.sha256(blob).hexdigest()

@@ -1,0 +1,94 @@
+"""Which ``gncrepro`` source files a workflow script imports (for Snakemake inputs).
+
+Snakemake does not see Python imports, so each rule lists the package modules its script
+imports, directly or transitively, among its inputs; an edit to one of them then reruns exactly
+the jobs that use it.  The imports are found statically (``ast``), with the standard library
+only, so the Snakefile can call this cheaply at parse time.
+"""
+
+from __future__ import annotations
+
+import ast
+from functools import cache
+from pathlib import Path
+
+__all__ = ["script_deps", "module_deps"]
+
+_PKG = "gncrepro"
+_SRC = Path(__file__).resolve().parent.parent  # .../src
+
+
+def _module_path(name: str) -> Path | None:
+    parts = name.split(".")
+    base = _SRC.joinpath(*parts)
+    if (base / "__init__.py").is_file():
+        return base / "__init__.py"
+    if base.with_suffix(".py").is_file():
+        return base.with_suffix(".py")
+    return None
+
+
+def _imports(path: Path, modname: str | None) -> set[str]:
+    tree = ast.parse(path.read_text(), filename=str(path))
+    found: set[str] = set()
+    pkg = None
+    if modname is not None:
+        pkg = modname if path.name == "__init__.py" else modname.rpartition(".")[0]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level and pkg is not None:
+                base = pkg.split(".")
+                base = base[: len(base) - (node.level - 1)]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            found.add(mod)
+            found.update(f"{mod}.{a.name}" for a in node.names)  # "from pkg import submodule"
+    return {m for m in found if m == _PKG or m.startswith(_PKG + ".")}
+
+
+def _with_parents(name: str) -> list[str]:
+    parts = name.split(".")
+    return [".".join(parts[: k + 1]) for k in range(len(parts))]
+
+
+@cache
+def module_deps(name: str) -> tuple[str, ...]:
+    """Source files (relative to the project root) of module ``name`` and all it imports."""
+    seen: set[str] = set()
+    stack = [name]
+    files: set[Path] = set()
+    while stack:
+        mod = stack.pop()
+        for m in _with_parents(mod):
+            if m in seen:
+                continue
+            seen.add(m)
+            p = _module_path(m)
+            if p is None:
+                continue
+            files.add(p)
+            stack.extend(_imports(p, m))
+    root = _SRC.parent
+    return tuple(sorted(str(f.relative_to(root)) for f in files))
+
+
+def script_deps(script: str | Path) -> list[str]:
+    """Package source files imported (transitively) by a workflow script.
+
+    Parameters
+    ----------
+    script : str or Path
+        Path of the script (e.g. ``workflow/scripts/root_locus.py``).
+
+    Returns
+    -------
+    list of str
+        Paths relative to the project root, sorted (e.g. ``src/gncrepro/lq/riccati.py``).
+    """
+    out: set[str] = set()
+    for mod in sorted(_imports(Path(script), None)):
+        out.update(module_deps(mod))
+    return sorted(out)

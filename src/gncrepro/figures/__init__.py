@@ -1,0 +1,1 @@
+"""Figures: study tables (plain JSON dicts) in, matplotlib figures out.  No numerics here."""

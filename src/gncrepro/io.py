@@ -1,0 +1,77 @@
+"""Deterministic reading and writing of result files (JSON with sorted keys)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["to_jsonable", "write_json", "read_json", "lookup", "complex_array", "float_array"]
+
+
+def to_jsonable(obj: Any) -> Any:
+    """Convert numpy scalars/arrays (complex too) and tuples to plain JSON types.
+
+    Complex arrays become ``{"re": [...], "im": [...]}``; non-finite floats become ``None``.
+    """
+    if isinstance(obj, dict):
+        return {str(k): to_jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [to_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        if np.iscomplexobj(obj):
+            return {"re": to_jsonable(obj.real.tolist()), "im": to_jsonable(obj.imag.tolist())}
+        return to_jsonable(obj.tolist())
+    if isinstance(obj, np.generic):
+        return to_jsonable(obj.item())
+    if isinstance(obj, complex):
+        return {"re": to_jsonable(obj.real), "im": to_jsonable(obj.imag)}
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    return obj
+
+
+def write_json(path: str | Path, obj: Any) -> None:
+    """Write ``obj`` as JSON with sorted keys and a trailing newline (byte-stable)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(to_jsonable(obj), sort_keys=True, indent=1, allow_nan=False)
+    path.write_text(text + "\n")
+
+
+def read_json(path: str | Path) -> Any:
+    """Read a JSON file."""
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def lookup(obj: Any, key: str) -> Any:
+    """Follow a dotted key (``"a.b.0.c"``; integers index lists) into nested JSON."""
+    node = obj
+    for part in key.split("."):
+        if isinstance(node, list):
+            node = node[int(part)]
+        elif isinstance(node, dict):
+            if part not in node:
+                raise KeyError(f"{key!r}: no key {part!r} (have: {', '.join(sorted(node))})")
+            node = node[part]
+        else:
+            raise KeyError(f"{key!r}: cannot index {type(node).__name__} with {part!r}")
+    return node
+
+
+def complex_array(d: Any) -> np.ndarray:
+    """Inverse of :func:`to_jsonable` for complex arrays (``{"re": ..., "im": ...}``)."""
+    if isinstance(d, dict) and set(d) == {"re", "im"}:
+        re = np.array(d["re"], dtype=float)
+        im = np.array(d["im"], dtype=float)
+        return re + 1j * im
+    return np.asarray(d, dtype=complex)
+
+
+def float_array(d: Any) -> np.ndarray:
+    """A JSON list (``None`` for non-finite) back to a float array (``nan``)."""
+    return np.array(d, dtype=float)

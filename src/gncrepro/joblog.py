@@ -1,0 +1,34 @@
+"""Logging for workflow jobs: a job's output and any traceback go to its ``log:`` file."""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+import time
+import traceback
+from pathlib import Path
+
+__all__ = ["job_log"]
+
+
+@contextlib.contextmanager
+def job_log(path: str | Path, name: str):
+    """Redirect ``stdout``/``stderr`` to ``path`` for the duration of a job.
+
+    On an exception the traceback is written to the log and to the real ``stderr`` (so that
+    Snakemake shows it) and the exception propagates.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    real_err = sys.stderr
+    t0 = time.perf_counter()
+    with open(path, "w") as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
+        print(f"[{name}] start")
+        try:
+            yield fh
+        except BaseException:
+            tb = traceback.format_exc()
+            fh.write(tb)
+            real_err.write(f"[{name}] failed; log: {path}\n{tb}")
+            raise
+        print(f"[{name}] done in {time.perf_counter() - t0:.2f} s")

@@ -1,0 +1,160 @@
+"""Closed forms for a single structural mode (the 2x2 Riccati equations).
+
+For one mode ``A = [[0, 1], [-w^2, -2 z w]]``, ``B = [0, b]^T``, weight ``Q = c^T c`` with
+``c = [c_q, c_qd]`` and ``R = rho``, the return-difference (symmetric root-locus) identity
+
+    Delta_cl(s) Delta_cl(-s) = d(s) d(-s) + (b^2 / rho) n(s) n(-s),
+    d(s) = s^2 + 2 z w s + w^2,   n(s) = c_q + c_qd s,
+
+fixes the closed-loop polynomial ``Delta_cl(s) = s^2 + a1 s + a0`` with
+
+    a0 = sqrt(w^4 + beta c_q^2),   a1 = sqrt(2 a0 - 2 w^2 (1 - 2 z^2) + beta c_qd^2),
+    beta = b^2 / rho,
+
+and, since ``A - B K`` has polynomial ``s^2 + (2 z w + b k2) s + (w^2 + b k1)``, the gain
+``K = [k1, k2]`` (``u = -K x``).  The differences ``a0 - w^2`` and ``a1 - 2 z w`` are written
+without cancellation, so the forms are accurate to rounding for any ``rho > 0`` and ``z >= 0``:
+
+    a0 - w^2   = beta c_q^2 / (a0 + w^2),
+    a1 - 2 z w = (2 (a0 - w^2) + beta c_qd^2) / (a1 + 2 z w).
+
+The Kalman filter of the same mode (``Bw = [0, b_w]^T``, ``C = c``, ``W = 1``, ``V = theta``)
+has the same error polynomial with ``beta = b_w^2 / theta`` (``C (sI - A)^-1 Bw`` has numerator
+``b_w n(s)``); its gain follows from matching ``det(sI - A + L C)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "closed_loop_coefficients",
+    "lqr_gain",
+    "lqr_riccati",
+    "closed_loop_poles",
+    "kalman_gain",
+]
+
+
+def _validate(omega, zeta, weight, weight_name):
+    omega = np.asarray(omega, dtype=float)
+    zeta = np.asarray(zeta, dtype=float)
+    weight = np.asarray(weight, dtype=float)
+    if np.any(omega <= 0):
+        raise ValueError("omega must be > 0")
+    if np.any(zeta < 0):
+        raise ValueError("zeta must be >= 0")
+    if np.any(weight <= 0):
+        raise ValueError(f"{weight_name} must be > 0")
+    return omega, zeta, weight
+
+
+def closed_loop_coefficients(omega, zeta, b, c_q, c_qd, rho):
+    """Coefficients of the LQR closed-loop polynomial ``s^2 + a1 s + a0``.
+
+    All arguments broadcast against each other (scalars or arrays).
+
+    Returns
+    -------
+    a0, a1 : ndarray
+        Closed-loop polynomial coefficients.
+    da0, da1 : ndarray
+        ``a0 - omega^2`` and ``a1 - 2 zeta omega`` computed without cancellation.
+    """
+    omega, zeta, rho = _validate(omega, zeta, rho, "rho")
+    b = np.asarray(b, dtype=float)
+    c_q = np.asarray(c_q, dtype=float)
+    c_qd = np.asarray(c_qd, dtype=float)
+    beta = b**2 / rho
+    w2 = omega**2
+    a0 = np.sqrt(w2**2 + beta * c_q**2)
+    da0 = beta * c_q**2 / (a0 + w2)
+    a1 = np.sqrt(2.0 * da0 + 4.0 * zeta**2 * w2 + beta * c_qd**2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        da1 = (2.0 * da0 + beta * c_qd**2) / (a1 + 2.0 * zeta * omega)
+    return a0, a1, da0, da1
+
+
+def lqr_gain(omega, zeta, b, c_q, c_qd, rho):
+    """Exact LQR gain of one mode, ``u = -K x`` with ``x = [q, qdot]``.
+
+    Parameters
+    ----------
+    omega, zeta, b, c_q, c_qd, rho : float or array_like (broadcast)
+        Frequency (> 0), damping ratio (>= 0), input coefficient (!= 0), performance
+        coefficients (``Q = c^T c``), control weight (> 0).
+
+    Returns
+    -------
+    K : ndarray, shape (..., 2)
+        ``[k_q, k_qdot]``.  The seed's ``F`` (Eq. 5) is ``-K``.
+    """
+    _, _, da0, da1 = closed_loop_coefficients(omega, zeta, b, c_q, c_qd, rho)
+    b = np.asarray(b, dtype=float)
+    if np.any(b == 0):
+        raise ValueError("b must be nonzero (the mode must be controllable)")
+    return np.stack(np.broadcast_arrays(da0 / b, da1 / b), axis=-1)
+
+
+def lqr_riccati(omega, zeta, b, c_q, c_qd, rho):
+    """Exact stabilizing Riccati solution ``P`` of one mode (scalars only).
+
+    Returns
+    -------
+    P : ndarray, shape (2, 2)
+    """
+    k1, k2 = lqr_gain(omega, zeta, b, c_q, c_qd, rho)
+    p12 = rho * k1 / b
+    p22 = rho * k2 / b
+    # (1, 2) entry of A^T P + P A + Q - P B B^T P / rho = 0:
+    p11 = 2.0 * zeta * omega * p12 + omega**2 * p22 - c_q * c_qd + b**2 * p12 * p22 / rho
+    return np.array([[p11, p12], [p12, p22]])
+
+
+def closed_loop_poles(omega, zeta, b, c_q, c_qd, rho):
+    """Exact LQR closed-loop poles of one mode.
+
+    Returns
+    -------
+    poles : ndarray of complex, shape (..., 2)
+        Roots of ``s^2 + a1 s + a0``; the one with the larger imaginary part (or, for a
+        real pair, the one nearer the origin) first.  Computed without cancellation.
+    """
+    a0, a1, _, _ = closed_loop_coefficients(omega, zeta, b, c_q, c_qd, rho)
+    disc = a1**2 - 4.0 * a0
+    sq = np.sqrt(np.abs(disc))
+    complex_pair = disc < 0
+    # complex: -a1/2 +- j sq/2 ; real: slow root = -2 a0 / (a1 + sq), fast = -(a1 + sq)/2
+    p1 = np.where(complex_pair, -a1 / 2 + 0.5j * sq, -2.0 * a0 / (a1 + sq) + 0j)
+    p2 = np.where(complex_pair, -a1 / 2 - 0.5j * sq, -(a1 + sq) / 2 + 0j)
+    return np.stack([p1, p2], axis=-1)
+
+
+def kalman_gain(omega, zeta, b_w, c_q, c_qd, theta):
+    """Exact steady-state Kalman gain of one mode, ``L = S C^T / theta``.
+
+    Parameters
+    ----------
+    omega, zeta, b_w, c_q, c_qd, theta : float or array_like (broadcast)
+        ``Bw = [0, b_w]^T``, ``C = [c_q, c_qd]``, ``E{w w^T} = 1``, ``E{v v^T} = theta``.
+
+    Returns
+    -------
+    L : ndarray, shape (..., 2)
+        Estimator ``xhat_dot = A xhat + L (y - C xhat)``; the seed's ``H``.
+    """
+    omega = np.asarray(omega, dtype=float)
+    zeta = np.asarray(zeta, dtype=float)
+    c_q = np.asarray(c_q, dtype=float)
+    c_qd = np.asarray(c_qd, dtype=float)
+    _, _, da0, da1 = closed_loop_coefficients(omega, zeta, b_w, c_q, c_qd, theta)
+    # det(sI - A + L C) = s^2 + (2 z w + c_q l1 + c_qd l2) s
+    #                    + (w^2 + c_q l2 + (2 z w c_q - w^2 c_qd) l1)
+    m11, m12 = c_q, c_qd
+    m21, m22 = 2.0 * zeta * omega * c_q - omega**2 * c_qd, c_q
+    det = m11 * m22 - m12 * m21
+    if np.any(det == 0):
+        raise ValueError("the mode is unobservable from the sensor (c_q = c_qd = 0)")
+    l1 = (da1 * m22 - m12 * da0) / det
+    l2 = (m11 * da0 - m21 * da1) / det
+    return np.stack(np.broadcast_arrays(l1, l2), axis=-1)

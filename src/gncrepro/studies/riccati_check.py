@@ -1,0 +1,105 @@
+"""The Riccati layer checked against the single-mode closed forms over many decades.
+
+For each single-mode plant, damping ratio and weight (``rho`` for the LQR, ``theta`` for the
+Kalman filter, swept over the same grid) the study records the relative errors of
+
+* the LQR gain ``K`` and Riccati solution ``P`` of :func:`gncrepro.lq.riccati.lqr`,
+* the Kalman gain ``L`` of :func:`gncrepro.lq.riccati.kalman`,
+* the LQR gain of ``control.lqr`` (python-control, the alternative a user would pick),
+
+each against :mod:`gncrepro.lq.single_mode`, and the normalised residuals of every solve.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gncrepro.lq import single_mode
+from gncrepro.lq.riccati import kalman, lqr
+from gncrepro.models.modal import ModalModel
+
+__all__ = ["riccati_check"]
+
+
+def _rel(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.linalg.norm(np.ravel(a) - np.ravel(b)) / np.linalg.norm(np.ravel(b)))
+
+
+def riccati_check(
+    model: ModalModel,
+    zetas,
+    weights,
+    *,
+    residual_tol: float = 1e-10,
+    compare_python_control: bool = True,
+) -> dict:
+    """Solver-vs-closed-form errors for one single-mode plant.
+
+    Parameters
+    ----------
+    model : ModalModel
+        One mode, one input, one performance output and one sensor.
+    zetas : array_like, shape (nz,)
+        Damping ratios (>= 0) substituted for the model's own.
+    weights : array_like, shape (nw,)
+        Values of ``rho`` (LQR, ``R = rho``) and of ``theta`` (Kalman, ``V = theta``, ``W = 1``).
+    residual_tol : float
+        Residual bound passed to the solvers.
+    compare_python_control : bool
+        Also time-free accuracy comparison with ``control.lqr``.
+
+    Returns
+    -------
+    dict
+        Arrays of shape (nz, nw): ``gain_error``, ``riccati_error``, ``kalman_gain_error``,
+        ``residual`` (max of the LQR and Kalman residuals), ``python_control_gain_error``
+        (or ``None``); and ``summary`` with their maxima.
+    """
+    if model.n_modes != 1:
+        raise ValueError(f"model must have one mode, got {model.n_modes}")
+    w = float(model.omega[0])
+    b = float(model.b_u[0, 0])
+    bw = float(model.b_w[0, 0])
+    cq, cd = float(model.c_zq[0, 0]), float(model.c_zqd[0, 0])
+    yq, yd = float(model.c_yq[0, 0]), float(model.c_yqd[0, 0])
+    zetas = np.asarray(zetas, dtype=float)
+    weights = np.asarray(weights, dtype=float)
+    shape = (zetas.size, weights.size)
+    gain_err = np.zeros(shape)
+    ric_err = np.zeros(shape)
+    kal_err = np.zeros(shape)
+    residual = np.zeros(shape)
+    pc_err = np.zeros(shape) if compare_python_control else None
+    if compare_python_control:
+        import control  # local: about 1 s to import
+    Q = model.Cz.T @ model.Cz
+    for i, z in enumerate(zetas):
+        m = model.with_damping(z)
+        for j, wt in enumerate(weights):
+            K, P, info = lqr(m.A, m.Bu, Q, wt, residual_tol=residual_tol)
+            L, _, kinfo = kalman(m.A, m.Bw, m.Cy, 1.0, wt, residual_tol=residual_tol)
+            gain_err[i, j] = _rel(K, single_mode.lqr_gain(w, z, b, cq, cd, wt))
+            ric_err[i, j] = _rel(P, single_mode.lqr_riccati(w, z, b, cq, cd, wt))
+            kal_err[i, j] = _rel(L, single_mode.kalman_gain(w, z, bw, yq, yd, wt))
+            residual[i, j] = max(info.residual, kinfo.residual)
+            if compare_python_control:
+                Kc, _, _ = control.lqr(m.A, m.Bu, Q, np.array([[wt]]))
+                pc_err[i, j] = _rel(np.asarray(Kc), single_mode.lqr_gain(w, z, b, cq, cd, wt))
+    summary = {
+        "max_gain_error": float(gain_err.max()),
+        "max_riccati_error": float(ric_err.max()),
+        "max_kalman_gain_error": float(kal_err.max()),
+        "max_residual": float(residual.max()),
+        "max_python_control_gain_error": None if pc_err is None else float(pc_err.max()),
+    }
+    return {
+        "plant": model.name,
+        "zeta": zetas,
+        "weight": weights,
+        "gain_error": gain_err,
+        "riccati_error": ric_err,
+        "kalman_gain_error": kal_err,
+        "residual": residual,
+        "python_control_gain_error": pc_err,
+        "summary": summary,
+    }

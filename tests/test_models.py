@@ -1,0 +1,99 @@
+"""Modal models (seed Eq. 1): layout, shapes, conversions and argument errors."""
+
+import numpy as np
+import pytest
+
+from gncrepro.models import modal_model, model_from_dict
+
+
+def test_block_layout_and_state_order():
+    m = modal_model(
+        [1.0, 3.0],
+        [0.01, 0.02],
+        [1.0, 0.5],
+        b_w=[0.2, 0.3],
+        c_zq=[1.0, 2.0],
+        c_zqd=[0.1, 0.2],
+        c_yq=[4.0, 5.0],
+    )
+    # Exact entries of Eq. 1's blocks; states [q1, q1dot, q2, q2dot].
+    expected_A = np.array(
+        [
+            [0, 1, 0, 0],
+            [-1.0, -0.02, 0, 0],
+            [0, 0, 0, 1],
+            [0, 0, -9.0, -2 * 0.02 * 3.0],
+        ]
+    )
+    np.testing.assert_array_equal(m.A, expected_A)
+    np.testing.assert_array_equal(m.Bu[:, 0], [0, 1.0, 0, 0.5])
+    np.testing.assert_array_equal(m.Bw[:, 0], [0, 0.2, 0, 0.3])
+    np.testing.assert_array_equal(m.Cz, [[1.0, 0.1, 2.0, 0.2]])
+    np.testing.assert_array_equal(m.Cy, [[4.0, 0.0, 5.0, 0.0]])  # missing c_yqd -> zeros
+
+
+def test_eigenvalues_are_the_modes():
+    w, z = np.array([2.0, 7.0]), np.array([0.05, 0.0])
+    m = modal_model(w, z, [1.0, 1.0], c_zq=[1, 1])
+    ev = np.sort_complex(np.linalg.eigvals(m.A))
+    expected = np.sort_complex(
+        np.concatenate([-z * w + 1j * w * np.sqrt(1 - z**2), -z * w - 1j * w * np.sqrt(1 - z**2)])
+    )
+    np.testing.assert_allclose(ev, expected, rtol=1e-13)  # 2x2 blocks: rounding only
+
+
+def test_multi_input_and_multi_output_shapes():
+    m = modal_model(
+        [1, 2, 3], 0.01, [[1, 0], [0, 1], [1, 1]], c_zq=[[1, 0, 0], [0, 1, 0]], c_yqd=[[0, 0, 1]]
+    )
+    assert m.Bu.shape == (6, 2)
+    assert m.Bw.shape == (6, 2)  # default b_w = b_u
+    assert m.Cz.shape == (2, 6)
+    assert m.Cy.shape == (1, 6)
+    np.testing.assert_array_equal(m.zeta, [0.01] * 3)
+
+
+def test_round_trip_through_dict_and_statespace():
+    m = modal_model([1.0, 4.0], [0.01, 0.03], [1.0, -0.5], c_zq=[1, 1], c_yqd=[0.3, 0.1], name="p")
+    m2 = model_from_dict(m.to_dict())
+    for key in ("A", "Bu", "Bw", "Cz", "Cy"):
+        np.testing.assert_array_equal(getattr(m, key), getattr(m2, key))
+    sys = m.to_statespace(inputs="wu", outputs="zy")
+    assert sys.nstates == 4 and sys.ninputs == 2 and sys.noutputs == 2
+    np.testing.assert_array_equal(sys.B[:, 1], m.Bu[:, 0])
+
+
+def test_with_damping_keeps_everything_else():
+    m = modal_model([1.0], [0.01], [2.0], c_zq=[1.0], c_zqd=[0.5])
+    m0 = m.with_damping(0.0)
+    assert m0.A[1, 1] == 0.0
+    np.testing.assert_array_equal(m0.Bu, m.Bu)
+    np.testing.assert_array_equal(m0.Cz, m.Cz)
+
+
+@pytest.mark.parametrize(
+    "kwargs, field",
+    [
+        ({"omega": [1.0, 0.0], "zeta": [0.01, 0.01], "b_u": [1, 1]}, "omega"),
+        ({"omega": [1.0, -2.0], "zeta": [0.01, 0.01], "b_u": [1, 1]}, "omega"),
+        ({"omega": [1.0], "zeta": [-0.01], "b_u": [1]}, "zeta"),
+        ({"omega": [1.0, 2.0], "zeta": [0.01], "b_u": [1, 1]}, "zeta"),
+        ({"omega": [1.0, 2.0], "zeta": [0.01, 0.01], "b_u": [1, 1, 1]}, "b_u"),
+        ({"omega": [1.0], "zeta": [0.01], "b_u": ["x"]}, "b_u"),
+        ({"omega": [1.0], "zeta": [0.01], "b_u": [1], "c_zq": [1, 2]}, "c_zq"),
+        (
+            {
+                "omega": [1.0, 2.0],
+                "zeta": 0.0,
+                "b_u": [1, 1],
+                "c_zq": [1, 2],
+                "c_zqd": [[1, 2], [3, 4]],
+            },
+            "c_zq",
+        ),
+        ({"omega": [1.0], "zeta": [0.0], "b_u": [np.inf]}, "b_u"),
+    ],
+)
+def test_bad_arguments_name_the_argument(kwargs, field):
+    with pytest.raises(ValueError, match=field):
+        modal_model(**kwargs)

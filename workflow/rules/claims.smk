@@ -1,0 +1,18 @@
+# The claims ledger evaluated against the results.
+
+
+rule check:
+    input:
+        claims=CLAIMS_FILE,
+        results=claim_inputs(load_claims(CLAIMS_FILE)),
+        code=code("check_claims.py"),
+    output:
+        "results/checks.json",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/check.log",
+    benchmark:
+        "results/benchmarks/check.tsv"
+    script:
+        "../scripts/check_claims.py"

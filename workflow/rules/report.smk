@@ -1,0 +1,53 @@
+# Provenance and the self-contained HTML report.
+
+FIGURES = {
+    "riccati_accuracy": "results/figures/riccati_accuracy.svg",
+    "root_locus": "results/figures/root_locus.svg",
+    "root_locus_rates": "results/figures/root_locus_rates.svg",
+}
+
+
+rule provenance:
+    input:
+        code=code("provenance.py"),
+    output:
+        "results/provenance.json",
+    params:
+        # Parameters, so that a new commit, a dirty tree or a config change reruns this job.
+        git=GIT,
+        config_hash=CONFIG_HASH,
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/provenance.log",
+    benchmark:
+        "results/benchmarks/provenance.tsv"
+    script:
+        "../scripts/provenance.py"
+
+
+rule report:
+    input:
+        template="report/template.html.j2",
+        sections="report/sections.yaml",
+        checks="results/checks.json",
+        provenance="results/provenance.json",
+        models=expand("results/models/{plant}.json", plant=PLANTS),
+        figures=list(FIGURES.values()),
+        tables=claim_inputs(load_claims(CLAIMS_FILE)),
+        code=code("build_report.py"),
+    output:
+        "report/index.html",
+    params:
+        figures=FIGURES,
+        title=config["report"]["title"],
+        timestamp=config["report"]["timestamp"],
+        benchmarks="results/benchmarks",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/report.log",
+    benchmark:
+        "results/benchmarks/report.tsv"
+    script:
+        "../scripts/build_report.py"

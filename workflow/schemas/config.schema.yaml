@@ -1,0 +1,153 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the gncrepro pipeline (config/config.yaml).  Every parameter of every
+  study lives here; defaults are filled in from this schema.
+type: object
+additionalProperties: false
+required: [plants]
+$defs:
+  positive_number:
+    type: number
+    exclusiveMinimum: 0
+  per_mode:
+    description: a list with one number per mode (same length as omega)
+    type: array
+    minItems: 1
+    items: {type: number}
+  per_mode_or_matrix:
+    description: >
+      one number per mode, or a list of such lists (one per input for b_u/b_w, given as
+      [modes][inputs]; one per output for c_*, given as [outputs][modes])
+    type: array
+    minItems: 1
+    items:
+      oneOf:
+        - {type: number}
+        - {type: array, minItems: 1, items: {type: number}}
+      description: a number, or a list of numbers
+  weight_range:
+    description: a logarithmic sweep of a positive weight
+    type: object
+    additionalProperties: false
+    required: [min, max]
+    properties:
+      min:
+        description: smallest weight, a number > 0
+        type: number
+        exclusiveMinimum: 0
+      max:
+        description: largest weight, a number > 0 and > min
+        type: number
+        exclusiveMinimum: 0
+      points_per_decade:
+        description: sweep points per decade, an integer from 1 to 200
+        type: integer
+        minimum: 1
+        maximum: 200
+        default: 10
+  damping_list:
+    description: damping ratios to sweep, each a number from 0 (undamped) to below 1
+    type: array
+    minItems: 1
+    items:
+      description: a damping ratio, a number with 0 (undamped) <= zeta < 1
+      type: number
+      minimum: 0
+      exclusiveMaximum: 1
+  plant_list:
+    description: names of plants defined under 'plants'
+    type: array
+    minItems: 1
+    items:
+      description: the name of a plant defined under 'plants'
+      type: string
+properties:
+  plants:
+    description: the library of modal plants (seed Eq. 1), by name
+    type: object
+    minProperties: 1
+    propertyNames:
+      pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [omega, zeta, b_u]
+      properties:
+        description:
+          description: one sentence saying what the plant is for
+          type: string
+          default: ""
+        omega:
+          description: natural frequencies in rad/s, one per mode, each a number > 0
+          type: array
+          minItems: 1
+          items:
+            description: a natural frequency in rad/s, a number > 0
+            type: number
+            exclusiveMinimum: 0
+        zeta:
+          description: damping ratios, one per mode, each a number from 0 (undamped) to below 1
+          type: array
+          minItems: 1
+          items:
+            description: a damping ratio, a number with 0 (undamped) <= zeta < 1
+            type: number
+            minimum: 0
+            exclusiveMaximum: 1
+        b_u: {$ref: "#/$defs/per_mode_or_matrix"}
+        b_w: {$ref: "#/$defs/per_mode_or_matrix"}
+        c_zq: {$ref: "#/$defs/per_mode_or_matrix"}
+        c_zqd: {$ref: "#/$defs/per_mode_or_matrix"}
+        c_yq: {$ref: "#/$defs/per_mode_or_matrix"}
+        c_yqd: {$ref: "#/$defs/per_mode_or_matrix"}
+  riccati_check:
+    description: the Riccati layer checked against the single-mode closed forms
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      plants:
+        $ref: "#/$defs/plant_list"
+        default: [single_mode_position, single_mode_velocity, single_mode_mixed]
+      zeta:
+        $ref: "#/$defs/damping_list"
+        default: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+      weight:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-10, max: 1.0e+10, points_per_decade: 4}
+      residual_tol:
+        description: bound on the normalised Riccati residual, a number > 0
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e-10
+  root_locus:
+    description: LQR closed-loop poles of single-mode plants as rho sweeps
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      plants:
+        $ref: "#/$defs/plant_list"
+        default: [single_mode_position, single_mode_velocity, single_mode_mixed]
+      zeta:
+        $ref: "#/$defs/damping_list"
+        default: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+      rho:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-6, max: 1.0e+8, points_per_decade: 20}
+  report:
+    description: report options
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      title:
+        description: the report's title, a string
+        type: string
+        default: "gncrepro: three JGCD control notes, regenerated and checked"
+      timestamp:
+        description: >
+          true to print the build time in the provenance section (the report is then not
+          byte-identical between builds); false (default) to leave it out
+        type: boolean
+        default: false

@@ -1,0 +1,28 @@
+"""Build report/index.html from the results."""
+
+import datetime
+from pathlib import Path
+
+from gncrepro.joblog import job_log
+from gncrepro.report import build_report
+
+sm = snakemake  # noqa: F821  (injected by Snakemake)
+with job_log(sm.log[0], "report"):
+    stamp = (
+        datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
+        if sm.params.timestamp
+        else None
+    )
+    html = build_report(
+        template=sm.input.template,
+        sections=sm.input.sections,
+        checks=sm.input.checks,
+        provenance=sm.input.provenance,
+        models=list(sm.input.models),
+        figures=dict(sm.params.figures),
+        benchmarks_dir=sm.params.benchmarks,
+        title=sm.params.title,
+        timestamp=stamp,
+    )
+    Path(sm.output[0]).write_text(html)
+    print(f"wrote {sm.output[0]} ({len(html) / 1024:.0f} KiB)")
