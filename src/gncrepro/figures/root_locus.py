@@ -103,8 +103,8 @@ def plot_root_locus_rates(tables: list[dict]):
 
     A dotted vertical line marks ``rho_crossover``; each asymptote is drawn on its own side of
     it (to a decade beyond).  Top row: distance of the closed-loop poles from the open-loop
-    poles against rho (expensive control).  Bottom row: the radius of the fastest pole and the distance of the slow pole
-    from the mirrored zero (cheap control).
+    poles against rho (expensive control).  Bottom row: the radius of the fastest pole and the
+    distance of the slow pole from the mirrored zero (cheap control).
     """
     apply_style()
     n = len(tables)

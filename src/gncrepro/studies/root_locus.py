@@ -84,7 +84,8 @@ def single_mode_root_locus(model: ModalModel, zetas, rhos, *, decade: float = 1.
         ``limits`` (measured and predicted rates), ``rho_crossover`` (the weight at which
         ``beta (c_q^2/omega^2 + c_qd^2) = omega^2``, ``beta = b^2/rho``: expensive-control
         asymptotes hold well above it, cheap-control ones well below), ``max_pole_error``
-        (solver vs closed form, relative to the pole magnitude) and ``max_residual`` (normalised Riccati residual).
+        (solver vs closed form, relative to the pole magnitude) and ``max_residual``
+        (normalised Riccati residual).
     """
     par = _mode_parameters(model)
     w, b, cq, cd = par["omega"], par["b"], par["c_q"], par["c_qd"]

@@ -1,0 +1,91 @@
+"""The config schema: defaults, and a clear message naming the field for each bad input."""
+
+import copy
+
+import pytest
+import yaml
+
+from gncrepro.config import ConfigError, config_hash, load_config, validate_config
+
+
+@pytest.fixture()
+def cfg(root):
+    with open(root / "config" / "config.yaml") as fh:
+        return yaml.safe_load(fh)
+
+
+def _problems(cfg):
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg)
+    return info.value.problems, str(info.value)
+
+
+def test_shipped_config_is_valid(root):
+    cfg = load_config(root / "config" / "config.yaml")
+    assert cfg["root_locus"]["rho"]["points_per_decade"] == 20
+
+
+def test_defaults_are_filled_in(cfg):
+    for key in ("riccati_check", "root_locus", "report"):
+        cfg.pop(key)
+    out = validate_config(cfg)
+    assert out["root_locus"]["zeta"] == [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+    assert out["root_locus"]["rho"] == {"min": 1e-6, "max": 1e8, "points_per_decade": 20}
+    assert out["report"]["timestamp"] is False
+
+
+def test_partial_range_gets_default_points(cfg):
+    cfg["root_locus"]["rho"] = {"min": 1e-3, "max": 1e3}
+    assert validate_config(cfg)["root_locus"]["rho"]["points_per_decade"] == 10
+
+
+@pytest.mark.parametrize(
+    "edit, field, allowed",
+    [
+        (lambda c: c["plants"]["single_mode_mixed"].update(zeta=[-0.01]),
+         "plants.single_mode_mixed.zeta[0]", ">= 0"),
+        (lambda c: c["root_locus"]["rho"].update(min=0.0),
+         "root_locus.rho.min", "> 0"),
+        (lambda c: c["riccati_check"]["weight"].update(max=-1.0),
+         "riccati_check.weight.max", "> 0"),
+        (lambda c: c["plants"]["three_mode_dense"]["omega"].__setitem__(1, 0.0),
+         "plants.three_mode_dense.omega[1]", "> 0"),
+        (lambda c: c["root_locus"]["plants"].append("no_such_plant"),
+         "root_locus.plants[3]", "single_mode_mixed"),
+        (lambda c: c["plants"]["two_mode_collocated"]["b_u"].__setitem__(0, "one"),
+         "plants.two_mode_collocated.b_u[0]", "number"),
+        (lambda c: c["root_locus"].update(zeta=[0.01, "x"]),
+         "root_locus.zeta[1]", "number"),
+        (lambda c: c["root_locus"]["rho"].update(min=1e3, max=1.0),
+         "root_locus.rho", "min (1000.0) must be < max"),
+        (lambda c: c["plants"]["three_mode_spaced"].update(zeta=[0.01]),
+         "plants.three_mode_spaced.zeta", "3 modes"),
+        (lambda c: c["riccati_check"].update(plants=["three_mode_dense"]),
+         "riccati_check.plants[0]", "single-mode"),
+        (lambda c: c["report"].update(colour="red"),
+         "report", "allowed keys: timestamp, title"),
+    ],
+)
+def test_bad_input_names_field_and_allowed_values(cfg, edit, field, allowed):
+    bad = copy.deepcopy(cfg)
+    edit(bad)
+    problems, message = _problems(bad)
+    assert len(problems) == 1, problems
+    assert problems[0].startswith(field), problems[0]
+    assert allowed in problems[0], problems[0]
+    assert "invalid config" in message
+
+
+def test_all_problems_reported_at_once(cfg):
+    cfg["plants"]["single_mode_mixed"]["zeta"] = [-1.0]
+    cfg["root_locus"]["rho"]["min"] = -1.0
+    problems, _ = _problems(cfg)
+    assert len(problems) == 2
+
+
+def test_config_hash_is_canonical(cfg):
+    a = validate_config(copy.deepcopy(cfg))
+    b = validate_config(dict(reversed(list(copy.deepcopy(cfg).items()))))
+    assert config_hash(a) == config_hash(b)
+    a["root_locus"]["zeta"] = [0.0]
+    assert config_hash(a) != config_hash(b)

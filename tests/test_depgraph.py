@@ -1,0 +1,31 @@
+"""Static import discovery for the rules' inputs."""
+
+from gncrepro.depgraph import module_deps, script_deps
+
+
+def test_script_deps_are_transitive(root):
+    deps = script_deps(root / "workflow" / "scripts" / "root_locus.py")
+    # root_locus.py imports the study, which imports the Riccati layer and the closed forms.
+    for f in ("src/gncrepro/studies/root_locus.py", "src/gncrepro/lq/riccati.py",
+              "src/gncrepro/lq/single_mode.py", "src/gncrepro/models/modal.py",
+              "src/gncrepro/__init__.py", "src/gncrepro/lq/__init__.py"):
+        assert f in deps, f
+    # ... and nothing it does not import.
+    assert "src/gncrepro/report.py" not in deps
+    assert "src/gncrepro/figures/root_locus.py" not in deps
+
+
+def test_figure_scripts_do_not_depend_on_numerics(root):
+    deps = script_deps(root / "workflow" / "scripts" / "plot_root_locus.py")
+    assert "src/gncrepro/figures/root_locus.py" in deps
+    assert "src/gncrepro/lq/riccati.py" not in deps
+
+
+def test_every_listed_file_exists(root):
+    for script in (root / "workflow" / "scripts").glob("*.py"):
+        for f in script_deps(script):
+            assert (root / f).is_file(), f
+
+
+def test_relative_imports_resolve():
+    assert "src/gncrepro/lq/riccati.py" in module_deps("gncrepro.lq")

@@ -1,0 +1,143 @@
+"""The workflow end to end, in a temporary copy of the project (small sweeps for speed)."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+pytestmark = pytest.mark.workflow
+
+COPY = ["Snakefile", "config", "workflow", "report", "src"]
+
+
+def _snakemake(cwd, *args, check=True):
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *args], cwd=cwd,
+                          capture_output=True, text=True, env=env)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
+    return proc
+
+
+def _planned_jobs(cwd) -> dict[str, int]:
+    out = _snakemake(cwd, "-n").stdout
+    if "Nothing to be done" in out:
+        return {}
+    table = out.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
+def _edit_config(cwd, edit):
+    path = cwd / "config" / "config.yaml"
+    cfg = yaml.safe_load(path.read_text())
+    edit(cfg)
+    path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+
+
+@pytest.fixture(scope="module")
+def project(root, tmp_path_factory):
+    dst = tmp_path_factory.mktemp("project")
+    for name in COPY:
+        src = root / name
+        if src.is_dir():
+            shutil.copytree(src, dst / name,
+                            ignore=shutil.ignore_patterns("__pycache__", "index.html", "*.egg-info"))
+        else:
+            shutil.copy2(src, dst / name)
+
+    def small(cfg):
+        cfg["riccati_check"]["weight"]["points_per_decade"] = 1
+        cfg["riccati_check"]["zeta"] = [0.0, 0.01]
+        cfg["root_locus"]["rho"]["points_per_decade"] = 5
+        cfg["root_locus"]["zeta"] = [0.0, 0.01, 0.1]
+
+    _edit_config(dst, small)
+    return dst
+
+
+def test_dry_run_lists_every_rule(project):
+    jobs = _planned_jobs(project)
+    assert jobs["model"] == 7
+    assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
+    for rule in ("check", "report", "provenance", "plot_root_locus", "plot_root_locus_rates",
+                 "plot_riccati_check"):
+        assert jobs[rule] == 1, rule
+
+
+def test_full_run_builds_report_and_checks(project):
+    _snakemake(project)
+    html = (project / "report" / "index.html").read_text()
+    for needle in ("Plants (seed Eq. 1", "root-locus", "Per-rule wall times", "config hash",
+                   "not a git checkout", "single_mode_mixed", "data:image/svg+xml;base64,"):
+        assert needle in html, needle
+    for plant in ("single_mode_position", "three_mode_dense", "two_mode_noncollocated"):
+        assert (project / "results" / "models" / f"{plant}.json").is_file()
+    # With the small sweeps every enforced check still holds (the asymptotes are reached).
+    proc = subprocess.run([sys.executable, "-m", "gncrepro.claims",
+                           str(project / "results" / "checks.json")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout
+    assert _planned_jobs(project) == {}  # no-op rebuild
+
+
+def test_config_edit_reruns_exactly_the_affected_jobs(project):
+    _edit_config(project, lambda c: c["root_locus"].update(zeta=[0.0, 0.02, 0.1]))
+    jobs = _planned_jobs(project)
+    # provenance records the config hash, so it (and the report) legitimately rerun.
+    assert jobs == {"root_locus": 3, "plot_root_locus": 1, "plot_root_locus_rates": 1,
+                    "check": 1, "provenance": 1, "report": 1, "all": 1}
+    _snakemake(project)
+    _edit_config(project, lambda c: c["plants"]["three_mode_dense"].update(
+        omega=[1.0, 1.04, 1.1]))
+    assert _planned_jobs(project) == {"model": 1, "provenance": 1, "report": 1, "all": 1}
+    _snakemake(project)
+
+
+def test_module_edit_reruns_its_dependants(project):
+    mod = project / "src" / "gncrepro" / "figures" / "root_locus.py"
+    mod.write_text(mod.read_text() + "\n# edited by the test\n")
+    jobs = _planned_jobs(project)
+    # figures.root_locus is imported by both root-locus figures and (for its labels) by the
+    # Riccati figure; no study, model or check job imports it.
+    assert jobs == {"plot_root_locus": 1, "plot_root_locus_rates": 1, "plot_riccati_check": 1,
+                    "report": 1, "all": 1}
+    _snakemake(project)
+
+
+def test_bad_config_stops_before_any_job_and_keeps_results(project):
+    report = project / "report" / "index.html"
+    before = (report.read_bytes(), report.stat().st_mtime_ns)
+    tables = sorted((project / "results").rglob("*.json"))
+    stamps = [t.stat().st_mtime_ns for t in tables]
+    cases = [
+        (lambda c: c["plants"]["single_mode_mixed"].update(zeta=[-0.01]),
+         "plants.single_mode_mixed.zeta[0]"),
+        (lambda c: c["root_locus"]["rho"].update(min=0.0), "root_locus.rho.min"),
+        (lambda c: c["plants"]["three_mode_spaced"]["omega"].__setitem__(0, 0.0),
+         "plants.three_mode_spaced.omega[0]"),
+        (lambda c: c["root_locus"]["plants"].append("nope"), "root_locus.plants[3]"),
+        (lambda c: c["riccati_check"].update(zeta=["abc"]), "riccati_check.zeta[0]"),
+    ]
+    good = (project / "config" / "config.yaml").read_text()
+    try:
+        for edit, field in cases:
+            (project / "config" / "config.yaml").write_text(good)
+            _edit_config(project, edit)
+            proc = _snakemake(project, check=False)
+            assert proc.returncode != 0, field
+            msg = proc.stdout + proc.stderr
+            assert field in msg and "Nothing was run" in msg, msg
+            assert "Job stats" not in msg
+    finally:
+        (project / "config" / "config.yaml").write_text(good)
+    assert (report.read_bytes(), report.stat().st_mtime_ns) == before
+    assert [t.stat().st_mtime_ns for t in tables] == stamps
+
+
+def test_lint_is_clean(project):
+    proc = _snakemake(project, "--lint", check=False)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
