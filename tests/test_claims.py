@@ -10,9 +10,15 @@ from gncrepro.claims import ClaimsError, evaluate_claims, load_claims, main, wri
 
 def _entry(**kw):
     base = {
-        "id": "x", "paper": "backbone", "equation": "Eq. 1", "statement": "s",
-        "kind": "closed-form", "reason": "r",
-        "result": {"files": ["t.json"], "key": "a.b"}, "reference": 1.0, "tolerance": 0.1,
+        "id": "x",
+        "paper": "backbone",
+        "equation": "Eq. 1",
+        "statement": "s",
+        "kind": "closed-form",
+        "reason": "r",
+        "result": {"files": ["t.json"], "key": "a.b"},
+        "reference": 1.0,
+        "tolerance": 0.1,
     }
     base.update(kw)
     return base
@@ -31,9 +37,7 @@ def test_shipped_ledger_is_valid(root):
     assert all(c["kind"] != "regression" or c["reason"] for c in claims)
 
 
-@pytest.mark.parametrize(
-    "value, passed", [(1.05, True), (0.95, True), (1.2, False), (None, False)]
-)
+@pytest.mark.parametrize("value, passed", [(1.05, True), (0.95, True), (1.2, False), (None, False)])
 def test_tolerance_decides(tmp_path, value, passed):
     path = _write(tmp_path, [_entry()], value)
     (res,) = evaluate_claims(load_claims(path), tmp_path)

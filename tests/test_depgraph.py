@@ -6,9 +6,14 @@ from gncrepro.depgraph import module_deps, script_deps
 def test_script_deps_are_transitive(root):
     deps = script_deps(root / "workflow" / "scripts" / "root_locus.py")
     # root_locus.py imports the study, which imports the Riccati layer and the closed forms.
-    for f in ("src/gncrepro/studies/root_locus.py", "src/gncrepro/lq/riccati.py",
-              "src/gncrepro/lq/single_mode.py", "src/gncrepro/models/modal.py",
-              "src/gncrepro/__init__.py", "src/gncrepro/lq/__init__.py"):
+    for f in (
+        "src/gncrepro/studies/root_locus.py",
+        "src/gncrepro/lq/riccati.py",
+        "src/gncrepro/lq/single_mode.py",
+        "src/gncrepro/models/modal.py",
+        "src/gncrepro/__init__.py",
+        "src/gncrepro/lq/__init__.py",
+    ):
         assert f in deps, f
     # ... and nothing it does not import.
     assert "src/gncrepro/report.py" not in deps

@@ -47,22 +47,46 @@ def test_sci_format():
 def _mini_results(tmp_path, table):
     (tmp_path / "results" / "benchmarks" / "root_locus").mkdir(parents=True)
     (tmp_path / "results" / "benchmarks" / "root_locus" / "x.tsv").write_text(
-        "s\th:m:s\tmax_rss\n1.25\t0:00:01\t80.0\n")
+        "s\th:m:s\tmax_rss\n1.25\t0:00:01\t80.0\n"
+    )
     save_svg(plot_root_locus([table]), tmp_path / "fig.svg")
     checks = {
-        "claims": [{
-            "id": "c1", "paper": "backbone", "equation": "Eq. 6", "statement": "<b>s</b>",
-            "kind": "closed-form", "reason": "r", "reference": 0.0, "tolerance": 1e-12,
-            "result": {"files": ["t.json"], "key": "k"}, "value": 3.5e-16, "values": [3.5e-16],
-            "passed": True, "enforced": True, "verdict": "pass", "error": None}],
-        "summary": {k: {"checks_passed": 1 if k == "backbone" else 0, "checks_failed": 0,
-                        "reproduced": 0, "reproduced_under_reading": 0, "not_reproduced": 0,
-                        "errata": 0}
-                    for k in ("backbone", "pole-assignment", "campbell-crawley", "tether")},
+        "claims": [
+            {
+                "id": "c1",
+                "paper": "backbone",
+                "equation": "Eq. 6",
+                "statement": "<b>s</b>",
+                "kind": "closed-form",
+                "reason": "r",
+                "reference": 0.0,
+                "tolerance": 1e-12,
+                "result": {"files": ["t.json"], "key": "k"},
+                "value": 3.5e-16,
+                "values": [3.5e-16],
+                "passed": True,
+                "enforced": True,
+                "verdict": "pass",
+                "error": None,
+            }
+        ],
+        "summary": {
+            k: {
+                "checks_passed": 1 if k == "backbone" else 0,
+                "checks_failed": 0,
+                "reproduced": 0,
+                "reproduced_under_reading": 0,
+                "not_reproduced": 0,
+                "errata": 0,
+            }
+            for k in ("backbone", "pole-assignment", "campbell-crawley", "tether")
+        },
     }
     write_json(tmp_path / "checks.json", checks)
-    write_json(tmp_path / "prov.json", {"git": {"commit": "abc", "dirty": False},
-                                        "config_hash": "h", "versions": {"numpy": "2"}})
+    write_json(
+        tmp_path / "prov.json",
+        {"git": {"commit": "abc", "dirty": False}, "config_hash": "h", "versions": {"numpy": "2"}},
+    )
     m = modal_model([1.0], [0.01], [1.0], c_zq=[1.0], name="p")
     d = m.to_dict()
     d["description"] = "a plant"
@@ -72,15 +96,23 @@ def _mini_results(tmp_path, table):
         "  - id: backbone\n    title: Backbone\n    paper: backbone\n    show_models: true\n"
         "    intro: \"<p>gain error {{ value('c1') | sci }}</p>\"\n"
         "    figures:\n      - id: fig\n        caption: \"cap {{ value('c1') | sci }}\"\n"
-        "        code: [src/x.py]\n")
+        "        code: [src/x.py]\n"
+    )
 
 
 def _build(tmp_path, root, **kw):
     return build_report(
-        template=root / "report" / "template.html.j2", sections=tmp_path / "sections.yaml",
-        checks=tmp_path / "checks.json", provenance=tmp_path / "prov.json",
-        models=[tmp_path / "p.json"], figures={"fig": tmp_path / "fig.svg"},
-        benchmarks_dir=tmp_path / "results" / "benchmarks", title="T", root=tmp_path, **kw)
+        template=root / "report" / "template.html.j2",
+        sections=tmp_path / "sections.yaml",
+        checks=tmp_path / "checks.json",
+        provenance=tmp_path / "prov.json",
+        models=[tmp_path / "p.json"],
+        figures={"fig": tmp_path / "fig.svg"},
+        benchmarks_dir=tmp_path / "results" / "benchmarks",
+        title="T",
+        root=tmp_path,
+        **kw,
+    )
 
 
 def test_report_is_deterministic_and_self_contained(tmp_path, root, table):

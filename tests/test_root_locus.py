@@ -55,8 +55,9 @@ def test_open_loop_and_ordering(table):
     ol = table["open_loop_poles"]
     np.testing.assert_allclose(ol[0], [1j, -1j], atol=1e-15)  # zeta = 0: exactly +-j omega
     z = ZETAS[1]
-    np.testing.assert_allclose(ol[1], [-z + 1j * np.sqrt(1 - z * z), -z - 1j * np.sqrt(1 - z * z)],
-                               rtol=1e-14)
+    np.testing.assert_allclose(
+        ol[1], [-z + 1j * np.sqrt(1 - z * z), -z - 1j * np.sqrt(1 - z * z)], rtol=1e-14
+    )
     p = np.array([1 + 2j, 3 - 1j])
     q = np.array([3 - 1j, 1 + 2j])
     reordered, d = match_poles(p, q)

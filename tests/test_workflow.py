@@ -16,8 +16,13 @@ COPY = ["Snakefile", "config", "workflow", "report", "src"]
 
 def _snakemake(cwd, *args, check=True):
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *args], cwd=cwd,
-                          capture_output=True, text=True, env=env)
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "2", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
@@ -44,8 +49,11 @@ def project(root, tmp_path_factory):
     for name in COPY:
         src = root / name
         if src.is_dir():
-            shutil.copytree(src, dst / name,
-                            ignore=shutil.ignore_patterns("__pycache__", "index.html", "*.egg-info"))
+            shutil.copytree(
+                src,
+                dst / name,
+                ignore=shutil.ignore_patterns("__pycache__", "index.html", "*.egg-info"),
+            )
         else:
             shutil.copy2(src, dst / name)
 
@@ -63,23 +71,38 @@ def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
     assert jobs["model"] == 7
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
-    for rule in ("check", "report", "provenance", "plot_root_locus", "plot_root_locus_rates",
-                 "plot_riccati_check"):
+    for rule in (
+        "check",
+        "report",
+        "provenance",
+        "plot_root_locus",
+        "plot_root_locus_rates",
+        "plot_riccati_check",
+    ):
         assert jobs[rule] == 1, rule
 
 
 def test_full_run_builds_report_and_checks(project):
     _snakemake(project)
     html = (project / "report" / "index.html").read_text()
-    for needle in ("Plants (seed Eq. 1", "root-locus", "Per-rule wall times", "config hash",
-                   "not a git checkout", "single_mode_mixed", "data:image/svg+xml;base64,"):
+    for needle in (
+        "Plants (seed Eq. 1",
+        "root-locus",
+        "Per-rule wall times",
+        "config hash",
+        "not a git checkout",
+        "single_mode_mixed",
+        "data:image/svg+xml;base64,",
+    ):
         assert needle in html, needle
     for plant in ("single_mode_position", "three_mode_dense", "two_mode_noncollocated"):
         assert (project / "results" / "models" / f"{plant}.json").is_file()
     # With the small sweeps every enforced check still holds (the asymptotes are reached).
-    proc = subprocess.run([sys.executable, "-m", "gncrepro.claims",
-                           str(project / "results" / "checks.json")],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "gncrepro.claims", str(project / "results" / "checks.json")],
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 0, proc.stdout
     assert _planned_jobs(project) == {}  # no-op rebuild
 
@@ -88,11 +111,17 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     _edit_config(project, lambda c: c["root_locus"].update(zeta=[0.0, 0.02, 0.1]))
     jobs = _planned_jobs(project)
     # provenance records the config hash, so it (and the report) legitimately rerun.
-    assert jobs == {"root_locus": 3, "plot_root_locus": 1, "plot_root_locus_rates": 1,
-                    "check": 1, "provenance": 1, "report": 1, "all": 1}
+    assert jobs == {
+        "root_locus": 3,
+        "plot_root_locus": 1,
+        "plot_root_locus_rates": 1,
+        "check": 1,
+        "provenance": 1,
+        "report": 1,
+        "all": 1,
+    }
     _snakemake(project)
-    _edit_config(project, lambda c: c["plants"]["three_mode_dense"].update(
-        omega=[1.0, 1.04, 1.1]))
+    _edit_config(project, lambda c: c["plants"]["three_mode_dense"].update(omega=[1.0, 1.04, 1.1]))
     assert _planned_jobs(project) == {"model": 1, "provenance": 1, "report": 1, "all": 1}
     _snakemake(project)
 
@@ -103,8 +132,13 @@ def test_module_edit_reruns_its_dependants(project):
     jobs = _planned_jobs(project)
     # figures.root_locus is imported by both root-locus figures and (for its labels) by the
     # Riccati figure; no study, model or check job imports it.
-    assert jobs == {"plot_root_locus": 1, "plot_root_locus_rates": 1, "plot_riccati_check": 1,
-                    "report": 1, "all": 1}
+    assert jobs == {
+        "plot_root_locus": 1,
+        "plot_root_locus_rates": 1,
+        "plot_riccati_check": 1,
+        "report": 1,
+        "all": 1,
+    }
     _snakemake(project)
 
 
@@ -114,11 +148,15 @@ def test_bad_config_stops_before_any_job_and_keeps_results(project):
     tables = sorted((project / "results").rglob("*.json"))
     stamps = [t.stat().st_mtime_ns for t in tables]
     cases = [
-        (lambda c: c["plants"]["single_mode_mixed"].update(zeta=[-0.01]),
-         "plants.single_mode_mixed.zeta[0]"),
+        (
+            lambda c: c["plants"]["single_mode_mixed"].update(zeta=[-0.01]),
+            "plants.single_mode_mixed.zeta[0]",
+        ),
         (lambda c: c["root_locus"]["rho"].update(min=0.0), "root_locus.rho.min"),
-        (lambda c: c["plants"]["three_mode_spaced"]["omega"].__setitem__(0, 0.0),
-         "plants.three_mode_spaced.omega[0]"),
+        (
+            lambda c: c["plants"]["three_mode_spaced"]["omega"].__setitem__(0, 0.0),
+            "plants.three_mode_spaced.omega[0]",
+        ),
         (lambda c: c["root_locus"]["plants"].append("nope"), "root_locus.plants[3]"),
         (lambda c: c["riccati_check"].update(zeta=["abc"]), "riccati_check.zeta[0]"),
     ]
