@@ -47,7 +47,7 @@ plants:
     c_yq: [1.0, 0.8, 0.6]
     c_yqd: [0.0, 0.0, 0.0]
   three_mode_dense:
-    description: "Three modally dense modes (5% apart, comparable to the damping bandwidth scale) with 1% damping: the block-diagonal assumption is strained."
+    description: "Three modes 5% apart at 1% damping (spacing of 2.5 half-power bandwidths 2 zeta omega): modally dense, straining the block-diagonal gramian assumption of Eq. 13."
     omega: [1.0, 1.05, 1.1]
     zeta: [0.01, 0.01, 0.01]
     b_u: [1.0, 0.8, 0.6]

@@ -53,7 +53,12 @@ def _svg_data_uri(path: Path) -> str:
     return "data:image/svg+xml;base64," + base64.b64encode(path.read_bytes()).decode("ascii")
 
 
+def _scalar_if_single(v: Any) -> Any:
+    return v[0] if isinstance(v, list) and len(v) == 1 else v
+
+
 def _model_rows(model_files: list[Path]) -> list[dict]:
+    """One row per mode; single-input/single-output coefficients shown as scalars."""
     rows = []
     for f in model_files:
         d = read_json(f)

@@ -1,0 +1,23 @@
+"""The library is importable and usable without Snakemake."""
+
+import subprocess
+import sys
+
+
+def test_lazy_top_level_api():
+    import gncrepro
+
+    m = gncrepro.modal_model([1.0], [0.01], [1.0], c_zq=[1.0])
+    K, P, info = gncrepro.lqr(m.A, m.Bu, m.Cz.T @ m.Cz, 1.0)
+    assert K.shape == (1, 2) and info.residual < 1e-13
+    assert "lqr" in dir(gncrepro)
+
+
+def test_import_is_cheap_and_needs_no_snakemake():
+    code = (
+        "import sys, gncrepro; "
+        "heavy = [m for m in ('snakemake', 'control', 'matplotlib', 'scipy') if m in sys.modules];"
+        "print(heavy)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
