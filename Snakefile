@@ -32,6 +32,7 @@ except ConfigError as err:
 include: "workflow/rules/common.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/lq.smk"
+include: "workflow/rules/poles.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
 

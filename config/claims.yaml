@@ -147,3 +147,135 @@
   reference: 0.0
   tolerance: 0.1
   reason: "Degrees, at rho = 1e-6; the angle's correction is O(omega^2 / a0) rad = 1e-3 rad = 0.057 deg for the position output, exactly 0 for real poles."
+
+# --- LQR pole assignment with a nonnegative-definite weight ---------------------------------
+- id: pa-single-input-spectral-factor
+  paper: pole-assignment
+  equation: "Conclusion; Kalman's inverse problem"
+  statement: "Single input: the gain of the assigned Q equals the LQR gain of the closed-form spectral-factor weight Q = h h^T (N(s) N(-s) = Delta_cl(s) Delta_cl(-s) - Delta(s) Delta(-s))."
+  kind: closed-form
+  result:
+    files: [results/tables/pole_assignment/examples.json]
+    key: examples.single_input.spectral_factor_gain_error
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Relative gain difference; the spectral factor goes through polynomial roots of degree 2n - 2 (accurate to ~1e-13 for n = 4), the assignment through 2x2 solves; 1e-10 bounds both."
+- id: pa-single-input-unique-gain
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "Single input: the pole-placement gain is unique, so the assigned LQR gain equals scipy's place_poles gain (and has the same margins)."
+  kind: closed-form
+  result:
+    files: [results/tables/pole_assignment/examples.json]
+    key: examples.single_input.place_gain_error
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Both are the unique solution of the same linear pole-placement equations; rounding only."
+- id: pa-infeasible-refused
+  paper: pole-assignment
+  equation: "return-difference inequality"
+  statement: "Targets violating |Delta_cl(j0)| >= |Delta_ol(j0)| (no Q >= 0 can give them) are all refused with the condition named."
+  kind: closed-form
+  result:
+    files: [results/tables/pole_assignment/sweep.json]
+    key: infeasible.refused_fraction
+  reference: 1.0
+  tolerance: 0.0
+  reason: "The return-difference inequality |det(I + L(jw))| >= 1 holds for every Q >= 0 (a closed-form bound), and the targets are built to violate it at w = 0 by a factor 2."
+- id: pa-never-wrong
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "No request, feasible or not, returns a weight whose verified LQR poles miss the targets (every failure is a refusal with a reason)."
+  kind: closed-form
+  result:
+    files: [results/tables/pole_assignment/sweep.json]
+    key: total_wrong
+  reference: 0
+  tolerance: 0
+  reason: "Each returned Q is re-solved by the independent Riccati layer and its poles compared with the targets; any miss must raise instead."
+- id: pa-q-nonnegative
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"The proposed method provides a weighting matrix that achieves pole placement for the LQR while making the weighting matrix nonnegative definite by controlling its eigenvalues.\" (nonnegative definiteness)"
+  kind: paper
+  reading: "min eig(Q) / ||Q|| >= -1e-12 (rounding) for every assigned case: the examples and both feasible sweep families."
+  result:
+    files:
+      - results/tables/pole_assignment/examples.json
+      - results/tables/pole_assignment/sweep.json
+    key: worst_min_eig_q_rel
+    reduce: min
+  range: [-1.0e-12, null]
+  reason: "Each step adds W Q~ W^T with a nonnegative spectrum; the sum is nonnegative up to rounding."
+- id: pa-poles-placed-shifted
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"... achieves pole placement for the LQR ...\""
+  kind: paper
+  reading: "targets that each open-loop mode can reach on its own (eigenvalues mirrored into the left half-plane and shifted left), random 4-state 2-input systems: at least 95% assigned to 1e-8."
+  result:
+    files: [results/tables/pole_assignment/sweep.json]
+    key: shifted.assigned_fraction
+  range: [0.95, 1.0]
+  reason: "The step-wise method is exact on each block it can solve; the remaining cases are refused with a reason."
+- id: pa-poles-placed-any-lqr-poles
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"... achieves pole placement for the LQR ...\""
+  kind: paper
+  reading: "any pole set that is LQR-optimal for some Q0 >= 0 (the LQR poles of a random Q0), random 4-state 2-input systems: at least 95% assigned."
+  result:
+    files: [results/tables/pole_assignment/sweep.json]
+    key: lqr.assigned_fraction
+  range: [0.95, 1.0]
+  reason: "A coupled Q0 moves poles in ways one block at a time cannot (for instance lowering a modal frequency slightly); the step-wise method refuses those. With one input the complete closed form (spectral factor) is used as a fallback."
+- id: pa-return-difference-margin
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"The nonnegative definiteness of the weighting matrix ensures desirable properties of the regulator, such as large gain and phase margins.\""
+  kind: paper
+  reading: "min over w of sigma_min(I + K (jwI - A)^-1 B) >= 1 (computed on a dense grid) for every assigned case, R = I."
+  result:
+    files:
+      - results/tables/pole_assignment/examples.json
+      - results/tables/pole_assignment/sweep.json
+    key: worst_sigma_min
+    reduce: min
+  range: [0.999999, null]
+  reason: "LQR with R = I satisfies (I + L)^H (I + L) >= I; the 1e-6 allowance covers the grid and the Riccati solve."
+- id: pa-phase-margin
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"... large gain and phase margins.\" (phase margin of each loop, the others closed)"
+  kind: paper
+  reading: "phase margin >= 60 deg in every loop of every assigned case (the LQR guarantee)."
+  result:
+    files:
+      - results/tables/pole_assignment/examples.json
+      - results/tables/pole_assignment/sweep.json
+    key: worst_phase_margin_deg
+    reduce: min
+  range: [60.0, null]
+  reason: "sigma_min(I + L) >= 1 implies at least 60 degrees of phase margin and a gain margin of [1/2, inf) in each loop."
+- id: pa-multi-input
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"Therefore, the method is a useful pole-assignment method for multi-input state feedback control systems.\""
+  kind: paper
+  reading: "both configured multi-input examples (real targets; structural damping to 10%) are assigned with Q >= 0 and their margins met."
+  result:
+    files: [results/tables/pole_assignment/examples.json]
+    key: multi_input_examples_assigned
+  range: [2, null]
+  reason: "Counts the multi-input examples whose poles are placed to 1e-8; their margins are checked by pa-return-difference-margin and pa-phase-margin."
+- id: pa-place-lacks-margins
+  paper: pole-assignment
+  equation: "Conclusion (the argument for the method)"
+  statement: "Plain pole placement at the same poles does not carry the LQR margins."
+  kind: paper
+  reading: "scipy's place_poles gain, at the same targets, has min over w of sigma_min(I + L(jw)) < 1 in at least one example."
+  result:
+    files: [results/tables/pole_assignment/examples.json]
+    key: worst_sigma_min_place
+  range: [null, 0.999999]
+  reason: "With two inputs the placement gain is not unique; place_poles picks one by eigenvector conditioning, not by optimality."

@@ -76,6 +76,16 @@ plants:
     c_zqd: [0.0, 0.0]
     c_yq: [1.0, -0.7]
     c_yqd: [0.0, 0.0]
+  three_mode_two_input:
+    description: "Three widely spaced lightly damped modes (0.5%) driven by two actuators: the multi-input structural example of the pole-assignment study."
+    omega: [1.0, 5.0, 25.0]
+    zeta: [0.005, 0.005, 0.005]
+    b_u: [[1.0, 0.2], [0.5, 1.0], [0.3, -0.8]]
+    b_w: [1.0, 1.0, 1.0]
+    c_zq: [1.0, 1.0, 1.0]
+    c_zqd: [0.0, 0.0, 0.0]
+    c_yq: [1.0, 1.0, 1.0]
+    c_yqd: [0.0, 0.0, 0.0]
 
 # The Riccati layer against the single-mode closed forms (gncrepro.lq.single_mode), for the
 # LQR weight rho and the Kalman noise ratio theta over the same range.
@@ -90,6 +100,23 @@ root_locus:
   plants: [single_mode_position, single_mode_velocity, single_mode_mixed]
   zeta: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
   rho: {min: 1.0e-6, max: 1.0e+8, points_per_decade: 20}
+
+# LQR pole assignment with a nonnegative-definite weight (first note of the seed).
+# Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant
+# (each pole's real part moved to -zeta_target * omega, its imaginary part kept).
+pole_assignment:
+  single_input:
+    plant: two_mode_collocated
+    targets: [[-0.3, 1.0], [-0.5, 3.0]]
+  multi_input_real:
+    A: [[0.0, 1.0, 0.0, 0.0], [2.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 1.0], [-1.0, 0.0, 1.0, 0.0]]
+    B: [[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0]]
+    targets: [[-1.0, 0.0], [-1.5, 0.0], [-2.0, 0.0], [-3.0, 0.0]]
+  multi_input_structural:
+    plant: three_mode_two_input
+    target_damping: 0.1
+  damping_reach: [0.02, 0.05, 0.1, 0.2, 0.5]
+  sweep: {seed: 20261214, samples: 200, n_states: 4, n_inputs: 2}
 
 report:
   title: "gncrepro: three JGCD control notes, regenerated and checked"

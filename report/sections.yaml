@@ -67,10 +67,64 @@ sections:
   - id: pole-assignment
     title: "LQR pole assignment with a nonnegative-definite weighting matrix"
     paper: pole-assignment
-    status: "Not yet regenerated: open issue 6 (pole assignment by eigenvalue-controlled Q >= 0)."
     intro: |
       <p>Only the conclusion of this note survives in the seed: a weighting matrix that places the LQR
-      poles while staying nonnegative definite, for multi-input systems, keeping LQR's margins.</p>
+      poles while staying nonnegative definite "by controlling its eigenvalues", for multi-input
+      systems, keeping LQR's margins. <code>gncrepro.lq.poles.lqr_pole_assignment</code> rebuilds such a
+      method in the pole-shifting tradition (Solheim 1972): one real eigenvalue, or one complex pair, at a
+      time, each step adding W Q&#771; W<sup>T</sup> with Q&#771; &ge; 0 on the step's left invariant
+      subspace W, so that Q = &Sigma; W Q&#771; W<sup>T</sup> &ge; 0 and the Riccati solutions add up.
+      A real eigenvalue &lambda; moves alone only to &mu; &le; &minus;|&lambda;|; a pair is a 2&times;2 inverse
+      LQR problem (closed-form spectral factor when one input acts on it, a search over a conic otherwise).
+      Requests violating the return-difference inequality |&Delta;<sub>cl</sub>(j&omega;)| &ge;
+      |&Delta;<sub>ol</sub>(j&omega;)| are refused before any work; every returned Q is re-solved by the
+      independent Riccati layer and its poles compared with the targets.</p>
+      <p><b>Findings.</b> Q stays nonnegative definite (worst min eig(Q)/||Q|| =
+      {{ value('pa-q-nonnegative') | sci }}), the LQR margins hold (worst &sigma;<sub>min</sub>(I + L) =
+      {{ value('pa-return-difference-margin') | sci }}, worst phase margin
+      {{ value('pa-phase-margin') | sci }}&deg;), and no request returned a wrong or indefinite weight
+      ({{ value('pa-never-wrong') }} wrong). But the step-wise method does not reach every pole set an LQR
+      can have: of targets that are the LQR poles of a random Q<sub>0</sub> &ge; 0 it assigns
+      {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round(0) }}%, against
+      {{ (100 * value('pa-poles-placed-shifted')) | round(0) }}% of targets each mode can reach on its own;
+      in the structural example it refuses small damping increments
+      ({% for r in result('results/tables/pole_assignment/examples.json', 'damping_reach') %}&zeta; =
+      {{ r.target_damping }}: {{ 'assigned' if r.assigned else 'refused' }}{% if not loop.last %}, {% endif %}{% endfor %}).
+      With one input, where the pole-placement gain is unique, the LQR weight changes nothing about the
+      gain (it equals <code>place_poles</code>' to {{ value('pa-single-input-unique-gain') | sci }}); it
+      certifies that gain as optimal.</p>
+    figures:
+      - id: pole_assignment_examples
+        alt: "open-loop, target and achieved poles; eigenvalues of Q"
+        caption: |
+          <b>The targets are reached with a nonnegative-definite Q.</b> Top: open-loop poles (&times;),
+          targets (&#9675;) and the poles of the LQR gain of the returned Q, from an independent Riccati
+          solve (+). Bottom: the eigenvalues of Q (zero drawn at 10<sup>-17</sup>); rank-deficient Q are
+          the rate-like weights a pair needs when one input acts on it. Single-input gain against the
+          closed-form spectral factor: {{ value('pa-single-input-spectral-factor') | sci }} relative.
+        code: [workflow/scripts/pole_examples.py, src/gncrepro/lq/poles.py,
+               src/gncrepro/studies/pole_assignment.py, src/gncrepro/figures/pole_assignment.py]
+      - id: pole_assignment_vs_place
+        alt: "minimum singular value of the return difference and impulse responses"
+        caption: |
+          <b>Same poles, different robustness.</b> Top: &sigma;<sub>min</sub>(I + K(j&omega;I &minus; A)<sup>-1</sup>B)
+          for the LQR gain of the assigned Q (solid) and scipy's <code>place_poles</code> gain at the same poles
+          (dashed). The LQR gain never dips below 1 (the guarantee behind the margins); the placement gain of
+          the two-input structural example falls to {{ value('pa-place-lacks-margins') | sci }}. With one input
+          the two gains coincide. Bottom: the state norm after an impulse on the inputs: the robust gain is not
+          the fastest one.
+        code: [workflow/scripts/pole_examples.py, src/gncrepro/studies/pole_assignment.py,
+               src/gncrepro/figures/pole_assignment.py]
+      - id: pole_assignment_sweep
+        alt: "outcome fractions of the random sweep and pole errors"
+        caption: |
+          <b>What the step-wise method reaches.</b> Random 4-state, 2-input systems (fixed seed) with three
+          kinds of targets. Left: fraction assigned to 10<sup>-8</sup>, refused with a reason, or returned
+          wrong (none). Every request below the return-difference bound is refused
+          ({{ (100 * value('pa-infeasible-refused')) | round(0) }}%). Right: the pole errors of the assigned
+          cases.
+        code: [workflow/scripts/pole_sweep.py, src/gncrepro/lq/poles.py,
+               src/gncrepro/studies/pole_assignment.py, src/gncrepro/figures/pole_assignment.py]
   - id: campbell-crawley
     title: "Campbell & Crawley: asymptotic LQ control for lightly damped structures"
     paper: campbell-crawley

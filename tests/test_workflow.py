@@ -62,6 +62,7 @@ def project(root, tmp_path_factory):
         cfg["riccati_check"]["zeta"] = [0.0, 0.01]
         cfg["root_locus"]["rho"]["points_per_decade"] = 5
         cfg["root_locus"]["zeta"] = [0.0, 0.01, 0.1]
+        cfg["pole_assignment"]["sweep"]["samples"] = 20
 
     _edit_config(dst, small)
     return dst
@@ -69,7 +70,7 @@ def project(root, tmp_path_factory):
 
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
-    assert jobs["model"] == 7
+    assert jobs["model"] == 8
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (
         "check",

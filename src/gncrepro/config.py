@@ -171,6 +171,58 @@ def _cross_checks(cfg: dict) -> list[str]:
                 lo, hi = rng["min"], rng["max"]
                 if isinstance(lo, int | float) and isinstance(hi, int | float) and lo >= hi:
                     problems.append(f"{study}.{key}: min ({lo}) must be < max ({hi})")
+    problems += _pole_example_checks(cfg, plants)
+    return problems
+
+
+POLE_EXAMPLES = ("single_input", "multi_input_real", "multi_input_structural")
+
+
+def _pole_example_checks(cfg: dict, plants: dict) -> list[str]:
+    problems: list[str] = []
+    sect = cfg.get("pole_assignment")
+    if not isinstance(sect, dict):
+        return problems
+    names = ", ".join(sorted(plants))
+    for ex in POLE_EXAMPLES:
+        spec = sect.get(ex)
+        if not isinstance(spec, dict):
+            continue
+        where = f"pole_assignment.{ex}"
+        has_plant = "plant" in spec
+        has_ab = "A" in spec or "B" in spec
+        if has_plant == has_ab:
+            problems.append(f"{where}: give either 'plant' or both 'A' and 'B'")
+            continue
+        if ("targets" in spec) == ("target_damping" in spec):
+            problems.append(f"{where}: give either 'targets' or 'target_damping'")
+            continue
+        if has_plant:
+            if spec["plant"] not in plants:
+                problems.append(
+                    f"{where}.plant = {spec['plant']!r}: unknown plant (allowed: one of {names})"
+                )
+                continue
+            n = 2 * len(plants[spec["plant"]]["omega"])
+        else:
+            A, B = spec.get("A"), spec.get("B")
+            if A is None or B is None:
+                problems.append(f"{where}: needs both 'A' and 'B'")
+                continue
+            n = len(A)
+            if any(len(row) != n for row in A):
+                problems.append(f"{where}.A: must be square ({n} rows of {n} numbers)")
+            if len(B) != n or len({len(row) for row in B}) != 1:
+                problems.append(f"{where}.B: must have {n} rows of equal length")
+            if "target_damping" in spec:
+                problems.append(f"{where}.target_damping: only for a 'plant' example")
+        if "targets" in spec:
+            count = sum(2 if im > 0 else 1 for _, im in spec["targets"])
+            if count != n:
+                problems.append(
+                    f"{where}.targets: give {n} poles counting conjugates (an [re, im] pair "
+                    f"with im > 0 counts twice), got {count}"
+                )
     return problems
 
 

@@ -54,6 +54,44 @@ $defs:
       type: number
       minimum: 0
       exclusiveMaximum: 1
+  pole_example:
+    description: >
+      a pole-assignment example: either 'plant' (a name under 'plants'; its A and Bu are
+      used) or 'A' and 'B' matrices; and either 'targets' ([re, im] pairs, im >= 0) or
+      'target_damping' (plant examples only)
+    type: object
+    additionalProperties: false
+    properties:
+      plant:
+        description: the name of a plant defined under 'plants'
+        type: string
+      A:
+        description: the state matrix, a square list of lists of numbers
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 1, items: {type: number}}
+      B:
+        description: the input matrix, a list of lists of numbers (one row per state)
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 1, items: {type: number}}
+      targets:
+        description: target poles as [re, im] pairs with re < 0 and im >= 0
+        type: array
+        minItems: 1
+        items:
+          description: a target pole [re, im] with re < 0 and im >= 0
+          type: array
+          minItems: 2
+          maxItems: 2
+          prefixItems:
+            - {type: number, exclusiveMaximum: 0, description: "real part, a number < 0"}
+            - {type: number, minimum: 0, description: "imaginary part, a number >= 0"}
+      target_damping:
+        description: target damping ratio, a number with 0 < zeta < 1
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
   plant_list:
     description: names of plants defined under 'plants'
     type: array
@@ -135,6 +173,56 @@ properties:
       rho:
         $ref: "#/$defs/weight_range"
         default: {min: 1.0e-6, max: 1.0e+8, points_per_decade: 20}
+  pole_assignment:
+    description: LQR pole assignment with a nonnegative-definite weight
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      single_input:
+        $ref: "#/$defs/pole_example"
+        default: {plant: two_mode_collocated, targets: [[-0.3, 1.0], [-0.5, 3.0]]}
+      multi_input_real:
+        $ref: "#/$defs/pole_example"
+        default:
+          A: [[0.0, 1.0, 0.0, 0.0], [2.0, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 1.0], [-1.0, 0.0, 1.0, 0.0]]
+          B: [[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0]]
+          targets: [[-1.0, 0.0], [-1.5, 0.0], [-2.0, 0.0], [-3.0, 0.0]]
+      multi_input_structural:
+        $ref: "#/$defs/pole_example"
+        default: {plant: three_mode_two_input, target_damping: 0.1}
+      damping_reach:
+        $ref: "#/$defs/damping_list"
+        default: [0.02, 0.05, 0.1, 0.2, 0.5]
+      sweep:
+        description: random systems and targets for the assignment sweep
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seed:
+            description: random seed, an integer >= 0
+            type: integer
+            minimum: 0
+            default: 20261214
+          samples:
+            description: number of random systems, an integer from 1 to 5000
+            type: integer
+            minimum: 1
+            maximum: 5000
+            default: 200
+          n_states:
+            description: states per random system, an integer from 2 to 20
+            type: integer
+            minimum: 2
+            maximum: 20
+            default: 4
+          n_inputs:
+            description: inputs per random system, an integer from 1 to 10
+            type: integer
+            minimum: 1
+            maximum: 10
+            default: 2
   report:
     description: report options
     type: object

@@ -1,0 +1,81 @@
+"""Time per pole assignment: gncrepro.lq.poles.lqr_pole_assignment vs control.place.
+
+Run:  OPENBLAS_NUM_THREADS=1 python benchmarks/bench_pole_assignment.py
+Writes benchmarks/results/pole_assignment.json (median of repeated runs, same problems, same run).
+
+Problems: random A (n x n, entries N(0, 1/n)) and B (n x 2), fixed seed; targets are A's
+eigenvalues mirrored into the left half-plane and shifted left by 0.5 (reachable one mode at a
+time).  control.place solves plain pole placement (no weight, no margins); the comparison says
+what the weight, its nonnegativity and the independent Riccati check cost on top.  Where the
+step-wise method refuses the request (it does at n = 50), the time to refuse is reported.
+"""
+
+import json
+import statistics
+import sys
+import timeit
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import control  # noqa: E402
+from _machine import machine  # noqa: E402
+
+from gncrepro.lq.poles import PoleAssignmentError, lqr_pole_assignment  # noqa: E402
+
+
+def problem(n, seed=7):
+    rng = np.random.default_rng(seed + n)
+    A = rng.normal(size=(n, n)) / np.sqrt(n)
+    B = rng.normal(size=(n, 2))
+    ev = np.linalg.eigvals(A)
+    return A, B, -np.abs(ev.real) - 0.5 + 1j * ev.imag
+
+
+def median_time(fn, repeat=5):
+    number = 1
+    while timeit.timeit(fn, number=number) < 0.05 and number < 1000:
+        number *= 2
+    return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number
+
+
+def main():
+    rows = []
+    for n in (4, 10, 50):
+        A, B, tg = problem(n)
+        try:
+            _, K, info = lqr_pole_assignment(A, B, tg)
+            status, err = "assigned", info.pole_error
+        except PoleAssignmentError as exc:
+            status, err = f"refused: {str(exc)[:100]}", None
+
+        def attempt(A=A, B=B, tg=tg):
+            try:
+                lqr_pole_assignment(A, B, tg)
+            except PoleAssignmentError:
+                pass
+
+        t = median_time(attempt)  # time to assign, or to refuse
+        tp = median_time(partial(control.place, A, B, tg))
+        rows.append(
+            {
+                "n_states": n,
+                "n_inputs": 2,
+                "lqr_pole_assignment_s": t,
+                "control_place_s": tp,
+                "status": status,
+                "pole_error": err,
+            }
+        )
+        ts = f"{t * 1e3:8.2f} ms"
+        print(f"n = {n:3d}  lqr_pole_assignment {ts}  control.place {tp * 1e3:8.3f} ms  ({status})")
+    out = {"machine": machine(), "results": rows, "repeats": 5}
+    path = Path(__file__).resolve().parent / "results" / "pole_assignment.json"
+    path.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()
