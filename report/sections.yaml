@@ -85,8 +85,8 @@ sections:
       {{ value('pa-phase-margin') | sci }}&deg;), and no request returned a wrong or indefinite weight
       ({{ value('pa-never-wrong') }} wrong). But the step-wise method does not reach every pole set an LQR
       can have: of targets that are the LQR poles of a random Q<sub>0</sub> &ge; 0 it assigns
-      {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round(0) }}%, against
-      {{ (100 * value('pa-poles-placed-shifted')) | round(0) }}% of targets each mode can reach on its own;
+      {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round | int }}%, against
+      {{ (100 * value('pa-poles-placed-shifted')) | round | int }}% of targets each mode can reach on its own;
       in the structural example it refuses small damping increments
       ({% for r in result('results/tables/pole_assignment/examples.json', 'damping_reach') %}&zeta; =
       {{ r.target_damping }}: {{ 'assigned' if r.assigned else 'refused' }}{% if not loop.last %}, {% endif %}{% endfor %}).
@@ -121,7 +121,7 @@ sections:
           <b>What the step-wise method reaches.</b> Random 4-state, 2-input systems (fixed seed) with three
           kinds of targets. Left: fraction assigned to 10<sup>-8</sup>, refused with a reason, or returned
           wrong (none). Every request below the return-difference bound is refused
-          ({{ (100 * value('pa-infeasible-refused')) | round(0) }}%). Right: the pole errors of the assigned
+          ({{ (100 * value('pa-infeasible-refused')) | round | int }}%). Right: the pole errors of the assigned
           cases.
         code: [workflow/scripts/pole_sweep.py, src/gncrepro/lq/poles.py,
                src/gncrepro/studies/pole_assignment.py, src/gncrepro/figures/pole_assignment.py]
