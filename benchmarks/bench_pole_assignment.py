@@ -76,8 +76,10 @@ def main():
             }
         )
         ts = f"{t * 1e3:8.2f} ms"
-        print(f"{kind:8s} n = {n:3d}  lqr_pole_assignment {ts}  "
-              f"control.place {tp * 1e3:8.3f} ms  ({status})")
+        print(
+            f"{kind:8s} n = {n:3d}  lqr_pole_assignment {ts}  "
+            f"control.place {tp * 1e3:8.3f} ms  ({status})"
+        )
     out = {"machine": machine(), "results": rows, "repeats": 5}
     path = Path(__file__).resolve().parent / "results" / "pole_assignment.json"
     path.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
