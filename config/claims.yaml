@@ -279,3 +279,261 @@
     key: worst_sigma_min_place
   range: [null, 0.999999]
   reason: "With two inputs the placement gain is not unique; place_poles picks one by eigenvector conditioning, not by optimality."
+
+# --- Campbell & Crawley Section III: exact vs asymptotic gains -----------------------------
+- id: cc-uniform-gain
+  paper: campbell-crawley
+  equation: "Eqs. 11 and 14 (bridge)"
+  statement: "The uniform expensive-control gain K_qdot = (sqrt((2 zeta omega)^2 + beta s) - 2 zeta omega)/b, K_q = b c_q^2/(2 omega^2 rho) (derived here, not in the seed) matches the exact single-mode gain at every damping while beta s <= 1e-4 omega^2."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.max_uniform_error_expensive
+  reference: 0.0
+  tolerance: 1.0e-4
+  reason: "Gain-vector relative error; the neglected terms are of relative order beta s / omega^2 <= 1e-4 (the a0 - omega^2 expansion)."
+- id: cc-crossover-kappa
+  paper: campbell-crawley
+  equation: "Eqs. 11 and 14"
+  statement: "Eq. 11 and Eq. 14 are equally wrong where kappa = |b| sqrt(s) / (2 zeta omega sqrt(rho)) = 2, for every damping and output (from the uniform form: Eq. 14 gives kappa^2/2, Eq. 11 gives kappa, in units of 2 zeta omega / b)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.crossover_kappa_mean
+  reference: 2.0
+  tolerance: 1.0e-3
+  reason: "Mean over dampings 0.5-10% and three outputs of the interpolated crossing of the velocity-gain errors; the exact gain differs from the uniform one by O(beta s/omega^2) at the crossing (rho ~ 1e2-1e4 here)."
+- id: cc-crossover-universal
+  paper: campbell-crawley
+  equation: "Eqs. 11 and 14"
+  statement: "The crossover value of kappa is the same for all dampings and outputs (one dimensionless parameter decides the regime)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.crossover_kappa_spread
+  reference: 0.0
+  tolerance: 1.0e-3
+  reason: "max/min - 1 of the crossover kappa over dampings and outputs; same order-of-error argument as above."
+- id: cc-position-gain-dropped
+  paper: campbell-crawley
+  equation: "Eqs. 13-14"
+  statement: "Eqs. 13-14 set F_q = 0; the exact expensive-control position gain is K_q = b c_q^2/(2 omega^2 rho), i.e. |K_q| / (omega |K_qdot|) = 2 zeta c_q^2 / (omega^2 s)."
+  kind: closed-form
+  erratum: "Eq. 14's F_q = 0 drops a position gain of relative size 2 zeta c_q^2/(omega^2 s) (2 zeta for a position output): Eq. 14's gain-vector error never falls below it, however large rho."
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.max_position_gain_ratio_error
+  reference: 0.0
+  tolerance: 1.0e-3
+  reason: "Relative error of the ratio at rho = 1e8; the next order is beta/(zeta omega)^2 <= 4e-4 at zeta = 0.5%."
+- id: cc-hsv-single-mode
+  paper: campbell-crawley
+  equation: "Eq. 15 (exact side)"
+  statement: "Single-mode Hankel singular values from two Lyapunov solves equal those of the closed-form gramians (Wc = b^2/(4 zeta omega) diag(1/omega^2, 1), Wo of gncrepro.lq.asymptotes.gramian_single_mode_exact)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.max_hsv_closed_form_error
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Both exact; rounding of 2x2 Lyapunov solves and eigenvalues."
+- id: cc-eq14-in-regime
+  paper: campbell-crawley
+  equation: "Eq. 14"
+  statement: "Eq. 14's velocity gain against the exact LQR where it must hold: kappa <= 0.1 and beta s <= 1e-4 omega^2."
+  kind: independent
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.max_eq14_vel_error_kappa_le_0p1
+  reference: 0.0
+  tolerance: 3.0e-3
+  reason: "The uniform form predicts Eq. 14's relative error kappa^2/4 = 2.5e-3 at kappa = 0.1; 3e-3 allows the O(beta s/omega^2) remainder."
+- id: cc-eq11-in-regime
+  paper: campbell-crawley
+  equation: "Eq. 11"
+  statement: "Eq. 11 (right/left eigenvectors with w^H v = 1, summed over both members of each conjugate pair) against the exact LQR gain (u = -K x) for the undamped mode, beta s <= 1e-4 omega^2."
+  kind: independent
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.max_eq11_error_undamped_expensive
+  reference: 0.0
+  tolerance: 6.0e-3
+  reason: "Gain-vector error; dominated by the position gain Eq. 11 omits, |K_q|/|K| ~ sqrt(beta s)/2 = 5e-3 at the regime's edge."
+- id: cc-eq11-sign
+  paper: campbell-crawley
+  equation: "Eq. 11 vs Eq. 5"
+  statement: "\"the O(sqrt(rho)) expensive control LQR gain matrix F is lim F = (1/sqrt(rho)) sum_i sqrt(v_i^H R_xx v_i) [(w_i^H B_u)^H / |w_i^H B_u|] w_i^H\""
+  kind: paper
+  reading: "Eq. 11 evaluated as printed equals K of u = -K x (within the regime tolerance of cc-eq11-in-regime), i.e. -F in the seed's own Eq. 5 convention u = F x."
+  erratum: "Eq. 11 as printed has the sign of u = -F x; in the convention of Eq. 5 (u = F x) its right-hand side needs a minus sign."
+  result:
+    files: [results/tables/asymptotes/expensive.json]
+    key: summary.max_eq11_error_undamped_expensive
+  range: [0.0, 0.006]
+  reason: "If Eq. 11 gave F = -K the relative error would be 2, not below 6e-3."
+- id: cc-statement-a-closed-loop-velocity
+  paper: campbell-crawley
+  equation: "Sec. III.A"
+  statement: "\"For an undamped, single mode system, Eq. (11) accurately predicts the LQR gain (<5% error) for 0-10% damping.\""
+  kind: paper
+  reading: "damping = the closed-loop damping the LQR reaches as rho decreases (plant undamped); error = relative error of the velocity gain; all three outputs must stay below 5% from 0 up to at least 10%."
+  result:
+    files: [results/tables/asymptotes/readings.json]
+    key: readings.A.closed_loop_vel.hi_min
+  range: [0.10, null]
+  reason: "The value is the largest closed-loop damping up to which the error stays below 5% for every output."
+- id: cc-statement-a-closed-loop-vector
+  paper: campbell-crawley
+  equation: "Sec. III.A"
+  statement: "\"For an undamped, single mode system, Eq. (11) accurately predicts the LQR gain (<5% error) for 0-10% damping.\""
+  kind: paper
+  reading: "closed-loop damping; error = relative error of the whole gain vector (Eq. 11's missing position gain counts)."
+  result:
+    files: [results/tables/asymptotes/readings.json]
+    key: readings.A.closed_loop_vec.hi_min
+  range: [0.10, null]
+  reason: "As above, with the gain-vector norm."
+- id: cc-statement-a-open-loop
+  paper: campbell-crawley
+  equation: "Sec. III.A"
+  statement: "\"For an undamped, single mode system, Eq. (11) accurately predicts the LQR gain (<5% error) for 0-10% damping.\""
+  kind: paper
+  reading: "damping = the plant's open-loop damping (Eq. 11 applied to a damped mode) at the most favourable fixed rho; velocity-gain error."
+  result:
+    files: [results/tables/asymptotes/readings.json]
+    key: readings.A.open_loop_vel.hi_min
+  range: [0.10, null]
+  reason: "The value is the widest open-loop damping range [0, hi] with < 5% error over all rho, shared by every output."
+- id: cc-statement-b-closed-loop
+  paper: campbell-crawley
+  equation: "Sec. III.A"
+  statement: "\"In the lightly damped case (1%), Eq. (14) predicts the LQR gain to the same accuracy for only a 1-1.5% range of damping.\""
+  kind: paper
+  reading: "plant at 1% damping; damping = the closed-loop damping reached as rho decreases; the range ends between 1.4% and 1.6% (velocity-gain error)."
+  result:
+    files: [results/tables/asymptotes/readings.json]
+    key: readings.B.closed_loop_vel.hi_max
+  range: [0.014, 0.016]
+  reason: "The value is the closed-loop damping at which Eq. 14's error reaches 5% (the uniform form predicts zeta_cl = zeta sqrt(1 + kappa^2) with kappa^2/4 = 5%, i.e. about 1.095%)."
+- id: cc-statement-b-open-loop
+  paper: campbell-crawley
+  equation: "Sec. III.A"
+  statement: "\"In the lightly damped case (1%), Eq. (14) predicts the LQR gain to the same accuracy for only a 1-1.5% range of damping.\""
+  kind: paper
+  reading: "at the rho where Eq. 14 first reaches 5% accuracy for a 1% plant, the window of open-loop damping with < 5% gain-vector error ends between 1.4% and 1.6% for some output."
+  result:
+    files: [results/tables/asymptotes/readings.json]
+    key: readings.B.open_loop_vec.hi_min
+  range: [0.014, 0.016]
+  reason: "The window's upper end comes from the dropped position gain (2 zeta for a position output): 2.45% (position), 4.95% (mixed), open-ended (velocity)."
+- id: cc-eq13-spaced
+  paper: campbell-crawley
+  equation: "Eq. 13"
+  statement: "\"Assuming the system is lightly damped, and the modal spacing is large, P1 becomes block diagonal\""
+  kind: paper
+  reading: "widely spaced three-mode plant (factor 5, 1% damping): largest off-diagonal block of the exact gramian below 1% of its diagonal blocks."
+  result:
+    files: [results/tables/asymptotes/multimode.json]
+    key: summary.three_mode_spaced.max_offdiag_ratio
+  range: [0.0, 0.01]
+  reason: "||P1_ij|| / sqrt(||P1_ii|| ||P1_jj||); for the dense plant (5% spacing) it is reported alongside."
+- id: cc-eq14-spaced-multimode
+  paper: campbell-crawley
+  equation: "Eq. 14"
+  statement: "Eq. 14 applied mode by mode to the widely spaced three-mode plant at the largest rho."
+  kind: independent
+  result:
+    files: [results/tables/asymptotes/multimode.json]
+    key: summary.three_mode_spaced.eq14_velocity_error_at_rho_max
+  reference: 0.0
+  tolerance: 0.01
+  reason: "Per-mode velocity-gain error vs the Riccati layer; the off-diagonal gramian blocks are 0.44% of the diagonal ones and enter the gain at that order."
+- id: cc-eq14-dense-multimode
+  paper: campbell-crawley
+  equation: "Eq. 14"
+  statement: "Eq. 14 applied mode by mode to the modally dense plant (5% spacing, 1% damping) at the largest rho: the block-diagonal assumption fails."
+  kind: paper
+  reading: "the per-mode velocity-gain error of Eq. 14 stays above 5% however expensive the control (a finding against using Eq. 14 for dense modes; the seed assumes large spacing)."
+  result:
+    files: [results/tables/asymptotes/multimode.json]
+    key: summary.three_mode_dense.eq14_velocity_error_at_rho_max
+  range: [0.05, null]
+  reason: "The coupling of the dense modes' gramian blocks (39% of the diagonal) does not vanish as rho grows."
+- id: cc-eq15-power
+  paper: campbell-crawley
+  equation: "Eq. 15"
+  statement: "\"sigma_i^2 = (1/(4 zeta_i omega_i)) [b_ui b_ui^T (c_zqi^T c_zqi / omega_i^2 + c_zqi^T c_zqi)]^(1/2), where sigma_i^2 is the Hankel singular value for the ith mode\""
+  kind: paper
+  reading: "the right-hand side is the Hankel singular value itself (sqrt of eig(Wc Wo), the mean of the mode's nearly equal pair), so the seed's sigma_i^2 names the HSV; widely spaced plant, within 1%."
+  erratum: "With the usual notation (sigma_i the Hankel singular value) Eq. 15's left-hand side should read sigma_i, not sigma_i^2; the printed right-hand side is correct."
+  result:
+    files: [results/tables/asymptotes/hankel.json]
+    key: summary.three_mode_spaced.max_hsv_rel_error
+  range: [0.0, 0.01]
+  reason: "Relative error of Eq. 15 against the mean of each mode's pair of exact HSVs (their split is O(zeta))."
+- id: cc-hsv-order
+  paper: campbell-crawley
+  equation: "Sec. III.A, after Eq. 15"
+  statement: "\"another interpretation of why to retain modes in a model that has large Hankel singular values is that those modes are what LQR tries to control first\""
+  kind: paper
+  reading: "as rho decreases, the modes' closed-loop damping first doubles in the order of their Hankel singular values (widely spaced plant)."
+  result:
+    files: [results/tables/asymptotes/hankel.json]
+    key: summary.three_mode_spaced.order_agrees
+  range: [1, 1]
+  reason: "1 = the orders agree for every mode."
+- id: cc-eq16-cheap
+  paper: campbell-crawley
+  equation: "Eq. 16"
+  statement: "Cheap control, right invertible and minimum phase (mixed output): sqrt(rho) K -> W C_z with W = sign(C_z B_u) (u = -K x)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/cheap.json]
+    key: summary.max_eq16_error_at_rho_min_minimum_phase
+  reference: 0.0
+  tolerance: 1.0e-4
+  reason: "||sqrt(rho) K - W Cz|| / ||Cz|| at rho = 1e-10; the closed form gives a correction O(sqrt(rho)) = 1e-5."
+- id: cc-cheap-power-laws
+  paper: campbell-crawley
+  equation: "Eqs. 16 (rates)"
+  statement: "Power laws derived from the closed form: K ~ rho^-1/2 and ||P|| ~ rho^1/2 (relative degree one); K_q ~ rho^-1/2, K_qdot ~ rho^-1/4, ||P|| ~ rho^1/4 (position output); K ~ rho^-1/2, ||P|| -> const (nonminimum phase)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/cheap.json]
+    key: summary.max_slope_error
+  reference: 0.0
+  tolerance: 1.0e-3
+  reason: "Fitted over the bottom two decades (rho <= 1e-8); corrections are O(rho^1/4) relative at worst."
+- id: cc-nmp-p-limit
+  paper: campbell-crawley
+  equation: "Sec. III.B"
+  statement: "\"For the case where C_z(sI - A)^-1 B_u is nonminimum phase, the solution matrix P tends to a constant\": for one mode with a zero in the right half-plane, P -> diag(2 |c_q c_qd|, 0) (closed form)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/cheap.json]
+    key: summary.P_limit_error_at_rho_min
+  reference: 0.0
+  tolerance: 1.0e-4
+  reason: "Relative distance from the limit at rho = 1e-10, falling as sqrt(rho) (2.5e-5 expected)."
+- id: cc-eq17-low-noise
+  paper: campbell-crawley
+  equation: "Eq. 17"
+  statement: "Low-noise Kalman filter, left invertible and minimum phase (mixed sensor): sqrt(theta) H -> B_w W with W = sign(C_y B_w)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/low_noise.json]
+    key: summary.max_eq17_error_at_theta_min
+  reference: 0.0
+  tolerance: 1.0e-4
+  reason: "||sqrt(theta) H - Bw W|| / ||Bw|| at theta = 1e-10; correction O(sqrt(theta))."
+- id: cc-low-noise-rates
+  paper: campbell-crawley
+  equation: "Eq. 17 (rates)"
+  statement: "Minimum-phase sensors: velocity-state Kalman gains ~ theta^-1/2; position-state gains bounded (relative degree one) or ~ theta^-1/4 (position sensor, relative degree two)."
+  kind: closed-form
+  result:
+    files: [results/tables/asymptotes/low_noise.json]
+    key: summary.max_slope_error_minimum_phase
+  reference: 0.0
+  tolerance: 1.0e-3
+  reason: "Fitted over the bottom two decades; the noncollocated plant (g_yw zero at +4.4, nonminimum phase) is excluded here and shown in the report."

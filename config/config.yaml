@@ -76,6 +76,16 @@ plants:
     c_zqd: [0.0, 0.0]
     c_yq: [1.0, -0.7]
     c_yqd: [0.0, 0.0]
+  single_mode_nonminimum:
+    description: "One mode with a nonminimum-phase performance output z = q - 0.5 qdot (zero at s = +2): the cheap-control P tends to a nonzero limit."
+    omega: [1.0]
+    zeta: [0.01]
+    b_u: [1.0]
+    b_w: [1.0]
+    c_zq: [1.0]
+    c_zqd: [-0.5]
+    c_yq: [1.0]
+    c_yqd: [-0.5]
   three_mode_two_input:
     description: "Three widely spaced lightly damped modes (0.5%) driven by two actuators: the multi-input structural example of the pole-assignment study."
     omega: [1.0, 5.0, 25.0]
@@ -100,6 +110,24 @@ root_locus:
   plants: [single_mode_position, single_mode_velocity, single_mode_mixed]
   zeta: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
   rho: {min: 1.0e-6, max: 1.0e+8, points_per_decade: 20}
+
+# Campbell & Crawley Section III: exact vs asymptotic LQR and Kalman gains (Eqs. 8-17).
+asymptotes:
+  single_mode_plants: [single_mode_position, single_mode_velocity, single_mode_mixed]
+  zeta: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+  rho: {min: 1.0e-4, max: 1.0e+8, points_per_decade: 20}
+  readings_rho: {min: 1.0e-2, max: 1.0e+10, points_per_decade: 40}
+  readings_zeta_max: 0.2
+  readings_zeta_points: 401
+  zeta_light: 0.01
+  multimode_plants: [three_mode_spaced, three_mode_dense]
+  multimode_rho: {min: 1.0, max: 1.0e+8, points_per_decade: 4}
+  hankel_plants: [three_mode_spaced, three_mode_dense, two_mode_collocated, two_mode_noncollocated]
+  hankel_rho: {min: 1.0e-4, max: 1.0e+8, points_per_decade: 10}
+  cheap_plants: [single_mode_mixed, single_mode_position, single_mode_nonminimum]
+  cheap_rho: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 10}
+  low_noise_plants: [single_mode_mixed, two_mode_collocated, two_mode_noncollocated]
+  theta: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 5}
 
 # LQR pole assignment with a nonnegative-definite weight (first note of the seed).
 # Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant

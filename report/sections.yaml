@@ -128,10 +128,111 @@ sections:
   - id: campbell-crawley
     title: "Campbell & Crawley: asymptotic LQ control for lightly damped structures"
     paper: campbell-crawley
-    status: "Section III (issue 3) and Section IV (issue 4) are not yet regenerated; the plants above are the ones they will use."
+    status: "Section III (Eqs. 8-17) is regenerated below; Section IV (the LQG compensator, Eqs. 18-30) is open issue 4."
     intro: |
-      <p>Expensive- and cheap-control LQR asymptotes (Eqs. 8-17), the SISO LQG compensator (Eqs. 18-24)
-      and its low- and high-gain asymptotes (Eqs. 25-30).</p>
+      <p>Section III's asymptotes are implemented in <code>gncrepro.lq.asymptotes</code> (gains as K of
+      u = &minus;Kx) and compared with the exact Riccati solution on the same plants and sweeps. For one mode
+      with s = c<sub>q</sub><sup>2</sup>/&omega;<sup>2</sup> + c<sub>q&#x307;</sub><sup>2</sup> and
+      &beta; = b<sup>2</sup>/&rho;, expanding the exact closed form for &beta;s &laquo; &omega;<sup>2</sup> at
+      any damping gives a <b>uniform expensive-control gain</b>
+      K<sub>q&#x307;</sub> = (&radic;((2&zeta;&omega;)<sup>2</sup> + &beta;s) &minus; 2&zeta;&omega;)/b =
+      2&zeta;&omega;(&radic;(1+&kappa;<sup>2</sup>) &minus; 1)/b,
+      K<sub>q</sub> = b c<sub>q</sub><sup>2</sup>/(2&omega;<sup>2</sup>&rho;), with the single dimensionless
+      parameter &kappa; = |b|&radic;s/(2&zeta;&omega;&radic;&rho;). Eq. 14 is its &kappa; &rarr; 0 limit
+      (error &kappa;<sup>2</sup>/4), Eq. 11 its &zeta; &rarr; 0 limit (error 1/&kappa;); they are equally wrong at
+      &kappa; = {{ value('cc-crossover-kappa') | sci(4) }} for every damping and output (closed form: 2). The
+      uniform form matches the exact gain to {{ value('cc-uniform-gain') | sci }}.</p>
+      <p><b>Errata and corrections.</b> (1) Eq. 11 evaluated as printed (w<sub>i</sub><sup>H</sup>v<sub>i</sub> = 1,
+      summed over both members of each conjugate pair) gives +K, i.e. &minus;F in the seed's own Eq. 5
+      convention u = Fx, while Eq. 14 is printed for u = Fx. (2) Eqs. 13-14 drop the position gain
+      K<sub>q</sub> = b c<sub>q</sub><sup>2</sup>/(2&omega;<sup>2</sup>&rho;), of relative size
+      2&zeta;c<sub>q</sub><sup>2</sup>/(&omega;<sup>2</sup>s) (2&zeta; for a position output; checked to
+      {{ value('cc-position-gain-dropped') | sci }}): Eq. 14's gain-vector error never falls below it. The exact
+      gramian also has p<sub>12</sub> = c<sub>q</sub><sup>2</sup>/(2&omega;<sup>2</sup>) and
+      p<sub>11</sub> larger by &zeta;c<sub>q</sub><sup>2</sup>/&omega; &minus; c<sub>q</sub>c<sub>q&#x307;</sub>.
+      (3) Eq. 15's right-hand side is the Hankel singular value itself (the mean of the mode's nearly equal
+      pair, {{ value('cc-eq15-power') | sci }} relative on the widely spaced plant), so with the usual notation
+      its left side should be &sigma;<sub>i</sub>, not &sigma;<sub>i</sub><sup>2</sup>. (4) Eq. 8 prints
+      "(1/&radic;&rho;)" without its P<sub>2</sub>. (5) Eqs. 16-17 need relative degree one: for a position
+      output or a position sensor the gains grow as &rho;<sup>-1/4</sup> or &theta;<sup>-1/4</sup> in some
+      entries, and the noncollocated sensor's g<sub>yw</sub> is nonminimum phase (zero at +4.4), where the
+      filter's Riccati solution does not vanish.</p>
+      <p><b>The accuracy statements.</b> "Eq. (11) ... (&lt;5% error) for 0-10% damping" reproduces when the
+      damping is the closed-loop damping reached as &rho; falls and the error is that of the velocity gain
+      (accurate up to {{ (100 * value('cc-statement-a-closed-loop-velocity')) | round(1) }}% for every output);
+      with the whole gain vector it holds only to {{ (100 * value('cc-statement-a-closed-loop-vector')) | round(1) }}%,
+      and for the plant's own damping only to {{ (100 * value('cc-statement-a-open-loop')) | round(2) }}%.
+      "Eq. (14) ... for only a 1-1.5% range" does not reproduce under any reading computed: in closed-loop
+      damping Eq. 14 stays within 5% only from 1% to {{ (100 * value('cc-statement-b-closed-loop')) | round(3) }}%
+      (the uniform form predicts &zeta;&radic;1.2 = 1.095%); in open-loop damping the window ends at
+      {{ (100 * value('cc-statement-b-open-loop')) | round(2) }}% (position output) or later.</p>
+    figures:
+      - id: asymptotes_expensive
+        alt: "errors of Eq. 11, Eq. 14 and the uniform approximation against rho and kappa"
+        caption: |
+          <b>One parameter, &kappa;, decides which asymptote holds.</b> Top: gain-vector error against &rho; for
+          the uniform approximation (solid), Eq. 11 (dashed) and Eq. 14 (dash-dot), damping 0-10% (colour).
+          Eq. 14's error levels off at the dropped position gain (about 2&zeta; for a position output); Eq. 11
+          is right only for the undamped mode. Bottom: velocity-gain errors against &kappa; collapse onto
+          &kappa;<sup>2</sup>/4 (Eq. 14) and 1/&kappa; (Eq. 11) until &beta;s approaches &omega;<sup>2</sup>;
+          they cross at &kappa; = 2.
+        code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
+               src/gncrepro/lq/asymptotes.py, src/gncrepro/figures/asymptotes.py]
+      - id: asymptotes_readings
+        alt: "damping ranges with less than 5% error under each reading"
+        caption: |
+          <b>Which reading reproduces the seed's accuracy statements.</b> For each reading (closed-loop damping
+          reached as &rho; falls, or the plant's open-loop damping at a fixed &rho;; error of the velocity gain
+          or of the whole gain vector) and each output, the damping range over which the asymptote's error
+          stays below 5%, against the seed's range (shaded). Statement A is reproduced under the closed-loop,
+          velocity-gain reading; statement B under none.
+        code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
+               src/gncrepro/figures/asymptotes.py]
+      - id: asymptotes_multimode
+        alt: "per-mode Eq. 14 error and off-diagonal gramian blocks for spaced and dense plants"
+        caption: |
+          <b>Modal density breaks the block-diagonal gramian.</b> Left: Eq. 14's per-mode velocity-gain error
+          against the Riccati layer for the widely spaced (solid; {{ value('cc-eq14-spaced-multimode') | sci }}
+          at the largest &rho;) and the modally dense plant (dashed; {{ value('cc-eq14-dense-multimode') | sci }}).
+          Right: the exact gramian's off-diagonal blocks relative to its diagonal ones
+          ({{ value('cc-eq13-spaced') | sci }} spaced, vs
+          {{ result('results/tables/asymptotes/multimode.json', 'summary.three_mode_dense.max_offdiag_ratio') | sci }}
+          dense).
+        code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
+               src/gncrepro/figures/asymptotes.py]
+      - id: asymptotes_hankel
+        alt: "Hankel singular values exact vs Eq. 15, closed-loop damping per mode"
+        caption: |
+          <b>Eq. 15 gives the Hankel singular value, and the LQR damps the largest-HSV mode first.</b> Top:
+          exact HSVs (&#9675;, two per lightly damped mode) and Eq. 15 (bars), accurate for spaced modes
+          ({{ value('cc-eq15-power') | sci }}) but not for dense ones
+          ({{ result('results/tables/asymptotes/hankel.json', 'summary.three_mode_dense.max_hsv_rel_error') | sci }}).
+          Bottom: each mode's closed-loop damping as &rho; decreases (right to left); the order in which the
+          modes are damped follows the HSVs.
+        code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
+               src/gncrepro/figures/asymptotes.py]
+      - id: asymptotes_cheap
+        alt: "cheap-control gains and norm of P against rho"
+        caption: |
+          <b>Cheap control follows the power laws of the closed form.</b> Gains and ||P|| against &rho; for a
+          relative-degree-one output (Eq. 16 holds: &radic;&rho;K &rarr; C<sub>z</sub> to
+          {{ value('cc-eq16-cheap') | sci }}), the position output (K<sub>q&#x307;</sub> ~ &rho;<sup>-1/4</sup>,
+          Eq. 16 does not apply) and a nonminimum-phase output, whose P tends to diag(2|c<sub>q</sub>c<sub>q&#x307;</sub>|, 0)
+          ({{ value('cc-nmp-p-limit') | sci }} away at the smallest &rho;). Largest slope error
+          {{ value('cc-cheap-power-laws') | sci }}.
+        code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
+               src/gncrepro/figures/asymptotes.py]
+      - id: asymptotes_low_noise
+        alt: "Kalman gains against theta"
+        caption: |
+          <b>Low-noise Kalman gains.</b> Norms of the position- and velocity-state rows of H against &theta;.
+          Mixed sensor (relative degree one): Eq. 17 holds (&radic;&theta;H &rarr; B<sub>w</sub> to
+          {{ value('cc-eq17-low-noise') | sci }}). Collocated position sensor: position rows grow as
+          &theta;<sup>-1/4</sup>. Noncollocated sensor: g<sub>yw</sub> is nonminimum phase, the rates differ, and the
+          verified Riccati layer refuses the smallest &theta; (residual above its bound), which is recorded in the
+          results rather than hidden.
+        code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
+               src/gncrepro/figures/asymptotes.py]
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether

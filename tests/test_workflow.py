@@ -70,7 +70,8 @@ def project(root, tmp_path_factory):
 
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
-    assert jobs["model"] == 8
+    assert jobs["model"] == 9
+    assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (
         "check",
@@ -123,7 +124,16 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     }
     _snakemake(project)
     _edit_config(project, lambda c: c["plants"]["three_mode_dense"].update(omega=[1.0, 1.04, 1.1]))
-    assert _planned_jobs(project) == {"model": 1, "provenance": 1, "report": 1, "all": 1}
+    # three_mode_dense feeds the multimode and Hankel studies of Section III
+    assert _planned_jobs(project) == {
+        "model": 1,
+        "asymptote_study": 2,
+        "plot_asymptotes": 2,
+        "check": 1,
+        "provenance": 1,
+        "report": 1,
+        "all": 1,
+    }
     _snakemake(project)
 
 
@@ -132,11 +142,12 @@ def test_module_edit_reruns_its_dependants(project):
     mod.write_text(mod.read_text() + "\n# edited by the test\n")
     jobs = _planned_jobs(project)
     # figures.root_locus is imported by both root-locus figures and (for its labels) by the
-    # Riccati figure; no study, model or check job imports it.
+    # Riccati and Section III figures; no study, model or check job imports it.
     assert jobs == {
         "plot_root_locus": 1,
         "plot_root_locus_rates": 1,
         "plot_riccati_check": 1,
+        "plot_asymptotes": 6,
         "report": 1,
         "all": 1,
     }

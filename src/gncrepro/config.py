@@ -172,6 +172,37 @@ def _cross_checks(cfg: dict) -> list[str]:
                 if isinstance(lo, int | float) and isinstance(hi, int | float) and lo >= hi:
                     problems.append(f"{study}.{key}: min ({lo}) must be < max ({hi})")
     problems += _pole_example_checks(cfg, plants)
+    problems += _asymptote_checks(cfg, plants)
+    return problems
+
+
+#: Plant lists of the ``asymptotes`` section whose plants must have one mode.
+ASYMPTOTE_SINGLE_MODE_LISTS = ("single_mode_plants", "cheap_plants")
+
+
+def _asymptote_checks(cfg: dict, plants: dict) -> list[str]:
+    problems: list[str] = []
+    sect = cfg.get("asymptotes")
+    if not isinstance(sect, dict):
+        return problems
+    names = ", ".join(sorted(plants))
+    for key, val in sect.items():
+        if not key.endswith("_plants") or not isinstance(val, list):
+            continue
+        for i, pname in enumerate(val):
+            where = f"asymptotes.{key}[{i}] = {pname!r}"
+            if pname not in plants:
+                problems.append(f"{where}: unknown plant (allowed: one of {names})")
+            elif key in ASYMPTOTE_SINGLE_MODE_LISTS and len(plants[pname]["omega"]) != 1:
+                problems.append(f"{where}: this study needs a single-mode plant")
+            elif key in ("multimode_plants", "hankel_plants") and any(
+                z <= 0 for z in plants[pname]["zeta"]
+            ):
+                problems.append(f"{where}: gramians need every mode damped (zeta > 0)")
+    for key in ("rho", "readings_rho", "multimode_rho", "hankel_rho", "cheap_rho", "theta"):
+        rng = sect.get(key)
+        if isinstance(rng, dict) and rng.get("min", 0) >= rng.get("max", 1):
+            problems.append(f"asymptotes.{key}: min ({rng['min']}) must be < max ({rng['max']})")
     return problems
 
 

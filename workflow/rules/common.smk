@@ -16,5 +16,29 @@ def code(script):
     return [path, *script_deps(path)]
 
 
+# Campbell & Crawley Section III: study -> (plant lists it reads, config keys it uses)
+AS = config["asymptotes"]
+AS_STUDIES = {
+    "expensive": (["single_mode_plants"], ["single_mode_plants", "zeta", "rho"]),
+    "readings": (["single_mode_plants"], ["single_mode_plants", "readings_rho",
+                                          "readings_zeta_max", "readings_zeta_points",
+                                          "zeta_light"]),
+    "multimode": (["multimode_plants"], ["multimode_plants", "multimode_rho"]),
+    "hankel": (["hankel_plants"], ["hankel_plants", "hankel_rho"]),
+    "cheap": (["cheap_plants"], ["cheap_plants", "cheap_rho"]),
+    "low_noise": (["low_noise_plants"], ["low_noise_plants", "theta"]),
+}
+
+
+def as_models(wc):
+    lists = AS_STUDIES[wc.study][0]
+    names = sorted({p for key in lists for p in AS[key]})
+    return [f"results/models/{p}.json" for p in names]
+
+
+def as_cfg(wc):
+    return {k: AS[k] for k in AS_STUDIES[wc.study][1]}
+
+
 wildcard_constraints:
     plant="|".join(PLANTS),

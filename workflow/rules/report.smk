@@ -7,6 +7,10 @@ FIGURES = {
     "pole_assignment_examples": "results/figures/pole_assignment_examples.svg",
     "pole_assignment_vs_place": "results/figures/pole_assignment_vs_place.svg",
     "pole_assignment_sweep": "results/figures/pole_assignment_sweep.svg",
+    **{
+        f"asymptotes_{s}": f"results/figures/asymptotes_{s}.svg"
+        for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
+    },
 }
 
 

@@ -173,6 +173,66 @@ properties:
       rho:
         $ref: "#/$defs/weight_range"
         default: {min: 1.0e-6, max: 1.0e+8, points_per_decade: 20}
+  asymptotes:
+    description: Campbell & Crawley Section III studies (exact vs asymptotic gains)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      single_mode_plants:
+        $ref: "#/$defs/plant_list"
+        default: [single_mode_position, single_mode_velocity, single_mode_mixed]
+      zeta:
+        $ref: "#/$defs/damping_list"
+        default: [0.0, 0.005, 0.01, 0.02, 0.05, 0.1]
+      rho:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-4, max: 1.0e+8, points_per_decade: 20}
+      readings_rho:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-2, max: 1.0e+10, points_per_decade: 40}
+      readings_zeta_max:
+        description: largest open-loop damping of the readings' grid, a number in (0, 1)
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.2
+      readings_zeta_points:
+        description: points of the readings' damping grid, an integer from 11 to 5001
+        type: integer
+        minimum: 11
+        maximum: 5001
+        default: 401
+      zeta_light:
+        description: the 'lightly damped case' of the seed, a damping ratio in (0, 1)
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.01
+      multimode_plants:
+        $ref: "#/$defs/plant_list"
+        default: [three_mode_spaced, three_mode_dense]
+      multimode_rho:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0, max: 1.0e+8, points_per_decade: 4}
+      hankel_plants:
+        $ref: "#/$defs/plant_list"
+        default: [three_mode_spaced, three_mode_dense, two_mode_collocated, two_mode_noncollocated]
+      hankel_rho:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-4, max: 1.0e+8, points_per_decade: 10}
+      cheap_plants:
+        $ref: "#/$defs/plant_list"
+        default: [single_mode_mixed, single_mode_position, single_mode_nonminimum]
+      cheap_rho:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 10}
+      low_noise_plants:
+        $ref: "#/$defs/plant_list"
+        default: [single_mode_mixed, two_mode_collocated, two_mode_noncollocated]
+      theta:
+        $ref: "#/$defs/weight_range"
+        default: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 5}
   pole_assignment:
     description: LQR pole assignment with a nonnegative-definite weight
     type: object

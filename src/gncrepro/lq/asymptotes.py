@@ -1,0 +1,230 @@
+"""Asymptotic LQR and Kalman gains of Campbell & Crawley, Section III (seed Eqs. 8-17).
+
+Sign convention: every gain is returned as ``K`` of ``u = -K x`` (python-control's), shape
+(inputs, states), real.  The seed mixes conventions: its Eq. 5 and Eq. 14 use ``u = F x`` with
+``F = -K``, while its Eq. 11, evaluated as printed, gives ``+K`` (verified in
+``tests/test_asymptotes.py``): the printed Eq. 11 is ``-F`` in the Eq. 5 convention.
+
+For a mode ``i`` write ``s_i = ||c_zq_i||^2 / omega_i^2 + ||c_zqd_i||^2`` (the output
+coefficients' "energy"; ``c_zq_i`` is column ``i`` of ``c_zq``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as sla
+
+from gncrepro.models.modal import ModalModel
+
+__all__ = [
+    "mode_energy",
+    "observability_gramian",
+    "controllability_gramian",
+    "gramian_block_diagonal",
+    "gramian_single_mode_exact",
+    "expensive_gain_damped",
+    "expensive_gain_undamped",
+    "expensive_gain_uniform",
+    "crossover_parameter",
+    "hankel_singular_values",
+    "hankel_singular_values_asymptotic",
+    "cheap_gain_limit",
+    "kalman_low_noise_limit",
+    "polar_factor",
+]
+
+
+def mode_energy(model: ModalModel) -> np.ndarray:
+    """``s_i = ||c_zq_i||^2 / omega_i^2 + ||c_zqd_i||^2``, shape (modes,)."""
+    return np.sum(model.c_zq**2, axis=0) / model.omega**2 + np.sum(model.c_zqd**2, axis=0)
+
+
+def observability_gramian(A, C) -> np.ndarray:
+    """``P1`` of seed Eq. 12: ``A^T P1 + P1 A + C^T C = 0`` (A stable), shape (n, n)."""
+    A = np.asarray(A, dtype=float)
+    C = np.atleast_2d(np.asarray(C, dtype=float))
+    if np.max(np.linalg.eigvals(A).real) >= 0:
+        raise ValueError("A must be asymptotically stable (every mode damped) for a gramian")
+    P = sla.solve_continuous_lyapunov(A.T, -C.T @ C)
+    return 0.5 * (P + P.T)
+
+
+def controllability_gramian(A, B) -> np.ndarray:
+    """``A W + W A^T + B B^T = 0`` (A stable), shape (n, n)."""
+    return observability_gramian(np.asarray(A).T, np.asarray(B).T)
+
+
+def gramian_block_diagonal(model: ModalModel) -> np.ndarray:
+    """Seed Eq. 13: the block-diagonal, lightly damped approximation of ``P1``.
+
+    Block ``i`` is ``diag(omega_i s_i / (4 zeta_i), s_i / (4 zeta_i omega_i))``.
+    The exact single-mode gramian (:func:`gramian_single_mode_exact`) also has
+    ``p12 = ||c_zq||^2 / (2 omega^2)`` and ``p11`` larger by ``zeta ||c_zq||^2 / omega -
+    c_zq . c_zqd``; Eq. 13 drops these.
+    """
+    if np.any(model.zeta <= 0):
+        raise ValueError("Eq. 13 needs every mode damped (zeta > 0)")
+    s = mode_energy(model)
+    d = np.empty(model.n_states)
+    d[0::2] = model.omega * s / (4 * model.zeta)
+    d[1::2] = s / (4 * model.zeta * model.omega)
+    return np.diag(d)
+
+
+def gramian_single_mode_exact(omega, zeta, c_q, c_qd) -> np.ndarray:
+    """Exact observability gramian of one damped mode with ``C = [c_q, c_qd]`` (2, 2).
+
+    ``p22 = s / (4 zeta omega)``, ``p12 = c_q^2 / (2 omega^2)``,
+    ``p11 = omega s / (4 zeta) + zeta c_q^2 / omega - c_q c_qd``, ``s = c_q^2/omega^2 + c_qd^2``
+    (solve the 2x2 Lyapunov equation entry by entry).
+    """
+    s = c_q**2 / omega**2 + c_qd**2
+    p22 = s / (4 * zeta * omega)
+    p12 = c_q**2 / (2 * omega**2)
+    p11 = omega * s / (4 * zeta) + zeta * c_q**2 / omega - c_q * c_qd
+    return np.array([[p11, p12], [p12, p22]])
+
+
+def expensive_gain_damped(model: ModalModel, rho: float) -> np.ndarray:
+    """Seed Eq. 14 as ``K`` (u = -K x): velocity feedback only, shape (inputs, states).
+
+    ``K_qdot_i = b_u_i s_i / (4 zeta_i omega_i rho)``, ``K_q_i = 0``; i.e. ``K = B^T P1 / rho``
+    with ``P1`` of Eq. 13.  The seed's printed ``F_qdot_i`` is ``-K_qdot_i``.
+    """
+    return model.Bu.T @ gramian_block_diagonal(model) / rho
+
+
+def expensive_gain_undamped(model: ModalModel, rho: float) -> np.ndarray:
+    """Seed Eq. 11 (MacMartin) as ``K`` (u = -K x), shape (inputs, states).
+
+    ``K = rho^-1/2 sum_i sqrt(v_i^H Q v_i) (w_i^H B)^H / |w_i^H B| w_i^H`` with ``Q = Cz^T Cz``,
+    right eigenvectors ``v_i`` and left eigenvectors ``w_i`` normalised so that
+    ``w_i^H v_i = 1`` (the product is then independent of the eigenvectors' scaling), the sum
+    over *every* eigenvalue (both members of each conjugate pair, whose terms are conjugate: the
+    sum is real).  Evaluated this way the printed formula gives ``+K``, not the ``F = -K`` of
+    Eq. 5.  Derived for undamped modes; it is applied here to any damping.
+    """
+    A, B = model.A, model.Bu
+    Q = model.Cz.T @ model.Cz
+    ev, vr = sla.eig(A)
+    evl, wl = sla.eig(A, left=True, right=False)
+    K = np.zeros((B.shape[1], A.shape[0]), dtype=complex)
+    used = set()
+    for i, lam in enumerate(ev):
+        d = np.abs(evl - lam)
+        d[list(used)] = np.inf
+        j = int(np.argmin(d))
+        used.add(j)
+        v = vr[:, i]
+        w = wl[:, j]
+        w = w / np.conj(np.vdot(w, v))  # w^H v = 1
+        wB = w.conj() @ B
+        nb = np.linalg.norm(wB)
+        if nb == 0:
+            continue
+        K += np.sqrt(max(np.real(v.conj() @ Q @ v), 0.0)) * np.outer(wB.conj() / nb, w.conj())
+    return np.real(K) / np.sqrt(rho)
+
+
+def crossover_parameter(model: ModalModel, rho) -> np.ndarray:
+    """``kappa_i = |b_i| sqrt(s_i) / (2 zeta_i omega_i sqrt(rho))`` per mode.
+
+    With ``beta = b^2/rho``, ``kappa^2 = beta s / (2 zeta omega)^2``: twice the ratio of
+    Eq. 14's velocity gain to Eq. 11's.  Eq. 14 holds for ``kappa << 1`` (its error is
+    ``kappa^2 / 4``), Eq. 11 for ``kappa >> 1`` (error ``1 / kappa``), both only while
+    ``beta s << omega^2`` (expensive control).  Shape (modes,) or broadcast with ``rho``.
+    """
+    b = np.linalg.norm(model.b_u, axis=1)
+    s = mode_energy(model)
+    with np.errstate(divide="ignore"):
+        return b * np.sqrt(s) / (2 * model.zeta * model.omega * np.sqrt(np.asarray(rho)))
+
+
+def expensive_gain_uniform(model: ModalModel, rho: float) -> np.ndarray:
+    """A uniformly valid expensive-control gain bridging Eq. 14 and Eq. 11 (u = -K x).
+
+    Per mode (modes treated as uncoupled, as in Eq. 13), from the exact single-mode closed form
+    expanded for ``beta s << omega^2`` at *any* ``zeta`` (equivalently, the Riccati equation
+    averaged over one cycle of the lightly damped mode):
+
+        K_qdot_i = (sqrt((2 zeta omega)^2 + beta s) - 2 zeta omega) / b
+                 = 2 zeta omega (sqrt(1 + kappa^2) - 1) / b,
+        K_q_i    = b c_q^2 / (2 omega^2 rho)   (the position gain Eq. 14 sets to zero),
+
+    with ``beta = b^2 / rho``.  ``kappa -> 0`` gives Eq. 14, ``zeta -> 0`` gives Eq. 11.  For
+    several inputs ``b`` is the row ``b_u_i`` and the gain is ``b^T`` times the scalar above
+    divided by ``|b|^2`` (the direction of Eq. 14).
+    """
+    K = np.zeros((model.Bu.shape[1], model.n_states))
+    s = mode_energy(model)
+    cq2 = np.sum(model.c_zq**2, axis=0)
+    for i in range(model.n_modes):
+        b = model.b_u[i]
+        nb2 = float(b @ b)
+        if nb2 == 0:
+            continue
+        w, z = model.omega[i], model.zeta[i]
+        beta = nb2 / rho
+        two_zw = 2 * z * w
+        # sqrt(two_zw^2 + beta s) - two_zw without cancellation
+        vel = beta * s[i] / (np.sqrt(two_zw**2 + beta * s[i]) + two_zw)
+        K[:, 2 * i + 1] = b * vel / nb2
+        K[:, 2 * i] = b * cq2[i] / (2 * w**2 * rho)
+    return K
+
+
+def hankel_singular_values(model: ModalModel) -> np.ndarray:
+    """Exact Hankel singular values of ``(A, Bu, Cz)``: ``sqrt(eig(Wc Wo))``, descending."""
+    Wc = controllability_gramian(model.A, model.Bu)
+    Wo = observability_gramian(model.A, model.Cz)
+    ev = np.linalg.eigvals(Wc @ Wo)
+    return np.sort(np.sqrt(np.abs(ev.real)))[::-1]
+
+
+def hankel_singular_values_asymptotic(model: ModalModel) -> np.ndarray:
+    """Seed Eq. 15 right-hand side, ``(1/(4 zeta omega)) (||b_u_i||^2 s_i)^(1/2)``, per mode.
+
+    For a lightly damped mode ``Wc ~ |b|^2/(4 zeta omega) diag(1/omega^2, 1)`` and
+    ``Wo ~ s/(4 zeta omega) diag(omega^2, 1)``, so each mode contributes the pair
+    ``sqrt(eig(Wc Wo)) ~ |b| sqrt(s) / (4 zeta omega)`` (twice): the right-hand side is the
+    Hankel singular value itself, which the seed calls ``sigma_i^2``.  Shape (modes,), in mode
+    order (not sorted).
+    """
+    b2 = np.sum(model.b_u**2, axis=1)
+    return np.sqrt(b2 * mode_energy(model)) / (4 * model.zeta * model.omega)
+
+
+def polar_factor(M) -> np.ndarray:
+    """Orthogonal polar factor ``U V^T`` of ``M = U S V^T`` (the nearest orthonormal matrix)."""
+    U, _, Vt = np.linalg.svd(np.atleast_2d(M), full_matrices=False)
+    return U @ Vt
+
+
+def cheap_gain_limit(model: ModalModel, rho: float) -> np.ndarray:
+    """Seed Eq. 16 as ``K`` (u = -K x): ``K -> rho^-1/2 W Cz``, ``W^T W = I``.
+
+    ``W`` is the orthogonal polar factor of ``(Cz Bu)^T`` (for one input and one output,
+    ``sign(Cz Bu)``): the limit of the square, relative-degree-one, minimum-phase case.  For a
+    relative-degree-two output (``Cz Bu = 0``) Eq. 16 does not apply and a ``ValueError`` is
+    raised.
+    """
+    CB = model.Cz @ model.Bu
+    if np.linalg.matrix_rank(CB) < min(CB.shape):
+        raise ValueError("Eq. 16 needs Cz Bu of full rank (relative degree one)")
+    W = polar_factor(CB.T)  # (inputs, outputs)
+    return W @ model.Cz / np.sqrt(rho)
+
+
+def kalman_low_noise_limit(model: ModalModel, theta: float) -> np.ndarray:
+    """Seed Eq. 17: ``H -> theta^-1/2 Bw W``, ``W^T W = I``.
+
+    Noise model of seed Eq. 7: ``E{ww^T} = I``, ``E{vv^T} = theta I``.
+
+    ``W`` is the orthogonal polar factor of ``(Cy Bw)^T`` (one sensor, one disturbance:
+    ``sign(Cy Bw)``); shape (states, sensors).  Needs ``Cy Bw`` of full rank.
+    """
+    CB = model.Cy @ model.Bw
+    if np.linalg.matrix_rank(CB) < min(CB.shape):
+        raise ValueError("Eq. 17 needs Cy Bw of full rank (relative degree one)")
+    W = polar_factor(CB.T)  # (disturbances, sensors)
+    return model.Bw @ W / np.sqrt(theta)
