@@ -192,8 +192,8 @@ sections:
         alt: "per-mode Eq. 14 error and off-diagonal gramian blocks for spaced and dense plants"
         caption: |
           <b>Modal density breaks the block-diagonal gramian.</b> Left: Eq. 14's per-mode velocity-gain error
-          against the Riccati layer for the widely spaced (solid; {{ value('cc-eq14-spaced-multimode') | sci }}
-          at the largest &rho;) and the modally dense plant (dashed; {{ value('cc-eq14-dense-multimode') | sci }}).
+          against the Riccati layer for the widely spaced (dashed; {{ value('cc-eq14-spaced-multimode') | sci }}
+          at the largest &rho;) and the modally dense plant (solid; {{ value('cc-eq14-dense-multimode') | sci }}).
           Right: the exact gramian's off-diagonal blocks relative to its diagonal ones
           ({{ value('cc-eq13-spaced') | sci }} spaced, vs
           {{ result('results/tables/asymptotes/multimode.json', 'summary.three_mode_dense.max_offdiag_ratio') | sci }}

@@ -72,12 +72,12 @@ def _model_rows(model_files: list[Path]) -> list[dict]:
                     "n_modes": len(mod["omega"]),
                     "omega": w,
                     "zeta": z,
-                    "b_u": mod["b_u"][i],
-                    "b_w": mod["b_w"][i],
-                    "c_zq": [row[i] for row in mod["c_zq"]],
-                    "c_zqd": [row[i] for row in mod["c_zqd"]],
-                    "c_yq": [row[i] for row in mod["c_yq"]],
-                    "c_yqd": [row[i] for row in mod["c_yqd"]],
+                    "b_u": _scalar_if_single(mod["b_u"][i]),
+                    "b_w": _scalar_if_single(mod["b_w"][i]),
+                    "c_zq": _scalar_if_single([row[i] for row in mod["c_zq"]]),
+                    "c_zqd": _scalar_if_single([row[i] for row in mod["c_zqd"]]),
+                    "c_yq": _scalar_if_single([row[i] for row in mod["c_yq"]]),
+                    "c_yqd": _scalar_if_single([row[i] for row in mod["c_yqd"]]),
                 }
             )
     return rows
