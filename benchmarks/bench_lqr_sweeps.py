@@ -49,9 +49,14 @@ def main():
         worst = max(lqr(A, B, Q, rho)[2].residual for rho in (1e-6, 1.0, 1e6))
         t_g = median_time(partial(lqr, A, B, Q, 1.0), rep)
         t_c = median_time(partial(control.lqr, A, B, Q, np.eye(1)), rep)
-        row = {"n_states": n, "gncrepro_lqr_s": t_g, "control_lqr_s": t_c,
-               "gncrepro_solves_per_s": 1 / t_g, "control_solves_per_s": 1 / t_c,
-               "max_residual": worst}
+        row = {
+            "n_states": n,
+            "gncrepro_lqr_s": t_g,
+            "control_lqr_s": t_c,
+            "gncrepro_solves_per_s": 1 / t_g,
+            "control_solves_per_s": 1 / t_c,
+            "max_residual": worst,
+        }
         if n == 2:
             rho = np.logspace(-10, 10, 1000)
             t_cf = median_time(partial(single_mode.lqr_gain, 1.0, 0.01, 1.0, 1.0, 0.0, rho), 7)
@@ -64,11 +69,16 @@ def main():
         with open(f) as fh:
             rec = list(csv.DictReader(fh, delimiter="\t"))[-1]
         sweeps.append({"study": f.stem, "seconds": float(rec["s"])})
-    out = {"machine": machine(), "results": rows, "section_iii_sweeps": sweeps,
-           "section_iii_total_s": sum(s["seconds"] for s in sweeps) if sweeps else None}
+    out = {
+        "machine": machine(),
+        "results": rows,
+        "section_iii_sweeps": sweeps,
+        "section_iii_total_s": sum(s["seconds"] for s in sweeps) if sweeps else None,
+    }
     print("Section III sweeps:", out["section_iii_total_s"], "s")
     (ROOT / "benchmarks" / "results" / "lqr_sweeps.json").write_text(
-        json.dumps(out, indent=1, sort_keys=True) + "\n")
+        json.dumps(out, indent=1, sort_keys=True) + "\n"
+    )
 
 
 if __name__ == "__main__":
