@@ -1,0 +1,150 @@
+"""LQG compensator of Campbell & Crawley Section IV (seed Eqs. 18-30), evaluated on grids.
+
+Sign convention: the compensator ``K(s)`` is used in *negative* feedback, ``u = -K(s) y``
+(python-control's convention for ``feedback(G, K)``), with ``K(s) = F (sI - A + Bu F + H Cy)^-1 H``
+and ``F = K_lqr`` of ``u = -K_lqr x``, ``H = L`` of the Kalman filter.  This is the reading of
+the seed's Eq. 18 that makes it the LQG compensator: with the seed's Eq. 5 convention
+(``F = -K_lqr``) the matrix ``sI - A + Bu F + H Cy`` would be ``sI - A - Bu K + L Cy`` and the
+compensator's own poles would not be those of the LQG design (shown in ``tests/test_lqg.py``).
+
+Frequency responses are evaluated vectorised over the grid (one batched linear solve), never
+in a Python loop over frequencies.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gncrepro.lq.riccati import kalman, lqr
+from gncrepro.models.modal import ModalModel
+
+__all__ = [
+    "lqg_gains",
+    "lqg_compensator",
+    "plant_responses",
+    "compensator_response",
+    "siso_compensator_form",
+    "low_gain_asymptote",
+    "high_gain_asymptote",
+    "closed_loop_performance",
+    "determinant",
+]
+
+
+def lqg_gains(model: ModalModel, rho: float, theta: float):
+    """LQR gain (``Q = Cz^T Cz``, ``R = rho I``) and Kalman gain (``W = I``, ``V = theta I``).
+
+    Returns
+    -------
+    F : ndarray, shape (inputs, states)
+        ``u = -F x``.
+    H : ndarray, shape (states, sensors)
+    """
+    F, _, _ = lqr(model.A, model.Bu, model.Cz.T @ model.Cz, rho * np.eye(model.Bu.shape[1]))
+    H, _, _ = kalman(
+        model.A, model.Bw, model.Cy, np.eye(model.Bw.shape[1]), theta * np.eye(model.Cy.shape[0])
+    )
+    return F, H
+
+
+def lqg_compensator(model: ModalModel, rho: float, theta: float):
+    """The LQG compensator of seed Eq. 18 as a ``control.StateSpace`` (``u = -K(s) y``).
+
+    ``A_K = A - Bu F - H Cy``, ``B_K = H``, ``C_K = F``, ``D_K = 0``.
+    """
+    import control
+
+    F, H = lqg_gains(model, rho, theta)
+    return control.ss(
+        model.A - model.Bu @ F - H @ model.Cy, H, F, np.zeros((F.shape[0], H.shape[1]))
+    )
+
+
+def _resolvent_times(A, M, omega):
+    """``(j w I - A)^-1 M`` for every ``w``: shape (len(omega), n, k)."""
+    n = A.shape[0]
+    S = 1j * np.asarray(omega, dtype=float)[:, None, None] * np.eye(n)[None] - A[None]
+    return np.linalg.solve(S, np.broadcast_to(M, (S.shape[0], *M.shape)))
+
+
+def plant_responses(model: ModalModel, omega) -> dict:
+    """SISO plant transfer functions of seed Eq. 2 on ``omega``: ``g_zw, g_zu, g_yw, g_yu``.
+
+    Returns a dict of complex arrays of shape (len(omega),) (first input/output of each).
+    """
+    X = _resolvent_times(model.A, np.hstack([model.Bw[:, :1], model.Bu[:, :1]]), omega)
+    zw, zu = (model.Cz[:1] @ X)[:, 0, 0], (model.Cz[:1] @ X)[:, 0, 1]
+    yw, yu = (model.Cy[:1] @ X)[:, 0, 0], (model.Cy[:1] @ X)[:, 0, 1]
+    return {"g_zw": zw, "g_zu": zu, "g_yw": yw, "g_yu": yu}
+
+
+def compensator_response(model: ModalModel, F, H, omega) -> np.ndarray:
+    """Seed Eq. 18 on the grid: ``F (jwI - A + Bu F + H Cy)^-1 H``, shape (len(omega),) (SISO)."""
+    Acl = model.A - model.Bu @ F - H @ model.Cy
+    X = _resolvent_times(Acl, H, omega)
+    return (F @ X)[:, 0, 0]
+
+
+def siso_compensator_form(model: ModalModel, F, H, omega) -> np.ndarray:
+    """Seed Eq. 24 from the open-loop resolvent ``Phi = (sI - A)^-1`` on the grid (SISO).
+
+    ``K = F Phi H / ((1 + Cy Phi H)(1 + F Phi Bu) - Cy Phi Bu F Phi H)``; equal to Eq. 18 for
+    any gains ``F`` (1 x n), ``H`` (n x 1).
+    """
+    X = _resolvent_times(model.A, np.hstack([H, model.Bu]), omega)
+    FPH, FPB = (F @ X)[:, 0, 0], (F @ X)[:, 0, 1]
+    CPH, CPB = (model.Cy @ X)[:, 0, 0], (model.Cy @ X)[:, 0, 1]
+    return FPH / ((1 + CPH) * (1 + FPB) - CPB * FPH)
+
+
+def low_gain_asymptote(model: ModalModel, F, omega, dominant_only: bool = False) -> np.ndarray:
+    """Seed Eqs. 26-28: ``K_LG = F Phi Bw / (Cy Phi Bw)`` (low noise, expensive control).
+
+    ``F`` is the expensive-control gain (Eq. 14, ``u = -F x``).  With ``dominant_only`` the
+    numerator keeps only the mode with the largest ``|F_qdot_i b_w_i|`` (Eq. 28): the compensator
+    is then a rate-feedback inversion of ``g_yw`` except for that mode.
+    """
+    Fe = np.array(F, dtype=float)
+    if dominant_only:
+        w_terms = np.abs(Fe[0, 1::2] * model.Bw[1::2, 0])
+        keep = int(np.argmax(w_terms))
+        mask = np.zeros_like(Fe)
+        mask[:, 2 * keep + 1] = 1.0
+        Fe = Fe * mask
+    X = _resolvent_times(model.A, model.Bw[:, :1], omega)
+    return (Fe @ X)[:, 0, 0] / (model.Cy[:1] @ X)[:, 0, 0]
+
+
+def high_gain_asymptote(model: ModalModel, rho: float, theta: float, omega) -> np.ndarray:
+    """Seed Eq. 29 with its signs determined (low noise, cheap control), SISO.
+
+    Substituting ``F -> sF Cz / sqrt(rho)`` (Eq. 16, ``sF = sign(Cz Bu)``) and
+    ``H -> sH Bw / sqrt(theta)`` (Eq. 17, ``sH = sign(Cy Bw)``) into Eq. 24 and dropping the
+    ``sqrt(rho theta)`` term gives
+
+        K_HG = g_zw / (sF sqrt(rho) g_yw + sH sqrt(theta) g_zu + (g_zu g_yw - g_yu g_zw)).
+
+    Needs relative degree one on both paths (``Cz Bu != 0``, ``Cy Bw != 0``).
+    """
+    czbu = float((model.Cz[:1] @ model.Bu[:, :1])[0, 0])
+    cybw = float((model.Cy[:1] @ model.Bw[:, :1])[0, 0])
+    if czbu == 0 or cybw == 0:
+        raise ValueError("Eq. 29 needs Cz Bu != 0 and Cy Bw != 0 (relative degree one)")
+    g = plant_responses(model, omega)
+    det = g["g_zu"] * g["g_yw"] - g["g_yu"] * g["g_zw"]
+    return g["g_zw"] / (
+        np.sign(czbu) * np.sqrt(rho) * g["g_yw"] + np.sign(cybw) * np.sqrt(theta) * g["g_zu"] + det
+    )
+
+
+def determinant(g: dict) -> np.ndarray:
+    """``g_zw g_yu - g_zu g_yw``: the determinant of the transfer matrix of seed Eq. 2."""
+    return g["g_zw"] * g["g_yu"] - g["g_zu"] * g["g_yw"]
+
+
+def closed_loop_performance(g: dict, K) -> np.ndarray:
+    """Seed Eq. 30: ``(g_zw)_CL = (g_zw + (g_zw g_yu - g_zu g_yw) K) / (1 + g_yu K)``.
+
+    For ``u = -K y``; ``g`` from :func:`plant_responses`, ``K`` on the same grid.
+    """
+    return (g["g_zw"] + determinant(g) * K) / (1 + g["g_yu"] * K)
