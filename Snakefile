@@ -34,6 +34,7 @@ include: "workflow/rules/models.smk"
 include: "workflow/rules/lq.smk"
 include: "workflow/rules/poles.smk"
 include: "workflow/rules/asymptotes.smk"
+include: "workflow/rules/lqg.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
 

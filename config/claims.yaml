@@ -537,3 +537,116 @@
   reference: 0.0
   tolerance: 1.0e-3
   reason: "Fitted over the bottom two decades; the noncollocated plant (g_yw zero at +4.4, nonminimum phase) is excluded here and shown in the report."
+
+# --- Campbell & Crawley Section IV: the LQG compensator ------------------------------------
+- id: lqg-eq24-identity
+  paper: campbell-crawley
+  equation: "Eqs. 18-24"
+  statement: "The SISO form (Eq. 24), built from the open-loop resolvent, equals the LQG compensator of Eq. 18 on the whole grid, for the low- and high-gain designs and for random gains."
+  kind: closed-form
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.identity_error_max
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "An algebraic identity (matrix inversion lemma); rounding of the batched solves near the lightly damped poles (conditioning ~1e3-1e5)."
+- id: lqg-eq18-sign
+  paper: campbell-crawley
+  equation: "Eq. 18 vs Eq. 5"
+  statement: "With F = K_lqr (u = -F x) the loop u = -K(s) y has exactly the LQR and Kalman poles (separation)."
+  kind: closed-form
+  erratum: "Eq. 18 (sI - A + B_u F + H C_y) is the LQG compensator only with u = -F x; with the seed's own Eq. 5 (F = -K_lqr) the compensator matrix becomes sI - A - B_u K + H C_y, unstable here."
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.eq18_pole_mismatch_max
+  reference: 0.0
+  tolerance: 1.0e-6
+  reason: "Relative distance of the closed-loop eigenvalues from the separation-principle poles; eigenvalues of the dense plant's nearly defective 12x12 closed loop are accurate to ~1e-8."
+- id: lqg-eq5-sign-unstable
+  paper: campbell-crawley
+  equation: "Eq. 18 with Eq. 5's F"
+  statement: "Eq. 18 read with Eq. 5's sign (F = -K_lqr) gives a compensator matrix with eigenvalues in the right half-plane on every plant."
+  kind: closed-form
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.eq18_eq5_sign_spectral_abscissa_min
+  range: [0.0, null]
+  reason: "A - B_u(-K) ... i.e. A + B_u K - H C_y adds negative damping; any positive value confirms the sign."
+- id: lqg-eq27-indices
+  paper: campbell-crawley
+  equation: "Eq. 27"
+  statement: "Eq. 27 with the product's damping and frequency indexed by j (prod_{j != i} (s^2 + 2 zeta_j omega_j s + omega_j^2)) equals Eq. 26 for the Eq. 14 gains."
+  kind: closed-form
+  erratum: "Eq. 27 prints zeta_i omega_i inside the product over j; read literally it misses Eq. 26 by a median of several percent (value of lqg-eq27-as-printed)."
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.eq27_error_max
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Both sides are the same rational function written over the common denominator prod_j d_j(s); rounding only."
+- id: lqg-eq27-as-printed
+  paper: campbell-crawley
+  equation: "Eq. 27"
+  statement: "Eq. 27 evaluated literally (zeta_i omega_i inside the product over j)."
+  kind: paper
+  reading: "the literal Eq. 27 differs from Eq. 26 by more than 1% (median over the grid) on every plant, so the index is a misprint."
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.eq27_as_printed_error_min
+  range: [0.01, null]
+  reason: "Smallest over plants of the median relative difference."
+- id: lqg-high-gain-rate
+  paper: campbell-crawley
+  equation: "Eq. 29"
+  statement: "With the signs determined (K_HG = g_zw / (sign(CzBu) sqrt(rho) g_yw + sign(CyBw) sqrt(theta) g_zu + g_zu g_yw - g_yu g_zw)), the high-gain asymptote converges to the exact compensator as rho = theta -> 0 at rate sqrt(rho) (the dropped sqrt(rho theta) term and the O(sqrt) corrections of Eqs. 16-17), minimum-phase g_yw."
+  kind: closed-form
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.high_gain_slope_minimum_phase_max_error
+  reference: 0.0
+  tolerance: 0.05
+  reason: "|fitted slope - 1/2| of the median error below crossover over the last two decades (rho = 1e-6..1e-8); the fit mixes the two O(sqrt(rho)) corrections, hence 0.05."
+- id: lqg-low-gain-after-crossover
+  paper: campbell-crawley
+  equation: "Eqs. 25-28"
+  statement: "\"because of its low gain, this asymptote can add insight to the high-frequency region of an LQG controller (after crossover)\""
+  kind: paper
+  reading: "low-noise, expensive design (rho = 1e6, theta = 1e-6) on the collocated two-mode plant: Eq. 26 within 5% (median) where the loop gain is below 1 (here: the whole band)."
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.plants.two_mode_collocated_rate.low_gain_error
+  range: [0.0, 0.05]
+  reason: "Median relative error of Eq. 26 against Eq. 18; on the noncollocated (nonminimum-phase g_yw) and dense plants it fails, as the assumptions of Eqs. 17 and 14 predict."
+- id: lqg-high-gain-before-crossover
+  paper: campbell-crawley
+  equation: "Eq. 29"
+  statement: "\"because of its high gain, this asymptote can add insight to the low-frequency region of an LQG controller (before crossover)\""
+  kind: paper
+  reading: "cheap, low-noise design (rho = theta = 1e-6) on the collocated two-mode plant: Eq. 29 within 5% (median) below the loop crossover."
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.plants.two_mode_collocated_rate.high_gain_error_below_crossover
+  range: [0.0, 0.05]
+  reason: "Median relative error below crossover; above crossover it is reported alongside (tens of percent)."
+- id: lqg-not-robust
+  paper: campbell-crawley
+  equation: "Introduction; Sec. IV.B"
+  statement: "\"linear quadratic controllers suffer from important weaknesses such as high order and low robustness\"; \"this type of control is quite nonrobust\""
+  kind: paper
+  reading: "the high-gain LQG design on the collocated two-mode plant has min_w |1 + L(jw)| < 0.5 (peak sensitivity above 2), while LQR state feedback guarantees >= 1."
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.plants.two_mode_collocated_rate.high_gain_min_return_difference
+  range: [null, 0.5]
+  reason: "min |1 + g_yu K| on the grid (extended to 1000 rad/s, past crossover); the low-gain designs stay near 1."
+- id: lqg-selection-insight
+  paper: campbell-crawley
+  equation: "Sec. IV.B, Conclusions"
+  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator ... it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
+  kind: paper
+  reading: "over the nine actuator/sensor pairs of the beam, the determinant size (median |g_zw g_yu - g_zu g_yw| / |g_zw|) ranks the pairs like their achieved LQG performance (closed-loop H2, rho = theta = 1e-2): Spearman correlation >= 0.5."
+  result:
+    files: [results/tables/lqg/selection.json]
+    key: summary.spearman
+  range: [0.5, null]
+  reason: "Positive correlation means: small determinant, better (smaller) closed-loop H2."

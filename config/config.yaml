@@ -86,6 +86,46 @@ plants:
     c_zqd: [-0.5]
     c_yq: [1.0]
     c_yqd: [-0.5]
+  two_mode_collocated_rate:
+    description: "Two modes, collocated rate sensor and rate performance (relative degree one on every path): the Section IV plant where Eqs. 16, 17 and 29 apply."
+    omega: [1.0, 3.0]
+    zeta: [0.01, 0.01]
+    b_u: [1.0, 0.7]
+    b_w: [0.5, 1.0]
+    c_zq: [0.0, 0.0]
+    c_zqd: [1.0, 0.5]
+    c_yq: [0.0, 0.0]
+    c_yqd: [1.0, 0.7]
+  two_mode_noncollocated_rate:
+    description: "As above with a non-collocated rate sensor: g_yw becomes nonminimum phase (a real zero in the right half-plane)."
+    omega: [1.0, 3.0]
+    zeta: [0.01, 0.01]
+    b_u: [1.0, 0.7]
+    b_w: [0.5, 1.0]
+    c_zq: [0.0, 0.0]
+    c_zqd: [1.0, 0.5]
+    c_yq: [0.0, 0.0]
+    c_yqd: [1.0, -0.7]
+  three_mode_dense_rate:
+    description: "Three modes 5% apart at 1% damping with collocated rate sensing and rate performance: the modally dense Section IV plant."
+    omega: [1.0, 1.05, 1.1]
+    zeta: [0.01, 0.01, 0.01]
+    b_u: [1.0, 0.8, 0.6]
+    b_w: [1.0, 1.0, 1.0]
+    c_zq: [0.0, 0.0, 0.0]
+    c_zqd: [1.0, 1.0, 1.0]
+    c_yq: [0.0, 0.0, 0.0]
+    c_yqd: [1.0, 0.8, 0.6]
+  beam_candidates:
+    description: "First four modes of a pinned beam (mode shapes sin(i pi x)); three candidate force actuators and three candidate rate sensors at x = 0.1, 0.3, 0.45, disturbance at x = 0.7, rate performance at x = 0.55: the actuator/sensor selection study."
+    omega: [1.0, 2.2, 3.7, 5.1]
+    zeta: [0.01, 0.01, 0.01, 0.01]
+    b_u: [[0.309017, 0.809017, 0.987688], [0.587785, 0.951057, 0.309017], [0.809017, 0.309017, -0.891007], [0.951057, -0.587785, -0.587785]]
+    b_w: [0.809017, -0.951057, 0.309017, 0.587785]
+    c_zq: [0.0, 0.0, 0.0, 0.0]
+    c_zqd: [0.987688, -0.309017, -0.891007, 0.587785]
+    c_yq: [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]
+    c_yqd: [[0.309017, 0.587785, 0.809017, 0.951057], [0.809017, 0.951057, 0.309017, -0.587785], [0.987688, 0.309017, -0.891007, -0.587785]]
   three_mode_two_input:
     description: "Three widely spaced lightly damped modes (0.5%) driven by two actuators: the multi-input structural example of the pole-assignment study."
     omega: [1.0, 5.0, 25.0]
@@ -128,6 +168,16 @@ asymptotes:
   cheap_rho: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 10}
   low_noise_plants: [single_mode_mixed, two_mode_collocated, two_mode_noncollocated]
   theta: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 5}
+
+# Campbell & Crawley Section IV: the LQG compensator and its asymptotes (Eqs. 18-30).
+lqg:
+  bode_plants: [two_mode_collocated_rate, two_mode_noncollocated_rate, three_mode_dense_rate]
+  omega: {min: 0.01, max: 1000.0, points: 600, per_mode: 200}
+  low_gain: {rho: 1.0e+6, theta: 1.0e-6}
+  high_gain: {rho: 1.0e-6, theta: 1.0e-6}
+  convergence_weights: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8]
+  selection_plant: beam_candidates
+  selection: {rho: 1.0e-2, theta: 1.0e-2}
 
 # LQR pole assignment with a nonnegative-definite weight (first note of the seed).
 # Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant

@@ -128,7 +128,7 @@ sections:
   - id: campbell-crawley
     title: "Campbell & Crawley: asymptotic LQ control for lightly damped structures"
     paper: campbell-crawley
-    status: "Section III (Eqs. 8-17) is regenerated below; Section IV (the LQG compensator, Eqs. 18-30) is open issue 4."
+    claim_prefix: "cc-"
     intro: |
       <p>Section III's asymptotes are implemented in <code>gncrepro.lq.asymptotes</code> (gains as K of
       u = &minus;Kx) and compared with the exact Riccati solution on the same plants and sweeps. For one mode
@@ -233,6 +233,70 @@ sections:
           results rather than hidden.
         code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
                src/gncrepro/figures/asymptotes.py]
+  - id: campbell-crawley-iv
+    title: "Campbell & Crawley, Section IV: the LQG compensator and its asymptotes"
+    paper: campbell-crawley
+    claim_prefix: "lqg-"
+    intro: |
+      <p><code>gncrepro.lq.lqg</code> evaluates the compensator of Eq. 18 (u = &minus;K(s)y with F = K<sub>lqr</sub>),
+      its SISO form Eq. 24, the low-gain asymptote (Eqs. 25-28) and the high-gain asymptote (Eq. 29) vectorised
+      over frequency grids dense around every mode, on rate-sensed, rate-performance plants (relative degree one,
+      where Eqs. 16, 17 and 29 apply). Eq. 24 equals Eq. 18 to {{ value('lqg-eq24-identity') | sci }}. Eq. 29's
+      &plusmn; signs follow from Eqs. 16-17: K<sub>HG</sub> = g<sub>zw</sub> / (sign(C<sub>z</sub>B<sub>u</sub>)&radic;&rho; g<sub>yw</sub>
+      + sign(C<sub>y</sub>B<sub>w</sub>)&radic;&theta; g<sub>zu</sub> + g<sub>zu</sub>g<sub>yw</sub> &minus; g<sub>yu</sub>g<sub>zw</sub>),
+      converging at rate &radic;&rho; (slope error {{ value('lqg-high-gain-rate') | sci }}).</p>
+      <p><b>Errata.</b> Eq. 18 is the LQG compensator only with u = &minus;Fx (then the loop has exactly the LQR and
+      Kalman poles, {{ value('lqg-eq18-sign') | sci }}); with Eq. 5's F = &minus;K its matrix has eigenvalues up to
+      {{ value('lqg-eq5-sign-unstable') | sci }} in the right half-plane. Eq. 27's product must run over
+      &zeta;<sub>j</sub>&omega;<sub>j</sub> (then it equals Eq. 26 to {{ value('lqg-eq27-indices') | sci }}); as printed
+      it is off by {{ (100 * value('lqg-eq27-as-printed')) | round(1) }}% or more.</p>
+      <p><b>Findings.</b> On the collocated plant the low-gain asymptote matches the low-gain design to
+      {{ (100 * value('lqg-low-gain-after-crossover')) | round(1) }}% (its loop gain stays below 1, so "after crossover"
+      is the whole band) and the high-gain asymptote matches the high-gain design below crossover to
+      {{ (100 * value('lqg-high-gain-before-crossover')) | round(2) }}% but not above it
+      ({{ (100 * result('results/tables/lqg/bode.json', 'summary.plants.two_mode_collocated_rate.high_gain_error_above_crossover')) | round(0) | int }}%),
+      as the seed says. With a non-collocated sensor g<sub>yw</sub> is nonminimum phase and both asymptotes fail; on
+      the dense plant the low-gain asymptote inherits Eq. 14's failure. Robustness: the high-gain LQG loops come
+      within {{ value('lqg-not-robust') | sci }} (collocated) and
+      {{ result('results/tables/lqg/bode.json', 'summary.plants.two_mode_noncollocated_rate.high_gain_min_return_difference') | sci }}
+      (non-collocated) of &minus;1 (min |1 + L|), against &ge; 1 guaranteed for LQR state feedback; the low-gain designs
+      stay at {{ result('results/tables/lqg/bode.json', 'summary.low_gain_min_return_difference_min') | sci(3) }} or more.
+      The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
+      closed-loop H2 with a Spearman correlation of only {{ value('lqg-selection-insight') | sci }}.</p>
+    figures:
+      - id: lqg_bode
+        alt: "Bode magnitude of the exact LQG compensator and its asymptotes with errors in dB"
+        caption: |
+          <b>The asymptotes describe the compensator where the seed says they do, on minimum-phase plants.</b>
+          Exact LQG compensator (Eq. 18, black), Eq. 24 (circles, on top of it), the low-gain asymptote Eq. 26 (dashed)
+          and its dominant-mode form Eq. 28 (dotted) for &rho; = 10<sup>6</sup>, &theta; = 10<sup>-6</sup>, and the
+          high-gain asymptote Eq. 29 (dashed) for &rho; = &theta; = 10<sup>-6</sup>; below each, the error in dB; green:
+          the loop crossover |g<sub>yu</sub>K| = 1.
+        code: [workflow/scripts/lqg_study.py, src/gncrepro/lq/lqg.py, src/gncrepro/studies/lqg.py,
+               src/gncrepro/figures/lqg.py]
+      - id: lqg_convergence
+        alt: "median asymptote error against the weights"
+        caption: |
+          <b>Convergence toward the limits.</b> Median error of the low-gain asymptote after crossover (&rho; = 1/w,
+          &theta; = w) and of the high-gain asymptote before crossover (&rho; = &theta; = w) as w &rarr; 0. The high-gain
+          error falls as &radic;w on the minimum-phase plants; neither converges on the non-collocated plant.
+        code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
+      - id: lqg_closed_loop
+        alt: "open- and closed-loop disturbance to performance responses"
+        caption: |
+          <b>Eq. 30: how the loop reduces z/w.</b> Top: open-loop g<sub>zw</sub> and the closed loop of the low- and
+          high-gain designs. Bottom (high-gain design): the numerator g<sub>zw</sub> + det&middot;K, the denominator
+          1 + g<sub>yu</sub>K and the determinant. Where the determinant is small the reduction comes from the high loop
+          gain; where it is large, from the subtraction in the numerator, the nonrobust mechanism the seed warns of.
+        code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
+      - id: lqg_selection
+        alt: "determinant size against achieved closed-loop H2 for nine actuator/sensor pairs"
+        caption: |
+          <b>Actuator/sensor selection by the determinant: a weak guide here.</b> Each point is an actuator/sensor pair
+          of the pinned beam (a: actuator, s: sensor): the size of the determinant g<sub>zw</sub>g<sub>yu</sub> &minus;
+          g<sub>zu</sub>g<sub>yw</sub> against the closed-loop H2 norm an LQG design achieves at &rho; = &theta; = 10<sup>-2</sup>
+          (relative to open loop). Spearman rank correlation {{ value('lqg-selection-insight') | sci }}.
+        code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether

@@ -87,3 +87,42 @@ def test_low_gain_asymptote_converges(rate_plant):
         Kl = lqg.low_gain_asymptote(rate_plant, asy.expensive_gain_damped(rate_plant, rho), OMEGA)
         errs.append(np.median(np.abs(Kl - Kw) / np.abs(Kw)))
     assert errs[2] < errs[0]
+
+
+def test_bode_study_findings(rate_plant):
+    from gncrepro.studies import lqg as sl
+
+    om = sl.mode_dense_grid(rate_plant, 0.01, 1000.0, 300, 100)
+    t = sl.bode_study(
+        rate_plant,
+        om,
+        {"rho": 1e6, "theta": 1e-6},
+        {"rho": 1e-6, "theta": 1e-6},
+        [1e-4, 1e-5, 1e-6, 1e-7, 1e-8],
+    )
+    assert t["identity_error_max"] < 1e-10
+    assert t["eq18_pole_mismatch"] < 1e-8 and t["eq18_eq5_sign_spectral_abscissa"] > 0
+    assert t["eq27_error"] < 1e-10 < 0.01 < t["eq27_as_printed_error"]
+    # collocated rate plant: high-gain asymptote holds before crossover, not after
+    assert t["high"]["median_error_below_crossover"] < 0.02
+    assert t["high"]["median_error_above_crossover"] > 0.1
+    assert abs(t["convergence"]["high_gain_slope"] - 0.5) < 0.05  # sqrt(rho) rate
+    # the high-gain LQG loop passes close to -1; the low-gain loop does not
+    assert t["high"]["min_return_difference"] < 0.5 < t["low"]["min_return_difference"]
+
+
+def test_selection_study_shapes():
+    from gncrepro.studies import lqg as sl
+
+    m = modal_model(
+        [1.0, 2.2],
+        [0.01, 0.01],
+        [[1.0, 0.5], [0.3, -0.8]],
+        b_w=[0.7, 0.2],
+        c_zqd=[1.0, 0.4],
+        c_yqd=[[1.0, 0.3], [0.5, -0.8]],
+    )
+    r = sl.selection_study(m, np.logspace(-1, 1, 200), 1e-2, 1e-2)
+    assert len(r["pairs"]) == 4
+    assert all(0 < p["h2_ratio"] < 1 for p in r["pairs"])  # feedback reduces the H2 norm
+    assert -1 <= r["spearman"] <= 1

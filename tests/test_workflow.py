@@ -70,7 +70,8 @@ def project(root, tmp_path_factory):
 
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
-    assert jobs["model"] == 9
+    assert jobs["model"] == 13
+    assert jobs["lqg_study"] == 2 and jobs["plot_lqg"] == 4
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (

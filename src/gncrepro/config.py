@@ -173,6 +173,43 @@ def _cross_checks(cfg: dict) -> list[str]:
                     problems.append(f"{study}.{key}: min ({lo}) must be < max ({hi})")
     problems += _pole_example_checks(cfg, plants)
     problems += _asymptote_checks(cfg, plants)
+    problems += _lqg_checks(cfg, plants)
+    return problems
+
+
+def _lqg_checks(cfg: dict, plants: dict) -> list[str]:
+    problems: list[str] = []
+    sect = cfg.get("lqg")
+    if not isinstance(sect, dict):
+        return problems
+    names = ", ".join(sorted(plants))
+
+    def n_out(p, key):
+        v = p.get(key)
+        if not isinstance(v, list) or not v:
+            return 0
+        return len(v) if isinstance(v[0], list) else 1
+
+    def n_in(p):
+        v = p.get("b_u", [])
+        return len(v[0]) if v and isinstance(v[0], list) else 1
+
+    for i, pname in enumerate(sect.get("bode_plants", []) or []):
+        where = f"lqg.bode_plants[{i}] = {pname!r}"
+        if pname not in plants:
+            problems.append(f"{where}: unknown plant (allowed: one of {names})")
+            continue
+        p = plants[pname]
+        if n_in(p) != 1 or max(n_out(p, "c_yq"), n_out(p, "c_yqd")) != 1:
+            problems.append(f"{where}: Section IV's SISO forms need one input and one sensor")
+        if any(z <= 0 for z in p["zeta"]):
+            problems.append(f"{where}: every mode must be damped (zeta > 0)")
+    sp = sect.get("selection_plant")
+    if sp is not None and sp not in plants:
+        problems.append(f"lqg.selection_plant = {sp!r}: unknown plant (allowed: one of {names})")
+    om = sect.get("omega")
+    if isinstance(om, dict) and om.get("min", 0) >= om.get("max", 1):
+        problems.append(f"lqg.omega: min ({om['min']}) must be < max ({om['max']})")
     return problems
 
 

@@ -172,7 +172,12 @@ def build_report(
                     "code": fig.get("code", []),
                 }
             )
-        claims = [c for c in checks_doc["claims"] if c["paper"] == sec.get("paper")]
+        prefix = sec.get("claim_prefix", "")
+        claims = [
+            c
+            for c in checks_doc["claims"]
+            if c["paper"] == sec.get("paper") and c["id"].startswith(prefix)
+        ]
         rendered_sections.append(
             {
                 "id": sec["id"],

@@ -40,5 +40,26 @@ def as_cfg(wc):
     return {k: AS[k] for k in AS_STUDIES[wc.study][1]}
 
 
+# Section IV figures -> the table each one reads
+LQG_FIGURES = {"bode": "bode", "convergence": "bode", "closed_loop": "bode",
+               "selection": "selection"}
+
+
+LQG_KEYS = {
+    "bode": ["bode_plants", "omega", "low_gain", "high_gain", "convergence_weights"],
+    "selection": ["selection_plant", "selection", "omega"],
+}
+
+
+def lqg_cfg(wc):
+    return {k: config["lqg"][k] for k in LQG_KEYS[wc.study]}
+
+
+def lqg_models(wc):
+    cfg = config["lqg"]
+    names = cfg["bode_plants"] if wc.study == "bode" else [cfg["selection_plant"]]
+    return [f"results/models/{p}.json" for p in sorted(set(names))]
+
+
 wildcard_constraints:
     plant="|".join(PLANTS),

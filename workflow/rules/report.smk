@@ -11,6 +11,7 @@ FIGURES = {
         f"asymptotes_{s}": f"results/figures/asymptotes_{s}.svg"
         for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
     },
+    **{f"lqg_{f}": f"results/figures/lqg_{f}.svg" for f in LQG_FIGURES},
 }
 
 

@@ -54,6 +54,14 @@ $defs:
       type: number
       minimum: 0
       exclusiveMaximum: 1
+  design:
+    description: an LQG design's weights
+    type: object
+    additionalProperties: false
+    required: [rho, theta]
+    properties:
+      rho: {type: number, exclusiveMinimum: 0, description: "control weight rho, a number > 0"}
+      theta: {type: number, exclusiveMinimum: 0, description: "sensor-noise intensity theta, a number > 0"}
   pole_example:
     description: >
       a pole-assignment example: either 'plant' (a name under 'plants'; its A and Bu are
@@ -233,6 +241,44 @@ properties:
       theta:
         $ref: "#/$defs/weight_range"
         default: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 5}
+  lqg:
+    description: Campbell & Crawley Section IV studies (the LQG compensator and its asymptotes)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      bode_plants:
+        $ref: "#/$defs/plant_list"
+        default: [two_mode_collocated_rate, two_mode_noncollocated_rate, three_mode_dense_rate]
+      omega:
+        description: frequency grid, log-spaced from min to max (rad/s) plus points around each mode
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          min: {type: number, exclusiveMinimum: 0, default: 0.01, description: "lowest frequency, rad/s, a number > 0"}
+          max: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "highest frequency, rad/s, a number > min"}
+          points: {type: integer, minimum: 10, maximum: 100000, default: 600, description: "log-spaced points, an integer from 10 to 100000"}
+          per_mode: {type: integer, minimum: 0, maximum: 100000, default: 200, description: "extra points around each mode, an integer from 0 to 100000"}
+      low_gain:
+        $ref: "#/$defs/design"
+        default: {rho: 1.0e+6, theta: 1.0e-6}
+      high_gain:
+        $ref: "#/$defs/design"
+        default: {rho: 1.0e-6, theta: 1.0e-6}
+      convergence_weights:
+        description: weights w of the convergence sweep (low gain rho = 1/w, theta = w; high gain rho = theta = w), each a number > 0
+        type: array
+        minItems: 3
+        items: {type: number, exclusiveMinimum: 0, description: "a weight, a number > 0"}
+        default: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8]
+      selection_plant:
+        description: the name of a plant under 'plants' with several candidate inputs and sensors
+        type: string
+        default: beam_candidates
+      selection:
+        $ref: "#/$defs/design"
+        default: {rho: 1.0e-2, theta: 1.0e-2}
   pole_assignment:
     description: LQR pole assignment with a nonnegative-definite weight
     type: object
