@@ -246,8 +246,8 @@ sections:
       + sign(C<sub>y</sub>B<sub>w</sub>)&radic;&theta; g<sub>zu</sub> + g<sub>zu</sub>g<sub>yw</sub> &minus; g<sub>yu</sub>g<sub>zw</sub>),
       converging at rate &radic;&rho; (slope error {{ value('lqg-high-gain-rate') | sci }}).</p>
       <p><b>Errata.</b> Eq. 18 is the LQG compensator only with u = &minus;Fx (then the loop has exactly the LQR and
-      Kalman poles, {{ value('lqg-eq18-sign') | sci }}); with Eq. 5's F = &minus;K its matrix has eigenvalues up to
-      {{ value('lqg-eq5-sign-unstable') | sci }} in the right half-plane. Eq. 27's product must run over
+      Kalman poles, {{ value('lqg-eq18-sign') | sci }}); with Eq. 5's F = &minus;K its matrix has an eigenvalue at
+      least {{ value('lqg-eq5-sign-unstable') | sci }} into the right half-plane on every plant. Eq. 27's product must run over
       &zeta;<sub>j</sub>&omega;<sub>j</sub> (then it equals Eq. 26 to {{ value('lqg-eq27-indices') | sci }}); as printed
       it is off by {{ (100 * value('lqg-eq27-as-printed')) | round(1) }}% or more.</p>
       <p><b>Findings.</b> On the collocated plant the low-gain asymptote matches the low-gain design to
@@ -256,12 +256,28 @@ sections:
       {{ (100 * value('lqg-high-gain-before-crossover')) | round(2) }}% but not above it
       ({{ (100 * result('results/tables/lqg/bode.json', 'summary.plants.two_mode_collocated_rate.high_gain_error_above_crossover')) | round(0) | int }}%),
       as the seed says. With a non-collocated sensor g<sub>yw</sub> is nonminimum phase and both asymptotes fail; on
-      the dense plant the low-gain asymptote inherits Eq. 14's failure. Robustness: the high-gain LQG loops come
+      the dense plant the low-gain asymptote inherits Eq. 14's failure, while Eq. 25 (low noise only, exact F) still
+      holds there ({{ result('results/tables/lqg/bode.json', 'plants.three_mode_dense_rate.low_eq25_median_error') | sci }}
+      median error; collocated {{ result('results/tables/lqg/bode.json', 'plants.two_mode_collocated_rate.low_eq25_median_error') | sci }}). Robustness: the high-gain LQG loops come
       within {{ value('lqg-not-robust') | sci }} (collocated) and
       {{ result('results/tables/lqg/bode.json', 'summary.plants.two_mode_noncollocated_rate.high_gain_min_return_difference') | sci }}
       (non-collocated) of &minus;1 (min |1 + L|), against &ge; 1 guaranteed for LQR state feedback; the low-gain designs
       stay at {{ result('results/tables/lqg/bode.json', 'summary.low_gain_min_return_difference_min') | sci(3) }} or more.
-      The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
+      Margins of each design and of each asymptote used as the controller (loop g<sub>yu</sub>K on the grid;
+      "inf": no crossing):</p>
+      <table>
+      <tr><th>plant</th><th>design</th><th>gain margin</th><th>phase margin (deg)</th><th>min |1 + L|</th>
+      <th>asymptote's gain margin</th><th>asymptote's phase margin (deg)</th></tr>
+      {% for name, t in result('results/tables/lqg/bode.json', 'plants').items() %}{% for key in ('low', 'high') %}
+      <tr><td><code>{{ name }}</code></td><td>{{ key }} gain</td>
+      <td class="num">{{ t[key].margins.gain_margin | sci if t[key].margins.gain_margin is not none else 'inf' }}</td>
+      <td class="num">{{ t[key].margins.phase_margin_deg | sci if t[key].margins.phase_margin_deg is not none else 'inf' }}</td>
+      <td class="num">{{ t[key].min_return_difference | sci }}</td>
+      <td class="num">{{ t[key].margins_asym.gain_margin | sci if t[key].margins_asym.gain_margin is not none else 'inf' }}</td>
+      <td class="num">{{ t[key].margins_asym.phase_margin_deg | sci if t[key].margins_asym.phase_margin_deg is not none else 'inf' }}</td></tr>
+      {% endfor %}{% endfor %}
+      </table>
+      <p>The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
       closed-loop H2 with a Spearman correlation of only {{ value('lqg-selection-insight') | sci }}.</p>
     figures:
       - id: lqg_bode

@@ -15,18 +15,18 @@ def _db(x):
 
 
 def plot_bode(table: dict):
-    """Exact LQG K(jw) vs Eq. 24 and the asymptotes, with the error in dB, per plant."""
+    """Exact LQG K(jw) vs Eq. 24 and the asymptotes: magnitude, phase and error, per plant."""
     apply_style()
     plants = table["plants"]
     n = len(plants)
     fig, axes = plt.subplots(
-        4, n, figsize=(3.6 * n, 9.6), squeeze=False, layout="constrained", sharex="col"
+        6, n, figsize=(3.6 * n, 13.0), squeeze=False, layout="constrained", sharex="col"
     )
     for col, (name, t) in enumerate(plants.items()):
         w = float_array(t["omega"])
         for row0, key, asym_label in (
             (0, "low", "Eq. 26 (low gain)"),
-            (2, "high", "Eq. 29 (high gain)"),
+            (3, "high", "Eq. 29 (high gain)"),
         ):
             d = t[key]
             ax = axes[row0, col]
@@ -50,13 +50,20 @@ def plot_bode(table: dict):
                     color="tab:blue",
                     label="Eq. 28 (dominant mode)",
                 )
-            if np.isfinite(d["crossover"] if d["crossover"] is not None else np.nan):
-                for r in (row0, row0 + 1):
-                    axes[r, col].axvline(d["crossover"], color="tab:green", lw=0.8)
-            ax.set_ylabel(f"|K| (dB), rho={d['rho']:.0e}, theta={d['theta']:.0e}")
+            wc = d["crossover"]
+            if wc is not None and np.isfinite(wc):
+                for r in range(row0, row0 + 3):
+                    axes[r, col].axvline(wc, color="tab:green", lw=0.8)
+            ax.set_ylabel(f"|K| (dB)\nrho={d['rho']:.0e}, theta={d['theta']:.0e}")
             ax.set_title(name if row0 == 0 else "", fontsize=8)
             ax.legend(fontsize=6.5, loc="best")
             ax = axes[row0 + 1, col]
+            ax.semilogx(w, float_array(d["phase_deg"]), "k-")
+            ax.semilogx(w, float_array(d["phase_asym_deg"]), "--", color="tab:red")
+            ax.set_ylim(-180, 180)
+            ax.set_yticks([-180, -90, 0, 90, 180])
+            ax.set_ylabel("phase of K (deg)")
+            ax = axes[row0 + 2, col]
             ax.semilogx(w, float_array(d["err_db"]), color="tab:red", label="asymptote")
             if key == "low":
                 ax.semilogx(
@@ -64,12 +71,12 @@ def plot_bode(table: dict):
                 )
             ax.axhline(0, color="k", lw=0.6)
             ax.set_ylim(-20, 20)
-            ax.set_ylabel("error (dB)")
-        axes[3, col].set_xlabel("frequency w (rad/s)")
+            ax.set_ylabel("magnitude error (dB)")
+        axes[5, col].set_xlabel("frequency w (rad/s)")
     fig.suptitle(
-        "LQG compensator K(jw): Eq. 24 equals Eq. 18; the low-gain asymptote (top) and "
-        "the high-gain asymptote (bottom) against the exact compensator\n(green line: "
-        "loop crossover |g_yu K| = 1)",
+        "LQG compensator K(jw): Eq. 24 equals Eq. 18; the low-gain asymptote (top three "
+        "rows) and the high-gain asymptote (bottom three) against the exact compensator"
+        "\n(green line: loop crossover |g_yu K| = 1)",
         fontsize=9,
     )
     return fig

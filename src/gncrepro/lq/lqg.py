@@ -97,13 +97,21 @@ def siso_compensator_form(model: ModalModel, F, H, omega) -> np.ndarray:
     return FPH / ((1 + CPH) * (1 + FPB) - CPB * FPH)
 
 
-def low_gain_asymptote(model: ModalModel, F, omega, dominant_only: bool = False) -> np.ndarray:
-    """Seed Eqs. 26-28: ``K_LG = F Phi Bw / (Cy Phi Bw)`` (low noise, expensive control).
+def low_gain_asymptote(
+    model: ModalModel, F, omega, dominant_only: bool = False, form: str = "eq26"
+) -> np.ndarray:
+    """Seed Eqs. 25-28, the low-gain (low-noise) asymptotes on the grid, SISO, ``u = -K y``.
 
-    ``F`` is the expensive-control gain (Eq. 14, ``u = -F x``).  With ``dominant_only`` the
-    numerator keeps only the mode with the largest ``|F_qdot_i b_w_i|`` (Eq. 28): the compensator
-    is then a rate-feedback inversion of ``g_yw`` except for that mode.
+    ``form="eq25"``: low noise only (Eq. 17's ``H -> Bw W / sqrt(theta)`` in Eq. 24; ``W``
+    cancels), any ``F``:
+    ``F Phi Bw / (Cy Phi Bw + Cy Phi Bw F Phi Bu - Cy Phi Bu F Phi Bw)``.
+    ``form="eq26"`` (default): additionally expensive control, the ``F`` terms of the
+    denominator dropped: ``K_LG = F Phi Bw / (Cy Phi Bw)``, with ``F`` from Eq. 14 (``u = -F x``).
+    ``dominant_only`` keeps in the numerator only the mode with the largest
+    ``|F_qdot_i b_w_i|`` (Eq. 28): a rate-feedback inversion of ``g_yw`` except that mode.
     """
+    if form not in ("eq25", "eq26"):
+        raise ValueError(f"form must be 'eq25' or 'eq26', got {form!r}")
     Fe = np.array(F, dtype=float)
     if dominant_only:
         w_terms = np.abs(Fe[0, 1::2] * model.Bw[1::2, 0])
@@ -111,8 +119,12 @@ def low_gain_asymptote(model: ModalModel, F, omega, dominant_only: bool = False)
         mask = np.zeros_like(Fe)
         mask[:, 2 * keep + 1] = 1.0
         Fe = Fe * mask
-    X = _resolvent_times(model.A, model.Bw[:, :1], omega)
-    return (Fe @ X)[:, 0, 0] / (model.Cy[:1] @ X)[:, 0, 0]
+    X = _resolvent_times(model.A, np.hstack([model.Bw[:, :1], model.Bu[:, :1]]), omega)
+    FPW, FPB = (Fe @ X)[:, 0, 0], (Fe @ X)[:, 0, 1]
+    CPW, CPB = (model.Cy[:1] @ X)[:, 0, 0], (model.Cy[:1] @ X)[:, 0, 1]
+    if form == "eq25":
+        return FPW / (CPW + CPW * FPB - CPB * FPW)
+    return FPW / CPW
 
 
 def high_gain_asymptote(model: ModalModel, rho: float, theta: float, omega) -> np.ndarray:

@@ -112,6 +112,10 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             Ka = lqg.low_gain_asymptote(model, F14, omega)
             Ka28 = lqg.low_gain_asymptote(model, F14, omega, dominant_only=True)
             out["low_eq28"] = Ka28
+            F_lqg = lqg.lqg_gains(model, d["rho"], d["theta"])[0]
+            Ka25 = lqg.low_gain_asymptote(model, F_lqg, omega, form="eq25")
+            out["low_eq25_err_db"] = 20 * np.log10(np.abs(Ka25) / np.abs(K18))
+            out["low_eq25_median_error"] = float(np.median(_rel(Ka25, K18)))
             out["low_eq28_err_db"] = 20 * np.log10(np.abs(Ka28) / np.abs(K18))
         else:
             Ka = lqg.high_gain_asymptote(model, d["rho"], d["theta"], omega)
@@ -128,6 +132,8 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             "K_asym": Ka,
             "identity_error": float(np.max(_rel(K24, K18))),
             "err_db": 20 * np.log10(np.abs(Ka) / np.abs(K18)),
+            "phase_deg": np.degrees(np.angle(K18)),
+            "phase_asym_deg": np.degrees(np.angle(Ka)),
             "phase_err_deg": np.degrees(np.angle(Ka / K18)),
             "crossover": wc,
             "median_error_above_crossover": float(np.median(err[above])) if above.any() else None,
