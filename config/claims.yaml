@@ -82,7 +82,7 @@
     reduce: max
   reference: 0.0
   tolerance: 1.0e-3
-  reason: "Largest |fitted log-log slope - predicted slope| over the top decade of rho. The next-order term is relatively beta / (z w)^2 <= 4e-4 at rho = 1e7 and z = 0.5%; 1e-3 bounds it."
+  reason: "Largest |fitted log-log slope - predicted slope| over the top decade of rho. The next-order term is relatively kappa^2/4 = beta s / (4 z w)^2 = 2.5e-4 at rho = 1e7 and z = 0.5%; 1e-3 bounds it."
 - id: root-locus-expensive-asymptote
   paper: backbone
   equation: "limit rho -> inf; Eq. 14"
@@ -94,7 +94,7 @@
     reduce: max
   reference: 0.0
   tolerance: 1.0e-3
-  reason: "|measured / predicted - 1| at rho = 1e8; the neglected terms are O(beta / (z w)^2) = 4e-5 for z = 0.5% (O(sqrt(beta)) = 1e-4 relative for z = 0)."
+  reason: "|measured / predicted - 1| at rho = 1e8; the neglected terms are O(kappa^2/4) = beta s / (4 z w)^2 = 2.5e-5 for z = 0.5% and a position output (O(sqrt(beta)) = 1e-4 relative for z = 0)."
 - id: root-locus-cheap-finite-rate
   paper: backbone
   equation: "limit rho -> 0"
@@ -420,7 +420,7 @@
   equation: "Sec. III.A"
   statement: "\"In the lightly damped case (1%), Eq. (14) predicts the LQR gain to the same accuracy for only a 1-1.5% range of damping.\""
   kind: paper
-  reading: "at the rho where Eq. 14 first reaches 5% accuracy for a 1% plant, the window of open-loop damping with < 5% gain-vector error ends between 1.4% and 1.6% for some output."
+  reading: "at the rho where Eq. 14 first reaches 5% accuracy for a 1% plant, the window of open-loop damping with < 5% gain-vector error ends between 1.4% and 1.6%, taking the narrowest window over the three outputs."
   result:
     files: [results/tables/asymptotes/readings.json]
     key: readings.B.open_loop_vec.hi_min
@@ -481,7 +481,7 @@
     files: [results/tables/asymptotes/hankel.json]
     key: summary.three_mode_spaced.order_agrees
   range: [1, 1]
-  reason: "1 = the orders agree for every mode."
+  reason: "1 = the orders agree for every mode (a mode never damped to twice its open-loop value counts as last). On the configured plants the HSV order is also the frequency order, so this check cannot tell 'largest HSV first' from 'lowest frequency first'."
 - id: cc-eq16-cheap
   paper: campbell-crawley
   equation: "Eq. 16"
@@ -633,12 +633,12 @@
   equation: "Introduction; Sec. IV.B"
   statement: "\"linear quadratic controllers suffer from important weaknesses such as high order and low robustness\"; \"this type of control is quite nonrobust\""
   kind: paper
-  reading: "the high-gain LQG design on the collocated two-mode plant has min_w |1 + L(jw)| < 0.5 (peak sensitivity above 2), while LQR state feedback guarantees >= 1."
+  reading: "the high-gain LQG designs (rho = theta = 1e-6) have min_w |1 + L(jw)| < 0.5 (peak sensitivity above 2) on the two-mode plants (collocated value shown; the others in the report), while LQR state feedback guarantees >= 1."
   result:
     files: [results/tables/lqg/bode.json]
     key: summary.plants.two_mode_collocated_rate.high_gain_min_return_difference
   range: [null, 0.5]
-  reason: "min |1 + g_yu K| on the grid (extended to 1000 rad/s, past crossover); the low-gain designs stay near 1."
+  reason: "min |1 + g_yu K| on the grid (to 1e4 rad/s, past every crossover); the low-gain designs stay near 1."
 - id: lqg-selection-insight
   paper: campbell-crawley
   equation: "Sec. IV.B, Conclusions"

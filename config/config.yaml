@@ -67,7 +67,7 @@ plants:
     c_yq: [1.0, 0.7]
     c_yqd: [0.0, 0.0]
   two_mode_noncollocated:
-    description: "Two modes, sensor not collocated (mode shapes of opposite sign at the sensor): g_yu has no finite zeros."
+    description: "Two modes, sensor not collocated (mode shapes of opposite sign at the sensor): the zeros of g_yu lie above both modes instead of alternating with them."
     omega: [1.0, 3.0]
     zeta: [0.01, 0.01]
     b_u: [1.0, 0.7]
@@ -117,7 +117,7 @@ plants:
     c_yq: [0.0, 0.0, 0.0]
     c_yqd: [1.0, 0.8, 0.6]
   beam_candidates:
-    description: "First four modes of a pinned beam (mode shapes sin(i pi x)); three candidate force actuators and three candidate rate sensors at x = 0.1, 0.3, 0.45, disturbance at x = 0.7, rate performance at x = 0.55: the actuator/sensor selection study."
+    description: "Four modes of a beam-like structure with mode shapes sin(i pi x) and frequencies 1, 2.2, 3.7, 5.1 (not a uniform beam's); three candidate force actuators and three candidate rate sensors at x = 0.1, 0.3, 0.45, disturbance at x = 0.7, rate performance at x = 0.55: the actuator/sensor selection study."
     omega: [1.0, 2.2, 3.7, 5.1]
     zeta: [0.01, 0.01, 0.01, 0.01]
     b_u: [[0.309017, 0.809017, 0.987688], [0.587785, 0.951057, 0.309017], [0.809017, 0.309017, -0.891007], [0.951057, -0.587785, -0.587785]]
@@ -172,7 +172,7 @@ asymptotes:
 # Campbell & Crawley Section IV: the LQG compensator and its asymptotes (Eqs. 18-30).
 lqg:
   bode_plants: [two_mode_collocated_rate, two_mode_noncollocated_rate, three_mode_dense_rate]
-  omega: {min: 0.01, max: 1000.0, points: 600, per_mode: 200}
+  omega: {min: 0.01, max: 1.0e+4, points: 800, per_mode: 200}
   low_gain: {rho: 1.0e+6, theta: 1.0e-6}
   high_gain: {rho: 1.0e-6, theta: 1.0e-6}
   convergence_weights: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8]

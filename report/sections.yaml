@@ -26,13 +26,12 @@ sections:
           Schur solution is not.</b> Relative error of the LQR gain of one mode against the
           closed form, gncrepro's <code>lqr</code> (solid, largest
           {{ value('riccati-lqr-gain-closed-form') | sci }}) and <code>control.lqr</code> (dashed,
-          the call a user would make; largest error
+          the call a user would make; without slycot it is scipy's Schur solve, unrefined; largest error
           {{ [result('results/tables/riccati_check/single_mode_position.json', 'summary.max_python_control_gain_error'),
               result('results/tables/riccati_check/single_mode_velocity.json', 'summary.max_python_control_gain_error'),
               result('results/tables/riccati_check/single_mode_mixed.json', 'summary.max_python_control_gain_error')] | max | sci }}),
-          for damping 0 to 10% (colour). The Schur solution alone drifts at both ends: for the undamped
-          mode at large &rho; and for every mode at very small &rho;, while its normalised residual stays
-          small. A residual alone does not certify the gain; the layer therefore refines with Newton
+          for damping 0 to 10% (colour). The unrefined Schur solution drifts for the undamped mode at large
+          &rho; and, less, at very small &rho;, while its normalised residual stays small. A residual alone does not certify the gain; the layer therefore refines with Newton
           steps and is checked against the closed form. Exact agreement is drawn at 10<sup>-17</sup>.
         code: [workflow/scripts/riccati_check.py, src/gncrepro/studies/riccati_check.py,
                src/gncrepro/figures/riccati_check.py]
@@ -165,7 +164,8 @@ sections:
       "Eq. (14) ... for only a 1-1.5% range" does not reproduce under any reading computed: in closed-loop
       damping Eq. 14 stays within 5% only from 1% to {{ (100 * value('cc-statement-b-closed-loop')) | round(3) }}%
       (the uniform form predicts &zeta;&radic;1.2 = 1.095%); in open-loop damping the window ends at
-      {{ (100 * value('cc-statement-b-open-loop')) | round(2) }}% (position output) or later.</p>
+      {{ (100 * value('cc-statement-b-open-loop')) | round(2) }}% at the earliest (position output, gain-vector error)
+      and is open-ended for the velocity-gain error.</p>
     figures:
       - id: asymptotes_expensive
         alt: "errors of Eq. 11, Eq. 14 and the uniform approximation against rho and kappa"
@@ -204,11 +204,11 @@ sections:
         alt: "Hankel singular values exact vs Eq. 15, closed-loop damping per mode"
         caption: |
           <b>Eq. 15 gives the Hankel singular value, and the LQR damps the largest-HSV mode first.</b> Top:
-          exact HSVs (&#9675;, two per lightly damped mode) and Eq. 15 (bars), accurate for spaced modes
+          exact HSVs (&#9675;, two per lightly damped mode) and Eq. 15 (black dashes), accurate for spaced modes
           ({{ value('cc-eq15-power') | sci }}) but not for dense ones
           ({{ result('results/tables/asymptotes/hankel.json', 'summary.three_mode_dense.max_hsv_rel_error') | sci }}).
-          Bottom: each mode's closed-loop damping as &rho; decreases (right to left); the order in which the
-          modes are damped follows the HSVs.
+          Bottom: each mode's closed-loop damping as &rho; decreases (left to right); the order in which the
+          modes are damped follows the HSVs (on these plants also the order of the frequencies).
         code: [workflow/scripts/asymptote_study.py, src/gncrepro/studies/asymptotes.py,
                src/gncrepro/figures/asymptotes.py]
       - id: asymptotes_cheap
@@ -256,25 +256,28 @@ sections:
       {{ (100 * value('lqg-high-gain-before-crossover')) | round(2) }}% but not above it
       ({{ (100 * result('results/tables/lqg/bode.json', 'summary.plants.two_mode_collocated_rate.high_gain_error_above_crossover')) | round(0) | int }}%),
       as the seed says. With a non-collocated sensor g<sub>yw</sub> is nonminimum phase and both asymptotes fail; on
-      the dense plant the low-gain asymptote inherits Eq. 14's failure, while Eq. 25 (low noise only, exact F) still
+      the dense plant (minimum phase too) the low-gain asymptote inherits Eq. 14's failure, while Eq. 25 (low noise only, exact F) still
       holds there ({{ result('results/tables/lqg/bode.json', 'plants.three_mode_dense_rate.low_eq25_median_error') | sci }}
-      median error; collocated {{ result('results/tables/lqg/bode.json', 'plants.two_mode_collocated_rate.low_eq25_median_error') | sci }}). Robustness: the high-gain LQG loops come
-      within {{ value('lqg-not-robust') | sci }} (collocated) and
-      {{ result('results/tables/lqg/bode.json', 'summary.plants.two_mode_noncollocated_rate.high_gain_min_return_difference') | sci }}
-      (non-collocated) of &minus;1 (min |1 + L|), against &ge; 1 guaranteed for LQR state feedback; the low-gain designs
-      stay at {{ result('results/tables/lqg/bode.json', 'summary.low_gain_min_return_difference_min') | sci(3) }} or more.
-      Margins of each design and of each asymptote used as the controller (loop g<sub>yu</sub>K on the grid;
-      "inf": no crossing):</p>
+      median error; collocated {{ result('results/tables/lqg/bode.json', 'plants.two_mode_collocated_rate.low_eq25_median_error') | sci }}). Robustness: the high-gain LQG loops come within
+      {% for name, p in result('results/tables/lqg/bode.json', 'summary.plants').items() %}{{ p.high_gain_min_return_difference | sci }}
+      ({{ name }}){% if not loop.last %}, {% endif %}{% endfor %} of &minus;1 (min |1 + L|), against &ge; 1 guaranteed for
+      LQR state feedback; the low-gain designs stay at
+      {{ result('results/tables/lqg/bode.json', 'summary.low_gain_min_return_difference_min') | sci(3) }} or more.
+      Margins of each design and of each asymptote used as the controller (loop g<sub>yu</sub>K on the grid; gain
+      margins as the factors on the loop gain that reach &minus;1, upward and downward; "inf"/"0": no such crossing):</p>
       <table>
-      <tr><th>plant</th><th>design</th><th>gain margin</th><th>phase margin (deg)</th><th>min |1 + L|</th>
-      <th>asymptote's gain margin</th><th>asymptote's phase margin (deg)</th></tr>
+      <tr><th>plant</th><th>design</th><th>gain margin up</th><th>gain margin down</th><th>phase margin (deg)</th>
+      <th>min |1 + L|</th><th>asymptote: up</th><th>asymptote: down</th><th>asymptote: phase margin (deg)</th></tr>
       {% for name, t in result('results/tables/lqg/bode.json', 'plants').items() %}{% for key in ('low', 'high') %}
+      {% set m = t[key].margins %}{% set a = t[key].margins_asym %}
       <tr><td><code>{{ name }}</code></td><td>{{ key }} gain</td>
-      <td class="num">{{ t[key].margins.gain_margin | sci if t[key].margins.gain_margin is not none else 'inf' }}</td>
-      <td class="num">{{ t[key].margins.phase_margin_deg | sci if t[key].margins.phase_margin_deg is not none else 'inf' }}</td>
+      <td class="num">{{ m.gain_margin_up | sci if m.gain_margin_up is not none else 'inf' }}</td>
+      <td class="num">{{ m.gain_margin_down | sci }}</td>
+      <td class="num">{{ m.phase_margin_deg | sci if m.phase_margin_deg is not none else 'inf' }}</td>
       <td class="num">{{ t[key].min_return_difference | sci }}</td>
-      <td class="num">{{ t[key].margins_asym.gain_margin | sci if t[key].margins_asym.gain_margin is not none else 'inf' }}</td>
-      <td class="num">{{ t[key].margins_asym.phase_margin_deg | sci if t[key].margins_asym.phase_margin_deg is not none else 'inf' }}</td></tr>
+      <td class="num">{{ a.gain_margin_up | sci if a.gain_margin_up is not none else 'inf' }}</td>
+      <td class="num">{{ a.gain_margin_down | sci }}</td>
+      <td class="num">{{ a.phase_margin_deg | sci if a.phase_margin_deg is not none else 'inf' }}</td></tr>
       {% endfor %}{% endfor %}
       </table>
       <p>The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
@@ -283,11 +286,12 @@ sections:
       - id: lqg_bode
         alt: "Bode magnitude of the exact LQG compensator and its asymptotes with errors in dB"
         caption: |
-          <b>The asymptotes describe the compensator where the seed says they do, on minimum-phase plants.</b>
+          <b>On the collocated plant the asymptotes describe the compensator where the seed says they do.</b>
           Exact LQG compensator (Eq. 18, black), Eq. 24 (circles, on top of it), the low-gain asymptote Eq. 26 (dashed)
           and its dominant-mode form Eq. 28 (dotted) for &rho; = 10<sup>6</sup>, &theta; = 10<sup>-6</sup>, and the
           high-gain asymptote Eq. 29 (dashed) for &rho; = &theta; = 10<sup>-6</sup>; below each, the error in dB; green:
-          the loop crossover |g<sub>yu</sub>K| = 1.
+          the loop crossover |g<sub>yu</sub>K| = 1. The non-collocated plant (nonminimum-phase g<sub>yw</sub>) defeats both
+          asymptotes; the dense plant defeats the low-gain one through Eq. 14.
         code: [workflow/scripts/lqg_study.py, src/gncrepro/lq/lqg.py, src/gncrepro/studies/lqg.py,
                src/gncrepro/figures/lqg.py]
       - id: lqg_convergence

@@ -257,8 +257,8 @@ properties:
         default: {}
         properties:
           min: {type: number, exclusiveMinimum: 0, default: 0.01, description: "lowest frequency, rad/s, a number > 0"}
-          max: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "highest frequency, rad/s, a number > min"}
-          points: {type: integer, minimum: 10, maximum: 100000, default: 600, description: "log-spaced points, an integer from 10 to 100000"}
+          max: {type: number, exclusiveMinimum: 0, default: 10000.0, description: "highest frequency, rad/s, a number > min"}
+          points: {type: integer, minimum: 10, maximum: 100000, default: 800, description: "log-spaced points, an integer from 10 to 100000"}
           per_mode: {type: integer, minimum: 0, maximum: 100000, default: 200, description: "extra points around each mode, an integer from 0 to 100000"}
       low_gain:
         $ref: "#/$defs/design"

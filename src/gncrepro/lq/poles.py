@@ -427,8 +427,8 @@ def lqr_pole_assignment(A, B, poles, R=None, *, pole_tol: float = 1e-8):
     Returns
     -------
     Q : ndarray, shape (n, n)
-        Symmetric, nonnegative definite (its eigenvalues are >= 0 exactly: each step's
-        ``Q~`` is built from a nonnegative spectrum).
+        Symmetric, nonnegative definite up to rounding (each step's ``Q~`` is built from a
+        nonnegative spectrum; the sum's smallest eigenvalue is about -1e-16 ||Q|| at worst).
     K : ndarray, shape (m, n)
         LQR gain ``R^-1 B^T P`` for ``(A, B, Q, R)``, ``u = -K x``, from an independent
         Riccati solve of the returned ``Q``.

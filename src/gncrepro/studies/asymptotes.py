@@ -516,6 +516,13 @@ def _siso_zeros(A, B, C):
     return np.asarray(z, dtype=complex)
 
 
+def _no_rhp_zero(zeros) -> bool:
+    """No zero in the open right half-plane (relative tolerance for rounding; s = 0 allowed)."""
+    z = np.asarray(zeros, dtype=complex)
+    scale = max(1.0, float(np.max(np.abs(z)))) if z.size else 1.0
+    return bool(np.all(z.real <= 1e-9 * scale))
+
+
 def low_noise_study(model: ModalModel, thetas) -> dict:
     """Study 6: sqrt(theta) H vs +-Bw (Eq. 17) as theta -> 0, and the fitted rate of ||H||.
 
@@ -556,7 +563,7 @@ def low_noise_study(model: ModalModel, thetas) -> dict:
         "norm_H": normH,
         "refused": refused,
         "zeros_g_yw": zeros,
-        "minimum_phase": bool(np.all(np.asarray(zeros).real <= 0)),
+        "minimum_phase": _no_rhp_zero(zeros),
         "smallest_theta_solved": float(thetas[0]),
         "norm_H_position_rows": pos_rows,
         "norm_H_velocity_rows": vel_rows,

@@ -34,7 +34,8 @@ def mode_dense_grid(
 
 
 def _crossover(omega, L):
-    """Lowest frequency where |L| crosses 1 from above (``nan`` if none)."""
+    """Loop crossover: the *highest* frequency where ``|L|`` falls through 1 (the loop's
+    bandwidth; lightly damped notches can make ``|L|`` dip below 1 earlier), ``nan`` if none."""
     mag = np.abs(L)
     idx = np.nonzero((mag[:-1] >= 1) & (mag[1:] < 1))[0]
     if idx.size == 0:
@@ -45,23 +46,39 @@ def _crossover(omega, L):
 
 
 def loop_margins(omega, L) -> dict:
-    """Gain margin (factor) and phase margin (deg) of ``L`` on the grid (negative feedback)."""
+    """Gain and phase margins of ``L`` on the grid (negative feedback ``u = -K y``).
+
+    Returns
+    -------
+    dict
+        ``gain_margin_up`` (the smallest factor > 1 that brings a -180 deg crossing to -1;
+        ``inf`` if none), ``gain_margin_down`` (the largest factor < 1 doing so, a gain-reduction
+        margin; ``0`` if none) and ``phase_margin_deg`` (at the gain crossovers, interpolated;
+        ``inf`` if ``|L|`` never crosses 1).
+    """
+    L = np.asarray(L)
     ph = np.unwrap(np.angle(L))
     mag = np.abs(L)
-    gm = np.inf
-    # phase crossovers: phase = -180 deg (mod 360)
+    up, down = np.inf, 0.0
     k = (ph + np.pi) / (2 * np.pi)
-    idx = np.nonzero(np.floor(k[:-1]) != np.floor(k[1:]))[0]
-    for j in idx:
-        gm = min(gm, 1.0 / max(mag[j], 1e-300))
+    for j in np.nonzero(np.floor(k[:-1]) != np.floor(k[1:]))[0]:
+        target = max(np.floor(k[j]), np.floor(k[j + 1]))  # the crossed multiple
+        t = (target - k[j]) / (k[j + 1] - k[j])
+        m = np.exp(np.log(mag[j]) + t * (np.log(mag[j + 1]) - np.log(mag[j])))
+        factor = 1.0 / max(m, 1e-300)
+        if factor > 1:
+            up = min(up, factor)
+        else:
+            down = max(down, factor)
     pm = np.inf
-    idx = np.nonzero(np.diff(np.sign(mag - 1.0)))[0]
-    for j in idx:
-        pm = min(pm, 180.0 - abs(np.degrees(np.angle(L[j]))))
+    for j in np.nonzero(np.diff(np.sign(mag - 1.0)))[0]:
+        t = -np.log(mag[j]) / (np.log(mag[j + 1]) - np.log(mag[j]))
+        phase = np.angle(L[j]) + t * np.angle(L[j + 1] / L[j])
+        pm = min(pm, 180.0 - abs(np.degrees(np.angle(np.exp(1j * phase)))))
     return {
-        "gain_margin": float(gm),
+        "gain_margin_up": float(up),
+        "gain_margin_down": float(down),
         "phase_margin_deg": float(pm),
-        "gain_margin_db": float(20 * np.log10(gm)) if np.isfinite(gm) else None,
     }
 
 
@@ -341,12 +358,13 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
             "high_gain_error_above_crossover": high["median_error_above_crossover"],
             "high_gain_slope": t["convergence"]["high_gain_slope"],
             "low_gain_phase_margin_deg": low["margins"]["phase_margin_deg"],
-            "low_gain_gain_margin": low["margins"]["gain_margin"],
+            "low_gain_gain_margin_up": low["margins"]["gain_margin_up"],
             "high_gain_phase_margin_deg": high["margins"]["phase_margin_deg"],
-            "high_gain_gain_margin": high["margins"]["gain_margin"],
+            "high_gain_gain_margin_up": high["margins"]["gain_margin_up"],
+            "high_gain_gain_margin_down": high["margins"]["gain_margin_down"],
             "low_gain_min_return_difference": low["min_return_difference"],
             "high_gain_min_return_difference": high["min_return_difference"],
-            "g_yw_minimum_phase": bool(np.all(np.asarray(_zeros(models[name])).real <= 0)),
+            "g_yw_minimum_phase": _minimum_phase(_zeros(models[name])),
         }
     summary = {
         "plants": per,
@@ -369,6 +387,14 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
         max(abs(p["high_gain_slope"] - 0.5) for p in mp) if mp else None
     )
     return {"plants": tabs, "summary": summary}
+
+
+def _minimum_phase(zeros) -> bool:
+    """No zero in the open right half-plane (zeros on the axis, e.g. s = 0, count as minimum
+    phase; a relative tolerance absorbs the rounding of the computed zeros)."""
+    z = np.asarray(zeros, dtype=complex)
+    scale = max(1.0, float(np.max(np.abs(z)))) if z.size else 1.0
+    return bool(np.all(z.real <= 1e-9 * scale))
 
 
 def _zeros(model: ModalModel):

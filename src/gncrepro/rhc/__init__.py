@@ -1,0 +1,1 @@
+"""Receding-horizon control: the continuation/GMRES solver and the tether problem."""
