@@ -644,7 +644,7 @@
   equation: "Sec. IV.B, Conclusions"
   statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator ... it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
   kind: paper
-  reading: "over the nine actuator/sensor pairs of the beam, the determinant size (median |g_zw g_yu - g_zu g_yw| / |g_zw|) ranks the pairs like their achieved LQG performance (closed-loop H2, rho = theta = 1e-2): Spearman correlation >= 0.5."
+  reading: "over the nine actuator/sensor pairs of the beam, the determinant size (median of |g_zw g_yu - g_zu g_yw| / |g_zw| over the modal band omega_min/10 .. 10 omega_max) ranks the pairs like their achieved LQG performance (closed-loop H2, rho = theta = 1e-2): Spearman correlation >= 0.5."
   result:
     files: [results/tables/lqg/selection.json]
     key: summary.spearman

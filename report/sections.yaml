@@ -281,7 +281,9 @@ sections:
       {% endfor %}{% endfor %}
       </table>
       <p>The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
-      closed-loop H2 with a Spearman correlation of only {{ value('lqg-selection-insight') | sci }}.</p>
+      closed-loop H2 with a Spearman correlation of only {{ value('lqg-selection-insight') | sci }} (band median;
+      {{ result('results/tables/lqg/selection.json', 'summary.spearman_at_modes') | sci }} with the determinant taken at the
+      natural frequencies).</p>
     figures:
       - id: lqg_bode
         alt: "Bode magnitude of the exact LQG compensator and its asymptotes with errors in dB"

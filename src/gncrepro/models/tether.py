@@ -56,7 +56,7 @@ def dynamics(x, u):
 
 def jacobians(x, u):
     """``df/dx`` (4, 4) and ``df/du`` (4,) at one state and input."""
-    lam, th, dlam, dth = (float(v) for v in x)
+    lam, th, dlam, dth = np.asarray(x, dtype=float)  # numpy scalars: overflow -> inf, not raise
     c, s = np.cos(th), np.sin(th)
     fx = np.zeros((4, 4))
     fx[0, 2] = 1.0

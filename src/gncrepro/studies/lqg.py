@@ -274,19 +274,25 @@ def selection_study(model: ModalModel, omega, rho: float, theta: float) -> dict:
 
     ``model`` carries every candidate: inputs = candidate actuators (columns of ``b_u``),
     sensors = candidate sensors (rows of ``c_y*``); one disturbance and one performance.
-    For each pair the determinant size is ``median_w |g_zw g_yu - g_zu g_yw| / |g_zw|`` (relative
-    to the disturbance path), and the performance is the closed-loop H2 norm from w to z at the
-    same ``rho`` and ``theta`` (smaller is better), also relative to the open loop.
+    The determinant's size relative to the disturbance path, ``|g_zw g_yu - g_zu g_yw| / |g_zw|``,
+    is measured two ways that do not depend on the Bode grid: its median over the modal band
+    ``[omega_min / 10, 10 omega_max]`` (2000 log-spaced points, plus ``omega`` restricted to the
+    band) and its mean at the natural frequencies.  Performance is the closed-loop H2 norm from
+    w to z at the same ``rho`` and ``theta`` (smaller is better), relative to the open loop.
 
     Returns
     -------
     dict
-        ``pairs`` (list of dicts), the Spearman rank correlation between determinant size and
-        closed-loop H2, and ``insight_holds`` (positive correlation: small determinant, better
-        performance).
+        ``pairs`` (list of dicts), the Spearman rank correlations between each determinant
+        measure and the closed-loop H2 (``spearman`` for the band median, ``spearman_at_modes``),
+        and ``insight_holds`` (positive: small determinant, better performance).
     """
     from scipy.stats import spearmanr
 
+    lo, hi = model.omega.min() / 10, model.omega.max() * 10
+    band = np.logspace(np.log10(lo), np.log10(hi), 2000)
+    om = np.asarray(omega, dtype=float)
+    band = np.unique(np.concatenate([band, om[(om >= lo) & (om <= hi)]]))
     pairs = []
     ol = None
     for a in range(model.b_u.shape[1]):
@@ -302,8 +308,10 @@ def selection_study(model: ModalModel, omega, rho: float, theta: float) -> dict:
                 c_yqd=model.c_yqd[s],
                 name=f"a{a + 1}s{s + 1}",
             )
-            g = lqg.plant_responses(m, omega)
-            det = np.median(np.abs(lqg.determinant(g)) / np.abs(g["g_zw"]))
+            g = lqg.plant_responses(m, band)
+            rel = np.abs(lqg.determinant(g)) / np.abs(g["g_zw"])
+            gm = lqg.plant_responses(m, model.omega)
+            at_modes = np.mean(np.abs(lqg.determinant(gm)) / np.abs(gm["g_zw"]))
             if ol is None:
                 ol = float(np.sqrt(np.trace(m.Bw.T @ asy.observability_gramian(m.A, m.Cz) @ m.Bw)))
             h2 = _h2_closed_loop(m, rho, theta)
@@ -311,15 +319,19 @@ def selection_study(model: ModalModel, omega, rho: float, theta: float) -> dict:
                 {
                     "actuator": a + 1,
                     "sensor": s + 1,
-                    "determinant": float(det),
+                    "determinant": float(np.median(rel)),
+                    "determinant_at_modes": float(at_modes),
                     "h2_closed_loop": h2,
                     "h2_ratio": h2 / ol,
                 }
             )
-    d = [p["determinant"] for p in pairs]
     h = [p["h2_ratio"] for p in pairs]
-    rs = spearmanr(d, h)
-    corr = float(rs.statistic if hasattr(rs, "statistic") else rs[0])
+
+    def rank_corr(key):
+        rs = spearmanr([p[key] for p in pairs], h)
+        return float(rs.statistic if hasattr(rs, "statistic") else rs[0])
+
+    corr = rank_corr("determinant")
     return {
         "plant": model.name,
         "rho": rho,
@@ -327,6 +339,7 @@ def selection_study(model: ModalModel, omega, rho: float, theta: float) -> dict:
         "pairs": pairs,
         "h2_open_loop": ol,
         "spearman": corr,
+        "spearman_at_modes": rank_corr("determinant_at_modes"),
         "insight_holds": bool(corr > 0),
     }
 
@@ -410,6 +423,7 @@ def run_selection(model: ModalModel, cfg: dict) -> dict:
     t = selection_study(model, grid, cfg["selection"]["rho"], cfg["selection"]["theta"])
     t["summary"] = {
         "spearman": t["spearman"],
+        "spearman_at_modes": t["spearman_at_modes"],
         "insight_holds": t["insight_holds"],
         "pairs": len(t["pairs"]),
     }
