@@ -35,6 +35,7 @@ include: "workflow/rules/lq.smk"
 include: "workflow/rules/poles.smk"
 include: "workflow/rules/asymptotes.smk"
 include: "workflow/rules/lqg.smk"
+include: "workflow/rules/tether.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
 

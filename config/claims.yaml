@@ -650,3 +650,92 @@
     key: summary.spearman
   range: [0.5, null]
   reason: "Positive correlation means: small determinant, better (smaller) closed-loop H2."
+
+# --- Kokubun, Anazawa & Fujii: tethered subsatellite (issue 5, partial) --------------------
+- id: tether-stationkeeping-tension
+  paper: tether
+  equation: "Eq. 1"
+  statement: "Stationkeeping at Lambda = Lc, Theta = 0 needs That = 3 Lc (Eq. 1 with all rates zero)."
+  kind: closed-form
+  result:
+    files: [results/tables/tether/physics.json]
+    key: equilibrium_residual_max
+  reference: 0.0
+  tolerance: 1.0e-14
+  reason: "max |dx/dtau| at (Lc, 0, 0, 0) with That = 3 Lc for Lc = 0.2, 0.5, 1, 2: exact in floating point up to a few ulp."
+- id: tether-linearised-eigenvalues
+  paper: tether
+  equation: "Eqs. 1-2 linearised"
+  statement: "About stationkeeping at constant tension the characteristic polynomial is s^4 + 4 s^2 - 9 for every length: eigenvalues +-sqrt(sqrt(13) - 2) (unstable) and +-j sqrt(sqrt(13) + 2)."
+  kind: closed-form
+  result:
+    files: [results/tables/tether/physics.json]
+    key: eigenvalue_error_max
+  reference: 0.0
+  tolerance: 1.0e-12
+  reason: "Eigenvalues of the 4x4 Jacobian against the closed form; rounding only."
+- id: tether-coriolis-deployment
+  paper: tether
+  equation: "Eq. 2"
+  statement: "During deployment (Lambda' > 0) the Coriolis term -2 (Lambda'/Lambda)(Theta' + 1) drives the libration angle negative."
+  kind: closed-form
+  result:
+    files: [results/tables/tether/deployment_deviation.json]
+    key: summary.cgmres.mean_theta_first_orbit
+  range: [null, -0.01]
+  reason: "Mean Theta over the first orbit of the C/GMRES deployment; the sign follows from Eq. 2."
+- id: tether-coriolis-retrieval
+  paper: tether
+  equation: "Eq. 2"
+  statement: "During retrieval (Lambda' < 0) the same term drives the libration angle positive."
+  kind: closed-form
+  result:
+    files: [results/tables/tether/retrieval_deviation.json]
+    key: summary.cgmres.mean_theta_first_orbit
+  range: [0.01, null]
+  reason: "Mean Theta over the first orbit of the C/GMRES retrieval."
+- id: tether-deployment-feedback
+  paper: tether
+  equation: "Eq. 3, stabilized continuation + receding horizon"
+  statement: "\"This Note applies this real-time optimal state feedback control to the deployment and retrieval control problem of the tethered subsatellite\" (deployment)"
+  kind: paper
+  reading: "receding-horizon C/GMRES (tension-deviation formulation, config defaults) deploys from Lambda = 0.2 to within 1% of Lambda = 1 in three orbits."
+  result:
+    files: [results/tables/tether/deployment_deviation.json]
+    key: summary.cgmres.final_length_error
+  range: [0.0, 0.01]
+  reason: "Final |Lambda - 1| after three orbits."
+- id: tether-retrieval-feedback
+  paper: tether
+  equation: "Eq. 3, stabilized continuation + receding horizon"
+  statement: "\"This Note applies this real-time optimal state feedback control to the deployment and retrieval control problem of the tethered subsatellite\" (retrieval)"
+  kind: paper
+  reading: "receding-horizon C/GMRES retrieves from Lambda = 1 to within 1% of Lambda = 0.2 (relative to the unit length) in three orbits."
+  result:
+    files: [results/tables/tether/retrieval_deviation.json]
+    key: summary.cgmres.final_length_error
+  range: [0.0, 0.01]
+  reason: "Final |Lambda - 0.2| after three orbits."
+- id: tether-eq3-settles-short
+  paper: tether
+  equation: "Eq. 3"
+  statement: "J = 1/2 c_x (x - x_f)^2 |_{T_f} + 1/2 R int That^2 dtau"
+  kind: paper
+  reading: "used as printed under a receding horizon, Eq. 3 penalises the holding tension 3 Lambda and the deployed tether settles more than 10% short of the target."
+  erratum: "Eq. 3 under a receding horizon cannot hold the target length (it penalises the stationkeeping tension); penalising the tension's deviation from 3 Lambda_f fixes it."
+  result:
+    files: [results/tables/tether/deployment_eq3.json]
+    key: summary.cgmres.final_length_error
+  range: [0.1, null]
+  reason: "Final |Lambda - 1| of the Eq. 3 deployment (it settles where the terminal penalty balances the tension cost)."
+- id: tether-tension-nonnegative
+  paper: tether
+  equation: "Assumption 4"
+  statement: "\"The control force acts only along the tether through tension T\" (a tether cannot push: That >= 0)"
+  kind: paper
+  reading: "the real-time controller's tension stays >= -1e-3 throughout the deployment (the bound enters through a dummy input)."
+  result:
+    files: [results/tables/tether/deployment_deviation.json]
+    key: summary.cgmres.min_tension
+  range: [-0.001, null]
+  reason: "C/GMRES tracks the equality constraint That (That - T_max) + v^2 = 0 only approximately (||F|| is not zero), so the bound can be crossed early in deployment."

@@ -179,6 +179,24 @@ lqg:
   selection_plant: beam_candidates
   selection: {rho: 1.0e-2, theta: 1.0e-2}
 
+# Kokubun, Anazawa & Fujii: real-time optimal feedback of a tethered subsatellite (Eqs. 1-3).
+# Dimensionless time (one orbit = 2 pi).  The seed gives no numbers: every value below is a
+# documented choice.
+tether:
+  dt: 0.01              # control update and RK4 step
+  orbits: 3.0           # length of each run
+  N: 20                 # horizon steps
+  horizon: 2.0          # final horizon length T_f (dimensionless time)
+  alpha: 1.0            # horizon growth T(t) = T_f (1 - exp(-alpha t))
+  kmax: 5               # GMRES iterations per update
+  zeta_factor: 1.0      # zeta = zeta_factor / dt
+  store_every: 10       # steps between stored samples
+  weights: {S_f: [10.0, 10.0, 10.0, 10.0], Q: [1.0, 1.0, 1.0, 1.0], R: 1.0, T_max: 10.0, r_v: 0.01}
+  deployment: {start: 0.2, target: 1.0}
+  retrieval: {start: 1.0, target: 0.2}
+  formulations: [deviation, eq3]
+  baselines: {lqr_q: [1.0, 1.0, 1.0, 1.0], lqr_r: 1.0, kp: 6.0, kd: 4.0}
+
 # LQR pole assignment with a nonnegative-definite weight (first note of the seed).
 # Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant
 # (each pole's real part moved to -zeta_target * omega, its imaginary part kept).

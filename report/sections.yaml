@@ -322,6 +322,35 @@ sections:
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether
-    status: "Not yet regenerated: open issue 5 (continuation/GMRES receding-horizon control)."
+    status: "Partly regenerated (open issue 5): receding-horizon C/GMRES runs, classical tension laws and physics checks are below; the fixed-final-time comparison with the open-loop optimum, the feedback-vs-replay study, the sensitivity study and the per-update benchmark are not yet done."
     intro: |
-      <p>Dimensionless in-plane tether dynamics (Eqs. 1-2) and the cost of Eq. 3.</p>
+      <p>Dimensionless in-plane dynamics (Eqs. 1-2, <code>gncrepro.models.tether</code>), state
+      [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770; &ge; 0 (a dummy input enforces it); one orbit is 2&pi;.
+      <code>gncrepro.rhc.cgmres</code> implements Ohtsuka's continuation/GMRES (Euler prediction over N = 20 steps,
+      backward costates, dF/dt = &minus;&zeta;F by 5 GMRES iterations per update, horizon grown as
+      T<sub>f</sub>(1 &minus; e<sup>&minus;&alpha;t</sup>)). Cost: Eq. 3 as printed, or with the tension's deviation from its
+      stationkeeping value 3&Lambda;<sub>f</sub>, plus a stage state weight (config).</p>
+      <p><b>Findings.</b> With the deviation cost the real-time controller deploys to within
+      {{ value('tether-deployment-feedback') | sci }} and retrieves to within {{ value('tether-retrieval-feedback') | sci }}
+      of the target length in three orbits. With Eq. 3 as printed the deployed tether settles
+      {{ value('tether-eq3-settles-short') | sci }} short of the target: the cost penalises the tension that holds the tether
+      at rest. The dummy-input bound is tracked only approximately: the tension dips to
+      {{ value('tether-tension-nonnegative') | sci }}. The libration angle is negative in deployment
+      ({{ value('tether-coriolis-deployment') | sci }} rad mean over the first orbit) and positive in retrieval
+      ({{ value('tether-coriolis-retrieval') | sci }}), as Eq. 2's Coriolis term demands; the length-rate law lets the
+      retrieval's libration grow until the subsatellite flips (peak |&Theta;| =
+      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.length_rate.peak_abs_theta') | sci }} rad),
+      the known instability of retrieval, while the LQR law (peak
+      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.lqr.peak_abs_theta') | sci }} rad) and C/GMRES
+      (peak {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.peak_abs_theta') | sci }} rad) hold it.</p>
+    figures:
+      - id: tether_runs
+        alt: "length, libration angle, tension and residual against orbits for deployment and retrieval"
+        caption: |
+          <b>Real-time optimal feedback deploys and retrieves; Eq. 3 as printed does not reach the target.</b>
+          Deployment (top) from &Lambda; = 0.2 to 1 and retrieval (bottom) from 1 to 0.2: C/GMRES with the tension-deviation
+          cost (solid) and with Eq. 3 as printed (dashed); the LQR tension law about the target (orange dotted) and a
+          length-rate law (green dotted). Columns: length, libration angle, tension, the C/GMRES residual ||F||, and the
+          (&Lambda;, &Theta;) phase plane.
+        code: [workflow/scripts/tether_run.py, src/gncrepro/rhc/cgmres.py, src/gncrepro/rhc/tether_ocp.py,
+               src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]

@@ -12,6 +12,7 @@ FIGURES = {
         for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
     },
     **{f"lqg_{f}": f"results/figures/lqg_{f}.svg" for f in LQG_FIGURES},
+    "tether_runs": "results/figures/tether_runs.svg",
 }
 
 

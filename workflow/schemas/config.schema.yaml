@@ -54,6 +54,14 @@ $defs:
       type: number
       minimum: 0
       exclusiveMaximum: 1
+  manoeuvre:
+    description: a change of tether length
+    type: object
+    additionalProperties: false
+    required: [start, target]
+    properties:
+      start: {type: number, exclusiveMinimum: 0, description: "initial length Lambda, a number > 0"}
+      target: {type: number, exclusiveMinimum: 0, description: "target length Lambda, a number > 0"}
   design:
     description: an LQG design's weights
     type: object
@@ -279,6 +287,49 @@ properties:
       selection:
         $ref: "#/$defs/design"
         default: {rho: 1.0e-2, theta: 1.0e-2}
+  tether:
+    description: the tethered-subsatellite runs (dimensionless time; one orbit is 2 pi)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dt: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.01, description: "update step, a number in (0, 0.5]"}
+      orbits: {type: number, exclusiveMinimum: 0, maximum: 50, default: 3.0, description: "run length in orbits, a number in (0, 50]"}
+      N: {type: integer, minimum: 1, maximum: 500, default: 20, description: "horizon steps, an integer from 1 to 500"}
+      horizon: {type: number, exclusiveMinimum: 0, default: 2.0, description: "final horizon length, a number > 0"}
+      alpha: {type: number, default: 1.0, description: "horizon growth rate (<= 0: fixed horizon), a number"}
+      kmax: {type: integer, minimum: 1, maximum: 200, default: 5, description: "GMRES iterations per update, an integer from 1 to 200"}
+      zeta_factor: {type: number, exclusiveMinimum: 0, default: 1.0, description: "zeta * dt, a number > 0"}
+      store_every: {type: integer, minimum: 1, default: 10, description: "steps between stored samples, an integer >= 1"}
+      weights:
+        description: cost weights of Eq. 3 and its variants
+        type: object
+        additionalProperties: false
+        default: {S_f: [10.0, 10.0, 10.0, 10.0], Q: [1.0, 1.0, 1.0, 1.0], R: 1.0, T_max: 10.0, r_v: 0.01}
+        properties:
+          S_f: {type: array, minItems: 4, maxItems: 4, items: {type: number, minimum: 0}, description: "terminal weights, four numbers >= 0"}
+          Q: {type: array, minItems: 4, maxItems: 4, items: {type: number, minimum: 0}, description: "stage state weights, four numbers >= 0"}
+          R: {type: number, exclusiveMinimum: 0, description: "tension weight, a number > 0"}
+          T_max: {type: number, exclusiveMinimum: 0, description: "upper tension bound, a number > 0"}
+          r_v: {type: number, exclusiveMinimum: 0, description: "dummy-input weight, a number > 0"}
+      deployment: {$ref: "#/$defs/manoeuvre", default: {start: 0.2, target: 1.0}}
+      retrieval: {$ref: "#/$defs/manoeuvre", default: {start: 1.0, target: 0.2}}
+      formulations:
+        description: cost formulations to run, each 'deviation' or 'eq3'
+        type: array
+        minItems: 1
+        items: {enum: [deviation, eq3], description: "'deviation' or 'eq3'"}
+        default: [deviation, eq3]
+      baselines:
+        description: classical tension laws
+        type: object
+        additionalProperties: false
+        default: {lqr_q: [1.0, 1.0, 1.0, 1.0], lqr_r: 1.0, kp: 6.0, kd: 4.0}
+        properties:
+          lqr_q: {type: array, minItems: 4, maxItems: 4, items: {type: number, minimum: 0}, description: "LQR state weights, four numbers >= 0"}
+          lqr_r: {type: number, exclusiveMinimum: 0, description: "LQR tension weight, a number > 0"}
+          kp: {type: number, description: "length gain, a number"}
+          kd: {type: number, description: "length-rate gain, a number"}
   pole_assignment:
     description: LQR pole assignment with a nonnegative-definite weight
     type: object

@@ -1,0 +1,73 @@
+"""Figures of the tether runs (tables from :mod:`gncrepro.studies.tether`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gncrepro.figures.style import apply_style, plt
+from gncrepro.io import float_array
+
+__all__ = ["plot_runs"]
+
+_ORBIT = 2 * np.pi
+
+
+def plot_runs(tables: list[dict]):
+    """Lambda, Theta, That and ||F|| against orbits, and the (Lambda, Theta) phase plane.
+
+    One row per manoeuvre; C/GMRES solid (deviation formulation) or dashed (Eq. 3 as printed),
+    the LQR and length-rate tension laws dotted.
+    """
+    apply_style()
+    cases = sorted({t["case"]["start"] < t["case"]["target"] for t in tables}, reverse=True)
+    fig, axes = plt.subplots(
+        len(cases), 5, figsize=(16.0, 3.4 * len(cases)), squeeze=False, layout="constrained"
+    )
+    for row, deploy in enumerate(cases):
+        rows = [t for t in tables if (t["case"]["start"] < t["case"]["target"]) == deploy]
+        title = "deployment" if deploy else "retrieval"
+        for t in rows:
+            ls = "-" if t["formulation"] == "deviation" else "--"
+            lab = (
+                "C/GMRES, tension deviation"
+                if t["formulation"] == "deviation"
+                else "C/GMRES, Eq. 3 as printed"
+            )
+            r = t["cgmres"]
+            tt = float_array(r["t"]) / _ORBIT
+            X = float_array(r["x"])
+            T = float_array(r["tension"])
+            axes[row, 0].plot(tt, X[:, 0], ls, color="tab:blue", label=lab)
+            axes[row, 1].plot(tt, X[:, 1], ls, color="tab:blue")
+            axes[row, 2].plot(tt[: T.size], T, ls, color="tab:blue")
+            axes[row, 3].semilogy(
+                tt[: T.size], np.maximum(float_array(r["norm_F"]), 1e-16), ls, color="tab:blue"
+            )
+            axes[row, 4].plot(X[:, 0], X[:, 1], ls, color="tab:blue")
+        base = rows[0]["baselines"]
+        for key, color, lab in (
+            ("lqr", "tab:orange", "LQR tension law"),
+            ("length_rate", "tab:green", "length-rate law"),
+        ):
+            r = base[key]
+            tt = float_array(r["t"]) / _ORBIT
+            X = float_array(r["x"])
+            T = float_array(r["tension"])
+            axes[row, 0].plot(tt, X[:, 0], ":", color=color, label=lab)
+            axes[row, 1].plot(tt, X[:, 1], ":", color=color)
+            axes[row, 2].plot(tt[: T.size], T, ":", color=color)
+            axes[row, 4].plot(X[:, 0], X[:, 1], ":", color=color)
+        axes[row, 2].axhline(0, color="k", lw=0.6)
+        axes[row, 0].set_ylabel(f"{title}\nlength Lambda (dimensionless)")
+        axes[row, 1].set_ylabel("libration angle Theta (rad)")
+        axes[row, 2].set_ylabel("tension That (dimensionless)")
+        axes[row, 3].set_ylabel("||F|| (C/GMRES residual)")
+        axes[row, 4].set_xlabel("Lambda (dimensionless)")
+        axes[row, 4].set_ylabel("Theta (rad)")
+        for c in range(4):
+            axes[row, c].set_xlabel("time (orbits)")
+        axes[row, 0].legend(fontsize=7)
+    fig.suptitle(
+        "Tethered subsatellite: real-time C/GMRES feedback vs classical tension laws", fontsize=9
+    )
+    return fig

@@ -1,0 +1,58 @@
+# Kokubun, Anazawa & Fujii: tethered subsatellite, real-time optimal feedback (issue 5).
+
+
+rule tether_run:
+    input:
+        code=code("tether_run.py"),
+    output:
+        "results/tables/tether/{case}_{formulation}.json",
+    wildcard_constraints:
+        case="deployment|retrieval",
+        formulation="deviation|eq3",
+    params:
+        case=lambda wc: config["tether"][wc.case],
+        cfg=lambda wc: {k: v for k, v in config["tether"].items()
+                        if k not in ("deployment", "retrieval", "formulations")},
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/{case}_{formulation}.log",
+    benchmark:
+        "results/benchmarks/tether_run/{case}_{formulation}.tsv"
+    script:
+        "../scripts/tether_run.py"
+
+
+rule tether_physics:
+    input:
+        code=code("tether_physics.py"),
+    output:
+        "results/tables/tether/physics.json",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/physics.log",
+    benchmark:
+        "results/benchmarks/tether_physics.tsv"
+    script:
+        "../scripts/tether_physics.py"
+
+
+rule plot_tether:
+    input:
+        runs=expand(
+            "results/tables/tether/{case}_{formulation}.json",
+            case=["deployment", "retrieval"],
+            formulation=config["tether"]["formulations"],
+        ),
+        code=code("plot_tether.py"),
+    output:
+        "results/figures/tether_runs.svg",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/plot_tether.log",
+    benchmark:
+        "results/benchmarks/plot_tether.tsv"
+    script:
+        "../scripts/plot_tether.py"
