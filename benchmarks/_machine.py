@@ -1,7 +1,9 @@
-"""Machine description recorded with every benchmark result."""
+"""Helpers shared by the benchmark scripts: the machine description and a median timer."""
 
 import os
 import platform
+import statistics
+import timeit
 
 
 def machine() -> dict:
@@ -21,3 +23,12 @@ def machine() -> dict:
         "platform": platform.platform(),
         "OPENBLAS_NUM_THREADS": os.environ.get("OPENBLAS_NUM_THREADS"),
     }
+
+
+def median_time(fn, repeat: int = 7, min_total: float = 0.05, max_number: int = 10_000) -> float:
+    """Median seconds per call of ``fn`` over ``repeat`` timings of ``number`` calls each
+    (``number`` doubled until one timing lasts ``min_total`` seconds)."""
+    number = 1
+    while timeit.timeit(fn, number=number) < min_total and number < max_number:
+        number *= 2
+    return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number

@@ -8,10 +8,8 @@ between the two, and the time of the whole Bode study (gncrepro.studies.lqg.run_
 """
 
 import json
-import statistics
 import sys
 import time
-import timeit
 from functools import partial
 from pathlib import Path
 
@@ -19,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import control  # noqa: E402
-from _machine import machine  # noqa: E402
+from _machine import machine, median_time  # noqa: E402
 
 from gncrepro.config import load_config  # noqa: E402
 from gncrepro.lq import lqg  # noqa: E402
@@ -27,13 +25,6 @@ from gncrepro.models import model_from_dict  # noqa: E402
 from gncrepro.studies.lqg import mode_dense_grid, run_bode  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def median_time(fn, repeat=7):
-    number = 1
-    while timeit.timeit(fn, number=number) < 0.05 and number < 1000:
-        number *= 2
-    return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number
 
 
 def main():

@@ -10,9 +10,7 @@ pipeline has run).
 
 import csv
 import json
-import statistics
 import sys
-import timeit
 from functools import partial
 from pathlib import Path
 
@@ -20,7 +18,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import control  # noqa: E402
-from _machine import machine  # noqa: E402
+from _machine import machine, median_time  # noqa: E402
 
 from gncrepro.lq import lqr, single_mode  # noqa: E402
 from gncrepro.models import modal_model  # noqa: E402
@@ -32,13 +30,6 @@ def problem(n_states):
     m = n_states // 2
     model = modal_model(np.linspace(1.0, 10.0, m), 0.01, np.ones(m), c_zq=np.ones(m))
     return model.A, model.Bu, model.Cz.T @ model.Cz
-
-
-def median_time(fn, repeat):
-    number = 1
-    while timeit.timeit(fn, number=number) < 0.05 and number < 10_000:
-        number *= 2
-    return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number
 
 
 def main():

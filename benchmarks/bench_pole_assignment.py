@@ -12,9 +12,7 @@ time to refuse is reported.
 """
 
 import json
-import statistics
 import sys
-import timeit
 from functools import partial
 from pathlib import Path
 
@@ -22,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import control  # noqa: E402
-from _machine import machine  # noqa: E402
+from _machine import machine, median_time  # noqa: E402
 
 from gncrepro.lq.poles import PoleAssignmentError, lqr_pole_assignment  # noqa: E402
 
@@ -38,13 +36,6 @@ def problem(n, kind, seed=7):
     if kind == "real":
         ev = ev.real
     return A, B, -np.abs(ev.real) - 0.5 + 1j * ev.imag
-
-
-def median_time(fn, repeat=5):
-    number = 1
-    while timeit.timeit(fn, number=number) < 0.05 and number < 1000:
-        number *= 2
-    return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number
 
 
 def main():

@@ -10,9 +10,7 @@ to cost about 2-3x the bare solve; the benchmark says how much exactly.
 """
 
 import json
-import statistics
 import sys
-import timeit
 from functools import partial
 from pathlib import Path
 
@@ -21,7 +19,7 @@ import scipy.linalg as sla
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import control  # noqa: E402
-from _machine import machine  # noqa: E402
+from _machine import machine, median_time  # noqa: E402
 
 from gncrepro.lq import lqr  # noqa: E402
 from gncrepro.models import modal_model  # noqa: E402
@@ -33,14 +31,6 @@ def problem(n_states: int):
     zeta = np.linspace(0.0, 0.02, m)
     model = modal_model(omega, zeta, np.ones(m), c_zq=np.ones(m))
     return model.A, model.Bu, model.Cz.T @ model.Cz, np.eye(1)
-
-
-def median_time(fn, repeat: int) -> float:
-    number = 1
-    while timeit.timeit(fn, number=number) < 0.05 and number < 10_000:
-        number *= 2
-    times = timeit.repeat(fn, number=number, repeat=repeat)
-    return statistics.median(times) / number
 
 
 def main():

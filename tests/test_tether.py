@@ -7,14 +7,7 @@ from gncrepro.models import tether as tm
 from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged, gmres_fixed
 from gncrepro.rhc.tether_ocp import TetherOCP
-
-
-def rk4(x, u, dt):
-    k1 = tm.dynamics(x, u)
-    k2 = tm.dynamics(x + dt / 2 * k1, u)
-    k3 = tm.dynamics(x + dt / 2 * k2, u)
-    k4 = tm.dynamics(x + dt * k3, u)
-    return x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+from gncrepro.studies.tether import rk4_step as rk4
 
 
 def test_stationkeeping_and_linearisation_closed_form():
