@@ -168,7 +168,6 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     # Eq. 18's sign: with F = K_lqr (u = -F x) the loop has the LQG poles; with Eq. 5's
     # F = -K_lqr the compensator matrix sI - A + Bu F + H Cy is a different (here unstable) one.
     F, H = lqg.lqg_gains(model, 1.0, 1.0)
-    n = model.n_states
     Ak = model.A - model.Bu @ F - H @ model.Cy
     Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
     want = np.concatenate(
@@ -181,7 +180,6 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     out["eq18_eq5_sign_spectral_abscissa"] = float(
         np.max(np.linalg.eigvals(model.A + model.Bu @ F - H @ model.Cy).real)
     )
-    del n
     # Eq. 27 (dominant-mode form precursor) against Eq. 26, with the product's indices
     F14 = asy.expensive_gain_damped(model, low["rho"])
     k26 = lqg.low_gain_asymptote(model, F14, omega)
