@@ -739,3 +739,47 @@
     key: summary.cgmres.min_tension
   range: [-0.001, null]
   reason: "C/GMRES tracks the equality constraint That (That - T_max) + v^2 = 0 only approximately (||F|| is not zero), so the bound can be crossed early in deployment."
+- id: tether-feedback-perturbed-start
+  paper: tether
+  equation: "real-time optimal state feedback"
+  statement: "From a perturbed initial state (config tether.perturbation) the real-time controller still deploys to the target."
+  kind: paper
+  reading: "final state error ||x(3 orbits) - x_f|| below 0.01 with C/GMRES."
+  result:
+    files: [results/tables/tether/feedback.json]
+    key: final_error.perturbed_cgmres
+  range: [0.0, 0.01]
+  reason: "Euclidean norm of the final state error."
+- id: tether-replay-perturbed-start
+  paper: tether
+  equation: "real-time optimal state feedback"
+  statement: "Replaying the nominal tension history open loop from the same perturbed state does not reach the target."
+  kind: paper
+  reading: "final state error of the replay above 0.1 (the stationkeeping equilibrium is unstable at constant tension, so open-loop errors grow)."
+  result:
+    files: [results/tables/tether/feedback.json]
+    key: final_error.perturbed_replay
+  range: [0.1, null]
+  reason: "Same norm; the replay diverges."
+- id: tether-feedback-actuator-error
+  paper: tether
+  equation: "real-time optimal state feedback"
+  statement: "With a tension actuator error (applied = 0.9 x commanded) the real-time controller deploys to the target."
+  kind: paper
+  reading: "final state error below 0.01 with C/GMRES (no integral action: a steady offset is expected)."
+  result:
+    files: [results/tables/tether/feedback.json]
+    key: final_error.actuator_cgmres
+  range: [0.0, 0.01]
+  reason: "The controller keeps the tether bounded but settles off target; the replay under the same error diverges (tether-replay-actuator-error)."
+- id: tether-replay-actuator-error
+  paper: tether
+  equation: "real-time optimal state feedback"
+  statement: "Replaying the nominal tension with the same actuator error does not reach the target."
+  kind: paper
+  reading: "final state error of the replay above 0.1."
+  result:
+    files: [results/tables/tether/feedback.json]
+    key: final_error.actuator_replay
+  range: [0.1, null]
+  reason: "Same norm; the replay diverges."

@@ -322,7 +322,7 @@ sections:
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether
-    status: "Partly regenerated (open issue 5): receding-horizon C/GMRES runs, classical tension laws and physics checks are below; the fixed-final-time comparison with the open-loop optimum, the feedback-vs-replay study, the sensitivity study and the per-update benchmark are not yet done."
+    status: "Partly regenerated (open issue 5): receding-horizon C/GMRES runs, classical tension laws, physics checks and the feedback-vs-replay study are below; the fixed-final-time comparison with the open-loop optimum, the sensitivity study and the per-update benchmark are not yet done."
     intro: |
       <p>Dimensionless in-plane dynamics (Eqs. 1-2, <code>gncrepro.models.tether</code>), state
       [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770; &ge; 0 (a dummy input enforces it); one orbit is 2&pi;.
@@ -343,6 +343,12 @@ sections:
       the known instability of retrieval, while the LQR law (peak
       {{ result('results/tables/tether/retrieval_deviation.json', 'summary.lqr.peak_abs_theta') | sci }} rad) and C/GMRES
       (peak {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.peak_abs_theta') | sci }} rad) hold it.</p>
+      <p><b>Why feedback.</b> From a perturbed start the real-time controller ends
+      {{ value('tether-feedback-perturbed-start') | sci }} from the target state while the replayed nominal tension ends
+      {{ value('tether-replay-perturbed-start') | sci }} away (it diverges: stationkeeping at constant tension is
+      unstable). With the applied tension 10% below the command the controller stays bounded but settles
+      {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while the replay again
+      diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
     figures:
       - id: tether_runs
         alt: "length, libration angle, tension and residual against orbits for deployment and retrieval"
@@ -354,3 +360,10 @@ sections:
           (&Lambda;, &Theta;) phase plane.
         code: [workflow/scripts/tether_run.py, src/gncrepro/rhc/cgmres.py, src/gncrepro/rhc/tether_ocp.py,
                src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]
+      - id: tether_feedback
+        alt: "length and libration angle of off-nominal deployments, feedback vs replay"
+        caption: |
+          <b>Feedback reaches the target where the replayed optimal tension cannot.</b> Deployment from a perturbed initial
+          state (blue) and with a tension actuator error (red): the real-time controller (solid) against the nominal run's
+          tension history replayed open loop (dashed); black: nominal.
+        code: [workflow/scripts/tether_feedback.py, src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]

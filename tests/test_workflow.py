@@ -74,6 +74,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["model"] == 13
     assert jobs["lqg_study"] == 2 and jobs["plot_lqg"] == 4
     assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
+    assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (

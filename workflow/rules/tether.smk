@@ -12,7 +12,7 @@ rule tether_run:
     params:
         case=lambda wc: config["tether"][wc.case],
         cfg=lambda wc: {k: v for k, v in config["tether"].items()
-                        if k not in ("deployment", "retrieval", "formulations")},
+                        if k not in ("deployment", "retrieval", "formulations", "perturbation")},
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -56,3 +56,39 @@ rule plot_tether:
         "results/benchmarks/plot_tether.tsv"
     script:
         "../scripts/plot_tether.py"
+
+
+rule tether_feedback:
+    input:
+        code=code("tether_feedback.py"),
+    output:
+        "results/tables/tether/feedback.json",
+    params:
+        case=config["tether"]["deployment"],
+        perturbation=config["tether"]["perturbation"],
+        cfg={k: v for k, v in config["tether"].items()
+             if k not in ("deployment", "retrieval", "formulations", "perturbation")},
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/feedback.log",
+    benchmark:
+        "results/benchmarks/tether_feedback.tsv"
+    script:
+        "../scripts/tether_feedback.py"
+
+
+rule plot_tether_feedback:
+    input:
+        table="results/tables/tether/feedback.json",
+        code=code("plot_tether_feedback.py"),
+    output:
+        "results/figures/tether_feedback.svg",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/plot_tether_feedback.log",
+    benchmark:
+        "results/benchmarks/plot_tether_feedback.tsv"
+    script:
+        "../scripts/plot_tether_feedback.py"

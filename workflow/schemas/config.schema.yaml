@@ -320,6 +320,15 @@ properties:
         minItems: 1
         items: {enum: [deviation, eq3], description: "'deviation' or 'eq3'"}
         default: [deviation, eq3]
+      perturbation:
+        description: off-nominal conditions of the feedback study
+        type: object
+        additionalProperties: false
+        default: {dtheta: 0.1, dlength_rate: 0.05, actuator_gain: 0.9}
+        properties:
+          dtheta: {type: number, description: "initial libration-angle error (rad), a number"}
+          dlength_rate: {type: number, description: "initial length-rate error, a number"}
+          actuator_gain: {type: number, exclusiveMinimum: 0, description: "applied / commanded tension, a number > 0"}
       baselines:
         description: classical tension laws
         type: object

@@ -7,7 +7,7 @@ import numpy as np
 from gncrepro.figures.style import apply_style, plt
 from gncrepro.io import float_array
 
-__all__ = ["plot_runs"]
+__all__ = ["plot_runs", "plot_feedback"]
 
 _ORBIT = 2 * np.pi
 
@@ -69,5 +69,34 @@ def plot_runs(tables: list[dict]):
         axes[row, 0].legend(fontsize=7)
     fig.suptitle(
         "Tethered subsatellite: real-time C/GMRES feedback vs classical tension laws", fontsize=9
+    )
+    return fig
+
+
+def plot_feedback(table: dict):
+    """Length and libration angle: C/GMRES (solid) vs replayed nominal tension (dashed)."""
+    apply_style()
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 3.6), layout="constrained")
+    tt = float_array(table["t"]) / _ORBIT
+    styles = {
+        "nominal_cgmres": ("k", "-", "nominal, C/GMRES"),
+        "perturbed_cgmres": ("tab:blue", "-", "perturbed start, C/GMRES"),
+        "perturbed_replay": ("tab:blue", "--", "perturbed start, nominal tension replayed"),
+        "actuator_cgmres": ("tab:red", "-", "tension actuator error, C/GMRES"),
+        "actuator_replay": ("tab:red", "--", "tension actuator error, replayed"),
+    }
+    for key, (color, ls, lab) in styles.items():
+        X = float_array(table["runs"][key])
+        axes[0].plot(tt[: X.shape[0]], X[:, 0], ls, color=color, label=lab)
+        axes[1].plot(tt[: X.shape[0]], X[:, 1], ls, color=color)
+    axes[0].set_xlabel("time (orbits)")
+    axes[0].set_ylabel("length Lambda (dimensionless)")
+    axes[1].set_xlabel("time (orbits)")
+    axes[1].set_ylabel("libration angle Theta (rad)")
+    axes[0].legend(fontsize=7)
+    fig.suptitle(
+        "Why feedback: off-nominal deployment with the real-time controller vs the "
+        "nominal tension history replayed open loop",
+        fontsize=9,
     )
     return fig

@@ -178,3 +178,80 @@ def physics_checks(lengths=(0.2, 0.5, 1.0, 2.0)) -> dict:
         "retrieval_libration_growth_rate": growth,
         "retrieval_growth_error": abs(growth - c),
     }
+
+
+def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> dict:
+    """Why feedback: C/GMRES vs replaying the nominal tension, off-nominal (issue 5, study 3).
+
+    The nominal C/GMRES run (deviation formulation) gives a tension history; it is replayed
+    open loop (a) from a perturbed initial state and (b) with a tension actuator error (the
+    applied tension is ``actuator_gain`` times the command), against C/GMRES under the same
+    perturbations.
+
+    ``perturbation``: ``{"dtheta": ..., "dlength_rate": ..., "actuator_gain": ...}``.
+    """
+    w = cfg["weights"]
+    x0 = np.array([case["start"], 0.0, 0.0, 0.0])
+    xf = np.array([case["target"], 0.0, 0.0, 0.0])
+    ocp = TetherOCP(
+        x_target=xf,
+        S_f=w["S_f"],
+        Q=w["Q"],
+        R=w["R"],
+        formulation="deviation",
+        T_max=w["T_max"],
+        r_v=w["r_v"],
+    )
+    dt, tf = cfg["dt"], cfg["orbits"] * tm.ORBIT
+    args = (cfg["N"], cfg["horizon"], cfg["alpha"], cfg["kmax"], cfg["zeta_factor"] / dt)
+    nominal = simulate_cgmres(ocp, x0, tf, dt, *args, progress=progress)
+    T_nom = nominal["tension"]
+    x_pert = x0 + np.array([0.0, perturbation["dtheta"], perturbation["dlength_rate"], 0.0])
+    g = perturbation["actuator_gain"]
+
+    def replay(x_init, gain):
+        X = np.empty((T_nom.size + 1, 4))
+        X[0] = x_init
+        for k, T in enumerate(T_nom):
+            X[k + 1] = rk4_step(X[k], gain * T, dt)
+        return X
+
+    def cgmres_with_gain(x_init, gain):
+        s = CGMRES(
+            ocp,
+            N=args[0],
+            Tf=args[1],
+            mode="receding",
+            alpha=args[2],
+            zeta=args[4],
+            h=1e-6,
+            kmax=args[3],
+        )
+        s.initialise(x_init, 0.0, ocp.initial_guess(tm.equilibrium_tension(x_init[0])))
+        X = np.empty((T_nom.size + 1, 4))
+        X[0] = x_init
+        for k in range(T_nom.size):
+            u, _ = s.update(X[k], k * dt, dt)
+            X[k + 1] = rk4_step(X[k], gain * u[0], dt)
+        return X
+
+    def err(X):
+        return float(np.linalg.norm(X[-1] - xf))
+
+    runs = {
+        "nominal_cgmres": nominal["x"],
+        "perturbed_cgmres": cgmres_with_gain(x_pert, 1.0),
+        "perturbed_replay": replay(x_pert, 1.0),
+        "actuator_cgmres": cgmres_with_gain(x0, g),
+        "actuator_replay": replay(x0, g),
+    }
+    ev = cfg["store_every"]
+    t = dt * np.arange(T_nom.size + 1)
+    return {
+        "case": case,
+        "perturbation": perturbation,
+        "t": t[::ev],
+        "runs": {k: v[::ev] for k, v in runs.items()},
+        "final_error": {k: err(v) for k, v in runs.items()},
+        "nominal_replay_final_error": err(replay(x0, 1.0)),
+    }

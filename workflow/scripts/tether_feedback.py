@@ -1,0 +1,17 @@
+"""Why feedback: C/GMRES vs replaying the nominal tension under perturbations."""
+
+from gncrepro.io import write_json
+from gncrepro.joblog import job_log
+from gncrepro.studies.tether import feedback_study
+
+sm = snakemake  # noqa: F821  (injected by Snakemake)
+with job_log(sm.log[0], "tether feedback"):
+    cfg = dict(sm.params.cfg)
+    table = feedback_study(
+        dict(sm.params.case),
+        cfg,
+        dict(sm.params.perturbation),
+        progress=lambda msg: print(f"[feedback] {msg}", flush=True),
+    )
+    write_json(sm.output[0], table)
+    print(table["final_error"])
