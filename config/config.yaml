@@ -198,6 +198,8 @@ tether:
   baselines: {lqr_q: [1.0, 1.0, 1.0, 1.0], lqr_r: 1.0, kp: 6.0, kd: 4.0}
   # why feedback: deployment from a perturbed state, and with a tension actuator error
   perturbation: {dtheta: 0.1, dlength_rate: 0.05, actuator_gain: 0.9}
+  # sensitivity of the deployment to the tension weight R and the horizon T_f
+  sensitivity: {R: [0.1, 1.0, 10.0], horizon: [1.0, 2.0, 4.0]}
 
 # LQR pole assignment with a nonnegative-definite weight (first note of the seed).
 # Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant

@@ -322,7 +322,7 @@ sections:
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether
-    status: "Partly regenerated (open issue 5): receding-horizon C/GMRES runs, classical tension laws, physics checks and the feedback-vs-replay study are below; the fixed-final-time comparison with the open-loop optimum, the sensitivity study and the per-update benchmark are not yet done."
+    status: "Partly regenerated (open issue 5): receding-horizon C/GMRES runs, classical tension laws, physics checks, the feedback-vs-replay and the sensitivity studies are below; the fixed-final-time comparison with the open-loop optimum and the per-update benchmark are not yet done."
     intro: |
       <p>Dimensionless in-plane dynamics (Eqs. 1-2, <code>gncrepro.models.tether</code>), state
       [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770; &ge; 0 (a dummy input enforces it); one orbit is 2&pi;.
@@ -349,6 +349,12 @@ sections:
       unstable). With the applied tension 10% below the command the controller stays bounded but settles
       {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while the replay again
       diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
+      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>):
+      {% for r in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ r.R }}, T<sub>f</sub> = {{ r.horizon }}:
+      {% if r.diverged %}solver diverged ({{ r.diverged }}){% else %}final length error {{ r.final_length_error | sci }},
+      {% if r.settling_time_orbits is none %}did not settle{% else %}settling {{ r.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ r.peak_abs_theta | sci }} rad, minimum tension
+      {{ r.min_tension | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}. A cheap tension (small R) drives
+      the tension far below zero through the approximate dummy-input bound; an expensive one lets the tether run away.</p>
     figures:
       - id: tether_runs
         alt: "length, libration angle, tension and residual against orbits for deployment and retrieval"
@@ -367,3 +373,10 @@ sections:
           state (blue) and with a tension actuator error (red): the real-time controller (solid) against the nominal run's
           tension history replayed open loop (dashed); black: nominal.
         code: [workflow/scripts/tether_feedback.py, src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]
+      - id: tether_sensitivity
+        alt: "settling time, peak libration and minimum tension against horizon for three tension weights"
+        caption: |
+          <b>The nominal weights sit in a narrow working range.</b> Settling time (length within 0.02 and angle within
+          0.02 rad for the rest of the run), peak |&Theta;| and minimum tension of the deployment against the horizon, one
+          curve per tension weight R; a missing point is a run that did not settle or whose solver diverged.
+        code: [workflow/scripts/tether_sensitivity.py, src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]

@@ -64,6 +64,7 @@ def project(root, tmp_path_factory):
         cfg["root_locus"]["zeta"] = [0.0, 0.01, 0.1]
         cfg["pole_assignment"]["sweep"]["samples"] = 20
         cfg["tether"]["orbits"] = 0.5
+        cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
 
     _edit_config(dst, small)
     return dst
@@ -75,6 +76,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["lqg_study"] == 2 and jobs["plot_lqg"] == 4
     assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
+    assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (

@@ -14,6 +14,7 @@ FIGURES = {
     **{f"lqg_{f}": f"results/figures/lqg_{f}.svg" for f in LQG_FIGURES},
     "tether_runs": "results/figures/tether_runs.svg",
     "tether_feedback": "results/figures/tether_feedback.svg",
+    "tether_sensitivity": "results/figures/tether_sensitivity.svg",
 }
 
 

@@ -12,7 +12,8 @@ rule tether_run:
     params:
         case=lambda wc: config["tether"][wc.case],
         cfg=lambda wc: {k: v for k, v in config["tether"].items()
-                        if k not in ("deployment", "retrieval", "formulations", "perturbation")},
+                        if k not in ("deployment", "retrieval", "formulations", "perturbation",
+                                     "sensitivity")},
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -67,7 +68,8 @@ rule tether_feedback:
         case=config["tether"]["deployment"],
         perturbation=config["tether"]["perturbation"],
         cfg={k: v for k, v in config["tether"].items()
-             if k not in ("deployment", "retrieval", "formulations", "perturbation")},
+             if k not in ("deployment", "retrieval", "formulations", "perturbation",
+                          "sensitivity")},
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -92,3 +94,40 @@ rule plot_tether_feedback:
         "results/benchmarks/plot_tether_feedback.tsv"
     script:
         "../scripts/plot_tether_feedback.py"
+
+
+rule tether_sensitivity:
+    input:
+        code=code("tether_sensitivity.py"),
+    output:
+        "results/tables/tether/sensitivity.json",
+    params:
+        case=config["tether"]["deployment"],
+        grid=config["tether"]["sensitivity"],
+        cfg={k: v for k, v in config["tether"].items()
+             if k not in ("deployment", "retrieval", "formulations", "perturbation",
+                          "sensitivity")},
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/sensitivity.log",
+    benchmark:
+        "results/benchmarks/tether_sensitivity.tsv"
+    script:
+        "../scripts/tether_sensitivity.py"
+
+
+rule plot_tether_sensitivity:
+    input:
+        table="results/tables/tether/sensitivity.json",
+        code=code("plot_tether_sensitivity.py"),
+    output:
+        "results/figures/tether_sensitivity.svg",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/plot_tether_sensitivity.log",
+    benchmark:
+        "results/benchmarks/plot_tether_sensitivity.tsv"
+    script:
+        "../scripts/plot_tether_sensitivity.py"

@@ -320,6 +320,14 @@ properties:
         minItems: 1
         items: {enum: [deviation, eq3], description: "'deviation' or 'eq3'"}
         default: [deviation, eq3]
+      sensitivity:
+        description: the grid of the sensitivity study
+        type: object
+        additionalProperties: false
+        default: {R: [0.1, 1.0, 10.0], horizon: [1.0, 2.0, 4.0]}
+        properties:
+          R: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, description: "a tension weight, a number > 0"}, description: "tension weights, numbers > 0"}
+          horizon: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, description: "a horizon length, a number > 0"}, description: "horizon lengths, numbers > 0"}
       perturbation:
         description: off-nominal conditions of the feedback study
         type: object

@@ -7,7 +7,7 @@ import numpy as np
 from gncrepro.figures.style import apply_style, plt
 from gncrepro.io import float_array
 
-__all__ = ["plot_runs", "plot_feedback"]
+__all__ = ["plot_runs", "plot_feedback", "plot_sensitivity"]
 
 _ORBIT = 2 * np.pi
 
@@ -97,6 +97,34 @@ def plot_feedback(table: dict):
     fig.suptitle(
         "Why feedback: off-nominal deployment with the real-time controller vs the "
         "nominal tension history replayed open loop",
+        fontsize=9,
+    )
+    return fig
+
+
+def plot_sensitivity(table: dict):
+    """Settling time, peak |Theta| and minimum tension vs horizon, one curve per weight R."""
+    apply_style()
+    fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.4), layout="constrained")
+    keys = (
+        ("settling_time_orbits", "settling time (orbits)"),
+        ("peak_abs_theta", "peak |Theta| (rad)"),
+        ("min_tension", "minimum tension That (dimensionless)"),
+    )
+    for R in table["R"]:
+        rows = [r for r in table["rows"] if r["R"] == R]
+        hz = [r["horizon"] for r in rows]
+        for ax, (k, _) in zip(axes, keys, strict=True):
+            vals = [np.nan if r[k] is None else r[k] for r in rows]
+            ax.plot(hz, vals, "o-", ms=4, label=f"R = {R:g}")
+    for ax, (_, lab) in zip(axes, keys, strict=True):
+        ax.set_xlabel("horizon T_f (dimensionless time)")
+        ax.set_ylabel(lab)
+    axes[2].axhline(0, color="k", lw=0.6)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(
+        "Deployment with C/GMRES: sensitivity to the tension weight R and the horizon "
+        "(missing points: the solver diverged)",
         fontsize=9,
     )
     return fig

@@ -255,3 +255,77 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
         "final_error": {k: err(v) for k, v in runs.items()},
         "nominal_replay_final_error": err(replay(x0, 1.0)),
     }
+
+
+def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) -> dict:
+    """Settling time, peak |Theta| and minimum tension vs the tension weight and the horizon.
+
+    Each pair ``(R, T_f)`` is a full receding-horizon C/GMRES run of ``case`` (deviation
+    formulation, the other settings from ``cfg``).  A run whose solver diverges is recorded
+    with its error message instead of numbers.
+    """
+    from gncrepro.rhc.cgmres import CGMRESDiverged
+
+    rows = []
+    for R in R_values:
+        for Tf in horizons:
+            c = dict(cfg)
+            c["weights"] = {**cfg["weights"], "R": float(R)}
+            c["horizon"] = float(Tf)
+            w = c["weights"]
+            x0 = np.array([case["start"], 0.0, 0.0, 0.0])
+            xf = np.array([case["target"], 0.0, 0.0, 0.0])
+            ocp = TetherOCP(
+                x_target=xf,
+                S_f=w["S_f"],
+                Q=w["Q"],
+                R=w["R"],
+                formulation="deviation",
+                T_max=w["T_max"],
+                r_v=w["r_v"],
+            )
+            dt = c["dt"]
+            try:
+                run = simulate_cgmres(
+                    ocp,
+                    x0,
+                    c["orbits"] * tm.ORBIT,
+                    dt,
+                    c["N"],
+                    Tf,
+                    c["alpha"],
+                    c["kmax"],
+                    c["zeta_factor"] / dt,
+                )
+                s = run["summary"]
+                rows.append(
+                    {
+                        "R": float(R),
+                        "horizon": float(Tf),
+                        "diverged": None,
+                        "settling_time_orbits": s["settling_time_orbits"],
+                        "peak_abs_theta": s["peak_abs_theta"],
+                        "min_tension": s["min_tension"],
+                        "final_length_error": s["final_length_error"],
+                    }
+                )
+            except CGMRESDiverged as exc:
+                rows.append(
+                    {
+                        "R": float(R),
+                        "horizon": float(Tf),
+                        "diverged": str(exc),
+                        "settling_time_orbits": None,
+                        "peak_abs_theta": None,
+                        "min_tension": None,
+                        "final_length_error": None,
+                    }
+                )
+            if progress is not None:
+                progress(f"R = {R:g}, T_f = {Tf:g}: {rows[-1]}")
+    return {
+        "case": case,
+        "R": list(map(float, R_values)),
+        "horizon": list(map(float, horizons)),
+        "rows": rows,
+    }

@@ -1,0 +1,17 @@
+"""Sensitivity of the deployment to the tension weight and the horizon."""
+
+from gncrepro.io import write_json
+from gncrepro.joblog import job_log
+from gncrepro.studies.tether import sensitivity_study
+
+sm = snakemake  # noqa: F821  (injected by Snakemake)
+with job_log(sm.log[0], "tether sensitivity"):
+    g = sm.params.grid
+    table = sensitivity_study(
+        dict(sm.params.case),
+        dict(sm.params.cfg),
+        g["R"],
+        g["horizon"],
+        progress=lambda msg: print(f"[sensitivity] {msg}", flush=True),
+    )
+    write_json(sm.output[0], table)
