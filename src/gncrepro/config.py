@@ -150,17 +150,13 @@ def _cross_checks(cfg: dict) -> list[str]:
                     f"plants.{name}.{key}: has {len(val)} entries but omega has {m} modes "
                     f"(allowed: one number per mode)"
                 )
-    names = sorted(plants)
     for study in PLANT_STUDIES:
         sect = cfg.get(study)
         if not isinstance(sect, dict):
             continue
         for i, pname in enumerate(sect.get("plants", []) or []):
             if pname not in plants:
-                problems.append(
-                    f"{study}.plants[{i}] = {pname!r}: unknown plant (allowed: one of "
-                    f"{', '.join(names)})"
-                )
+                problems.append(_unknown_plant(f"{study}.plants[{i}] = {pname!r}", plants))
             elif study in SINGLE_MODE_STUDIES and len(plants[pname].get("omega", [])) != 1:
                 problems.append(
                     f"{study}.plants[{i}] = {pname!r}: this study needs a single-mode plant, "
@@ -182,7 +178,6 @@ def _lqg_checks(cfg: dict, plants: dict) -> list[str]:
     sect = cfg.get("lqg")
     if not isinstance(sect, dict):
         return problems
-    names = ", ".join(sorted(plants))
 
     def n_out(p, key):
         v = p.get(key)
@@ -197,7 +192,7 @@ def _lqg_checks(cfg: dict, plants: dict) -> list[str]:
     for i, pname in enumerate(sect.get("bode_plants", []) or []):
         where = f"lqg.bode_plants[{i}] = {pname!r}"
         if pname not in plants:
-            problems.append(f"{where}: unknown plant (allowed: one of {names})")
+            problems.append(_unknown_plant(where, plants))
             continue
         p = plants[pname]
         if n_in(p) != 1 or max(n_out(p, "c_yq"), n_out(p, "c_yqd")) != 1:
@@ -206,7 +201,7 @@ def _lqg_checks(cfg: dict, plants: dict) -> list[str]:
             problems.append(f"{where}: every mode must be damped (zeta > 0)")
     sp = sect.get("selection_plant")
     if sp is not None and sp not in plants:
-        problems.append(f"lqg.selection_plant = {sp!r}: unknown plant (allowed: one of {names})")
+        problems.append(_unknown_plant(f"lqg.selection_plant = {sp!r}", plants))
     om = sect.get("omega")
     if isinstance(om, dict) and om.get("min", 0) >= om.get("max", 1):
         problems.append(f"lqg.omega: min ({om['min']}) must be < max ({om['max']})")
@@ -222,14 +217,13 @@ def _asymptote_checks(cfg: dict, plants: dict) -> list[str]:
     sect = cfg.get("asymptotes")
     if not isinstance(sect, dict):
         return problems
-    names = ", ".join(sorted(plants))
     for key, val in sect.items():
         if not key.endswith("_plants") or not isinstance(val, list):
             continue
         for i, pname in enumerate(val):
             where = f"asymptotes.{key}[{i}] = {pname!r}"
             if pname not in plants:
-                problems.append(f"{where}: unknown plant (allowed: one of {names})")
+                problems.append(_unknown_plant(where, plants))
             elif key in ASYMPTOTE_SINGLE_MODE_LISTS and len(plants[pname]["omega"]) != 1:
                 problems.append(f"{where}: this study needs a single-mode plant")
             elif key in ("multimode_plants", "hankel_plants") and any(
@@ -251,7 +245,6 @@ def _pole_example_checks(cfg: dict, plants: dict) -> list[str]:
     sect = cfg.get("pole_assignment")
     if not isinstance(sect, dict):
         return problems
-    names = ", ".join(sorted(plants))
     for ex in POLE_EXAMPLES:
         spec = sect.get(ex)
         if not isinstance(spec, dict):
@@ -267,9 +260,7 @@ def _pole_example_checks(cfg: dict, plants: dict) -> list[str]:
             continue
         if has_plant:
             if spec["plant"] not in plants:
-                problems.append(
-                    f"{where}.plant = {spec['plant']!r}: unknown plant (allowed: one of {names})"
-                )
+                problems.append(_unknown_plant(f"{where}.plant = {spec['plant']!r}", plants))
                 continue
             n = 2 * len(plants[spec["plant"]]["omega"])
         else:
@@ -292,6 +283,10 @@ def _pole_example_checks(cfg: dict, plants: dict) -> list[str]:
                     f"with im > 0 counts twice), got {count}"
                 )
     return problems
+
+
+def _unknown_plant(where: str, plants: dict) -> str:
+    return f"{where}: unknown plant (allowed: one of {', '.join(sorted(plants))})"
 
 
 def validate_config(config: dict, schema: dict | None = None, *, source: str = "config") -> dict:

@@ -502,7 +502,7 @@ def cheap_control_study(model: ModalModel, rhos) -> dict:
     return out
 
 
-def _siso_zeros(A, B, C):
+def siso_zeros(A, B, C):
     """Finite zeros of ``C (sI - A)^-1 B`` for one input and one output (empty otherwise)."""
     if B.shape[1] != 1 or C.shape[0] != 1:
         return np.zeros(0, dtype=complex)
@@ -516,7 +516,7 @@ def _siso_zeros(A, B, C):
     return np.asarray(z, dtype=complex)
 
 
-def _no_rhp_zero(zeros) -> bool:
+def no_rhp_zero(zeros) -> bool:
     """No zero in the open right half-plane (relative tolerance for rounding; s = 0 allowed)."""
     z = np.asarray(zeros, dtype=complex)
     scale = max(1.0, float(np.max(np.abs(z)))) if z.size else 1.0
@@ -554,7 +554,7 @@ def low_noise_study(model: ModalModel, thetas) -> dict:
     CB = model.Cy @ model.Bw
     rel1 = np.linalg.matrix_rank(CB) == min(CB.shape)
     lo = thetas <= thetas[0] * 100
-    zeros = _siso_zeros(model.A, model.Bw, model.Cy)
+    zeros = siso_zeros(model.A, model.Bw, model.Cy)
     pos_rows = np.linalg.norm(H[:, 0::2, :], axis=(1, 2))
     vel_rows = np.linalg.norm(H[:, 1::2, :], axis=(1, 2))
     out = {
@@ -563,7 +563,7 @@ def low_noise_study(model: ModalModel, thetas) -> dict:
         "norm_H": normH,
         "refused": refused,
         "zeros_g_yw": zeros,
-        "minimum_phase": _no_rhp_zero(zeros),
+        "minimum_phase": no_rhp_zero(zeros),
         "smallest_theta_solved": float(thetas[0]),
         "norm_H_position_rows": pos_rows,
         "norm_H_velocity_rows": vel_rows,

@@ -11,6 +11,7 @@ import numpy as np
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import lqg
 from gncrepro.models.modal import ModalModel, modal_model
+from gncrepro.studies.asymptotes import no_rhp_zero, siso_zeros
 from gncrepro.studies.root_locus import fit_slope
 
 __all__ = ["mode_dense_grid", "bode_study", "selection_study", "loop_margins", "eq27_response"]
@@ -375,7 +376,9 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
             "high_gain_gain_margin_down": high["margins"]["gain_margin_down"],
             "low_gain_min_return_difference": low["min_return_difference"],
             "high_gain_min_return_difference": high["min_return_difference"],
-            "g_yw_minimum_phase": _minimum_phase(_zeros(models[name])),
+            "g_yw_minimum_phase": no_rhp_zero(
+                siso_zeros(models[name].A, models[name].Bw, models[name].Cy)
+            ),
         }
     summary = {
         "plants": per,
@@ -398,20 +401,6 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
         max(abs(p["high_gain_slope"] - 0.5) for p in mp) if mp else None
     )
     return {"plants": tabs, "summary": summary}
-
-
-def _minimum_phase(zeros) -> bool:
-    """No zero in the open right half-plane (zeros on the axis, e.g. s = 0, count as minimum
-    phase; a relative tolerance absorbs the rounding of the computed zeros)."""
-    z = np.asarray(zeros, dtype=complex)
-    scale = max(1.0, float(np.max(np.abs(z)))) if z.size else 1.0
-    return bool(np.all(z.real <= 1e-9 * scale))
-
-
-def _zeros(model: ModalModel):
-    from gncrepro.studies.asymptotes import _siso_zeros
-
-    return _siso_zeros(model.A, model.Bw, model.Cy)
 
 
 def run_selection(model: ModalModel, cfg: dict) -> dict:

@@ -16,6 +16,19 @@ from gncrepro.rhc.tether_ocp import TetherOCP
 __all__ = ["rk4_step", "simulate_law", "simulate_cgmres", "tether_case", "physics_checks"]
 
 
+def _ocp(case: dict, weights: dict, formulation: str) -> TetherOCP:
+    """The tether problem for a manoeuvre ``case`` (``start``/``target`` lengths)."""
+    return TetherOCP(
+        x_target=[case["target"], 0.0, 0.0, 0.0],
+        S_f=weights["S_f"],
+        Q=weights["Q"],
+        R=weights["R"],
+        formulation=formulation,
+        T_max=weights["T_max"],
+        r_v=weights["r_v"],
+    )
+
+
 def rk4_step(x, u, dt):
     """One classical Runge-Kutta step of Eqs. 1-2 at constant tension ``u``."""
     k1 = tm.dynamics(x, u)
@@ -62,8 +75,23 @@ def simulate_law(law, x0, target, t_final, dt):
     return {"t": t, "x": X, "tension": T, "summary": _summary(t[:-1], X[:-1], T, target)}
 
 
-def simulate_cgmres(ocp: TetherOCP, x0, t_final, dt, N, horizon, alpha, kmax, zeta, progress=None):
+def simulate_cgmres(
+    ocp: TetherOCP,
+    x0,
+    t_final,
+    dt,
+    N,
+    horizon,
+    alpha,
+    kmax,
+    zeta,
+    progress=None,
+    actuator_gain: float = 1.0,
+):
     """Closed loop with the real-time C/GMRES controller (receding horizon).
+
+    The plant receives ``actuator_gain`` times the commanded tension (1: a perfect actuator);
+    ``tension`` records the command.
 
     Raises :class:`gncrepro.rhc.cgmres.CGMRESDiverged` (naming the time) if ``||F||`` blows up.
     """
@@ -78,7 +106,7 @@ def simulate_cgmres(ocp: TetherOCP, x0, t_final, dt, N, horizon, alpha, kmax, ze
     for k in range(n):
         u, NF[k] = s.update(X[k], k * dt, dt)
         T[k] = u[0]
-        X[k + 1] = rk4_step(X[k], T[k], dt)
+        X[k + 1] = rk4_step(X[k], actuator_gain * T[k], dt)
         if progress is not None and k % max(n // 10, 1) == 0:
             progress(f"t = {k * dt / tm.ORBIT:.2f} orbits, ||F|| = {NF[k]:.2e}")
     t = dt * np.arange(n + 1)
@@ -111,18 +139,9 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     ``cfg`` is the config's ``tether`` section.  Trajectories are stored every
     ``cfg["store_every"]`` steps; the summaries use every step.
     """
-    w = cfg["weights"]
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
-    ocp = TetherOCP(
-        x_target=xf,
-        S_f=w["S_f"],
-        Q=w["Q"],
-        R=w["R"],
-        formulation=formulation,
-        T_max=w["T_max"],
-        r_v=w["r_v"],
-    )
+    ocp = _ocp(case, cfg["weights"], formulation)
     dt = cfg["dt"]
     tf = cfg["orbits"] * tm.ORBIT
     run = simulate_cgmres(
@@ -190,18 +209,9 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
 
     ``perturbation``: ``{"dtheta": ..., "dlength_rate": ..., "actuator_gain": ...}``.
     """
-    w = cfg["weights"]
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
-    ocp = TetherOCP(
-        x_target=xf,
-        S_f=w["S_f"],
-        Q=w["Q"],
-        R=w["R"],
-        formulation="deviation",
-        T_max=w["T_max"],
-        r_v=w["r_v"],
-    )
+    ocp = _ocp(case, cfg["weights"], "deviation")
     dt, tf = cfg["dt"], cfg["orbits"] * tm.ORBIT
     args = (cfg["N"], cfg["horizon"], cfg["alpha"], cfg["kmax"], cfg["zeta_factor"] / dt)
     nominal = simulate_cgmres(ocp, x0, tf, dt, *args, progress=progress)
@@ -217,23 +227,7 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
         return X
 
     def cgmres_with_gain(x_init, gain):
-        s = CGMRES(
-            ocp,
-            N=args[0],
-            Tf=args[1],
-            mode="receding",
-            alpha=args[2],
-            zeta=args[4],
-            h=1e-6,
-            kmax=args[3],
-        )
-        s.initialise(x_init, 0.0, ocp.initial_guess(tm.equilibrium_tension(x_init[0])))
-        X = np.empty((T_nom.size + 1, 4))
-        X[0] = x_init
-        for k in range(T_nom.size):
-            u, _ = s.update(X[k], k * dt, dt)
-            X[k + 1] = rk4_step(X[k], gain * u[0], dt)
-        return X
+        return simulate_cgmres(ocp, x_init, tf, dt, *args, actuator_gain=gain)["x"]
 
     def err(X):
         return float(np.linalg.norm(X[-1] - xf))
@@ -272,18 +266,8 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
             c = dict(cfg)
             c["weights"] = {**cfg["weights"], "R": float(R)}
             c["horizon"] = float(Tf)
-            w = c["weights"]
             x0 = np.array([case["start"], 0.0, 0.0, 0.0])
-            xf = np.array([case["target"], 0.0, 0.0, 0.0])
-            ocp = TetherOCP(
-                x_target=xf,
-                S_f=w["S_f"],
-                Q=w["Q"],
-                R=w["R"],
-                formulation="deviation",
-                T_max=w["T_max"],
-                r_v=w["r_v"],
-            )
+            ocp = _ocp(case, c["weights"], "deviation")
             dt = c["dt"]
             try:
                 run = simulate_cgmres(
