@@ -61,22 +61,30 @@ def open_loop_optimum(solver, x0, t_final: float, U_guess, steps: int = 400):
     return U, nf, solver.predicted(U, np.asarray(x0, float), t_final)
 
 
-def open_loop_optimum_bvp(ocp, x0, t_final: float, n_nodes: int = 400, tol: float = 1e-8):
+def open_loop_optimum_bvp(
+    ocp, x0, t_final: float, n_nodes: int = 400, tol: float = 1e-8, bound: bool = False
+):
     """The continuous Euler-Lagrange two-point BVP of the same cost, by ``solve_bvp``.
 
-    Unconstrained tension: ``That = T_ref + lam_3 / R``.  Boundary conditions
-    ``x(0) = x0``, ``lam(t_f) = S_f (x(t_f) - x_f)``.
+    Boundary conditions ``x(0) = x0``, ``lam(t_f) = S_f (x(t_f) - x_f)``.  Tension:
+    ``bound=False``, unconstrained, ``That = T_ref + lam_3 / R``; ``bound=True``, the same
+    bounded problem C/GMRES solves (the dummy input eliminated,
+    :meth:`TetherOCP.optimal_tension`), whose cost then includes ``-r_v v``.
 
     Returns
     -------
     dict
-        ``t``, ``x`` (4, n), ``That`` (n,), ``cost``, ``x_final``, ``success``, ``message``.
+        ``t``, ``x`` (4, n), ``That`` (n,), ``cost`` (with the dummy term when ``bound``),
+        ``physical_cost`` (without it), ``x_final``, ``success``, ``message``.
     """
     x0 = np.asarray(x0, dtype=float)
 
+    def tension(lam3):
+        return ocp.optimal_tension(lam3) if bound else ocp.T_ref + lam3 / ocp.R
+
     def rhs(t, y):
         x, lam = y[:4], y[4:]
-        T = ocp.T_ref + lam[2] / ocp.R
+        T = tension(lam[2])
         dx = dynamics(x.T, T).T
         dlam = np.empty_like(lam)
         for k in range(y.shape[1]):
@@ -94,13 +102,15 @@ def open_loop_optimum_bvp(ocp, x0, t_final: float, n_nodes: int = 400, tol: floa
     sol = solve_bvp(rhs, bc, t, y, tol=tol, max_nodes=200000)
     tt = np.linspace(0.0, t_final, 2001)
     yy = sol.sol(tt)
-    T = ocp.T_ref + yy[6] / ocp.R
-    run = np.trapezoid(ocp.stage_cost(yy[:4].T, T), tt)
+    T = tension(yy[6])
+    run = np.trapezoid(ocp.stage_cost(yy[:4].T, T), tt) + ocp.terminal_cost(yy[:4, -1])
+    dummy = np.trapezoid(ocp.dummy_cost(T), tt) if bound else 0.0
     return {
         "t": tt,
         "x": yy[:4],
         "That": T,
-        "cost": float(run + ocp.terminal_cost(yy[:4, -1])),
+        "cost": float(run + dummy),
+        "physical_cost": float(run),
         "x_final": yy[:4, -1],
         "success": bool(sol.success),
         "message": sol.message,

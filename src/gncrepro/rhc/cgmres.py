@@ -9,7 +9,7 @@ every instant, ``dU/dt`` is chosen so that ``dF/dt = -zeta F`` (the stabilized c
 with forward differences of step ``h``,
 
     A v = [F(U + h v, x + h xdot, t + h) - F(U, x + h xdot, t + h)] / h,
-    b   = (1/h - zeta) F(U, x, t) - F(U + h Udot_prev, x + h xdot, t + h) / h,
+    b   = (1/h - zeta) F(U, x, t) - F(U, x + h xdot, t + h) / h,
 
 ``A Udot = b`` is solved by a fixed number ``kmax`` of GMRES iterations (no restart, started from
 the previous ``Udot``), and ``U <- U + dt Udot``.
@@ -174,21 +174,77 @@ class CGMRES:
     def newton(
         self, x: np.ndarray, T: float, U0: np.ndarray, iters: int = 50, tol: float = 1e-10
     ) -> tuple[np.ndarray, float]:
-        """Solve ``F(U, x, T) = 0`` by Newton-GMRES (to convergence); returns ``(U, ||F||)``."""
+        """Solve ``F(U, x, T) = 0`` by Newton-GMRES (to convergence); returns ``(U, ||F||)``.
+
+        Each step is damped (halved up to 30 times) until ``||F||`` decreases; the step is
+        taken anyway if no halving decreases it.
+        """
         U = U0.copy()
         n = U.size
+        F = self.residual_T(U, x, T)
+        nf = float(np.linalg.norm(F))
         for _ in range(iters):
-            F = self.residual_T(U, x, T)
-            nf = np.linalg.norm(F)
-            if nf < tol:
+            if not nf >= tol:  # converged (or NaN: nothing to gain)
                 break
 
             def mv(v, U=U, F=F):
                 return (self.residual_T(U + self.h * v, x, T) - F) / self.h
 
             dU = gmres_fixed(mv, -F, np.zeros(n), min(n, 60))
-            U = U + dU
-        return U, float(np.linalg.norm(self.residual_T(U, x, T)))
+            step = 1.0
+            for _ in range(30):
+                Ut = U + step * dU
+                Ft = self.residual_T(Ut, x, T)
+                nt = float(np.linalg.norm(Ft))
+                if nt < nf:
+                    break
+                step *= 0.5
+            U, F, nf = Ut, Ft, nt
+        return U, nf
+
+    def jacobian_T(self, U: np.ndarray, x: np.ndarray, T: float, h: float = 1e-7) -> np.ndarray:
+        """Dense ``dF/dU`` (N nu, N nu) by central differences of step ``h`` (error ~ h^2)."""
+        n = U.size
+        J = np.empty((n, n))
+        for j in range(n):
+            e = np.zeros(n)
+            e[j] = h
+            J[:, j] = (self.residual_T(U + e, x, T) - self.residual_T(U - e, x, T)) / (2 * h)
+        return J
+
+    def newton_dense(
+        self, x: np.ndarray, T: float, U0: np.ndarray, iters: int = 30, tol: float = 1e-11
+    ) -> dict:
+        """Solve ``F(U, x, T) = 0`` by Newton with a dense Jacobian and LU solves.
+
+        Independent of GMRES: used to check the real-time solution at sampled instants.
+
+        Returns
+        -------
+        dict
+            ``U`` (N nu,), ``norm_F`` (final), ``iterations``, ``inv_jacobian_norm``
+            (``||J^-1||_2`` at the start point, the first-order bound on ``||U - U*||`` is
+            ``||J^-1|| ||F(U0)||``) and ``converged``.
+        """
+        U = np.array(U0, dtype=float)
+        J0 = self.jacobian_T(U, x, T)
+        inv_norm = float(1.0 / np.linalg.svd(J0, compute_uv=False)[-1])
+        F = self.residual_T(U, x, T)
+        k = 0
+        for k in range(1, iters + 1):
+            J = J0 if k == 1 else self.jacobian_T(U, x, T)
+            U = U - np.linalg.solve(J, F)
+            F = self.residual_T(U, x, T)
+            if not np.linalg.norm(F) >= tol:
+                break
+        nf = float(np.linalg.norm(F))
+        return {
+            "U": U,
+            "norm_F": nf,
+            "iterations": k,
+            "inv_jacobian_norm": inv_norm,
+            "converged": bool(nf < tol * 10),
+        }
 
     def initialise(self, x0: np.ndarray, t0: float, U_guess: np.ndarray) -> float:
         """Set ``U`` by a Newton solve at ``t0`` from ``U_guess`` (one step's unknowns, tiled)."""

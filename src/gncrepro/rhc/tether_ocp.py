@@ -100,6 +100,36 @@ class TetherOCP:
         e = x - self.x_target
         return 0.5 * self.R * (T - self.T_ref) ** 2 + 0.5 * np.sum(self.Q * e * e, axis=-1)
 
+    def dummy_cost(self, T):
+        """The dummy input's cost ``-r_v v`` with ``v = sqrt(That (T_max - That))`` (0 outside
+        the bounds), vectorised: with ``v`` and ``mu`` eliminated the bound acts as this
+        barrier-like term added to the stage cost."""
+        T = np.asarray(T, dtype=float)
+        return -self.r_v * np.sqrt(np.clip(T * (self.T_max - T), 0.0, None))
+
+    def optimal_tension(self, lam3):
+        """Tension minimising the Hamiltonian for the costate component ``lam3`` (vectorised).
+
+        With the dummy input eliminated, ``H_u = 0`` reads
+        ``R (T - T_ref) - lam3 + r_v (2 T - T_max) / (2 sqrt(T (T_max - T))) = 0``, strictly
+        increasing in ``T`` on ``(0, T_max)``: one root, found by bisection (60 halvings, to
+        ``T_max 2^-60``).
+        """
+        lam3 = np.asarray(lam3, dtype=float)
+        lo = np.zeros_like(lam3)
+        hi = np.full_like(lam3, self.T_max)
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            g = (
+                self.R * (mid - self.T_ref)
+                - lam3
+                + self.r_v * (2 * mid - self.T_max) / (2 * np.sqrt(mid * (self.T_max - mid)))
+            )
+            up = g > 0
+            hi = np.where(up, mid, hi)
+            lo = np.where(up, lo, mid)
+        return 0.5 * (lo + hi)
+
     def terminal_cost(self, x):
         e = x - self.x_target
         return 0.5 * float(np.sum(self.S_f * e * e))

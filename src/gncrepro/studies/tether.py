@@ -9,11 +9,24 @@ from __future__ import annotations
 import numpy as np
 
 from gncrepro.models import tether as tm
-from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law
-from gncrepro.rhc.cgmres import CGMRES
+from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law, open_loop_optimum_bvp
+from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
+from gncrepro.rhc.tether_jit import TetherCGMRES, simulate
 from gncrepro.rhc.tether_ocp import TetherOCP
 
-__all__ = ["rk4_step", "simulate_law", "simulate_cgmres", "tether_case", "physics_checks"]
+__all__ = [
+    "rk4_step",
+    "make_solver",
+    "closed_loop_cost",
+    "newton_checks",
+    "simulate_law",
+    "simulate_cgmres",
+    "tether_case",
+    "physics_checks",
+    "feedback_study",
+    "sensitivity_study",
+    "fixed_final_time_study",
+]
 
 
 def _ocp(case: dict, weights: dict, formulation: str) -> TetherOCP:
@@ -36,6 +49,15 @@ def rk4_step(x, u, dt):
     k3 = tm.dynamics(x + dt / 2 * k2, u)
     k4 = tm.dynamics(x + dt * k3, u)
     return x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def _solver_args(cfg: dict) -> tuple:
+    """``(N, horizon, alpha, kmax, zeta)`` of the config's ``tether`` section."""
+    return (cfg["N"], cfg["horizon"], cfg["alpha"], cfg["kmax"], cfg["zeta_factor"] / cfg["dt"])
+
+
+def _solver_options(cfg: dict) -> dict:
+    return {"backend": cfg.get("backend", "numba"), "f_bound": cfg.get("f_bound", 1e6)}
 
 
 def _summary(t, X, T, target, nf=None, tol=0.02):
@@ -75,6 +97,101 @@ def simulate_law(law, x0, target, t_final, dt):
     return {"t": t, "x": X, "tension": T, "summary": _summary(t[:-1], X[:-1], T, target)}
 
 
+BACKENDS = ("numba", "numpy")
+
+
+def make_solver(
+    ocp: TetherOCP,
+    N: int,
+    horizon: float,
+    mode: str = "receding",
+    alpha: float = 1.0,
+    kmax: int = 5,
+    zeta: float = 100.0,
+    backend: str = "numba",
+    f_bound: float = 1e6,
+) -> CGMRES:
+    """A C/GMRES solver for the tether problem: compiled (``"numba"``) or the generic numpy
+    reference (``"numpy"``); both run the same algorithm."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    cls = TetherCGMRES if backend == "numba" else CGMRES
+    return cls(
+        ocp, N=N, Tf=horizon, mode=mode, alpha=alpha, zeta=zeta, h=1e-6, kmax=kmax,
+        f_bound=f_bound,
+    )  # fmt: skip
+
+
+def closed_loop_cost(ocp: TetherOCP, X, T, dt: float, dummy: bool = False) -> float:
+    """Cost of a sampled closed-loop run: tension held over each step (exact), state term by
+    the trapezoidal rule (error O(dt^2)), terminal cost at ``X[-1]``; ``dummy`` adds the
+    dummy input's ``-r_v v`` (:meth:`TetherOCP.dummy_cost`)."""
+    X = np.asarray(X)
+    T = np.asarray(T)
+    e = X - ocp.x_target
+    q = 0.5 * np.sum(ocp.Q * e * e, axis=1)
+    run = np.sum(0.5 * ocp.R * (T - ocp.T_ref) ** 2) * dt + np.sum(0.5 * (q[:-1] + q[1:])) * dt
+    if dummy:
+        run += float(np.sum(ocp.dummy_cost(T)) * dt)
+    return float(run + ocp.terminal_cost(X[-1]))
+
+
+def _run_loop(solver, x0, t_final, dt, actuator_gain, progress, snapshots, chunks=10):
+    """Closed loop of either solver (the numpy path has the contract of ``tether_jit.simulate``)."""
+    if isinstance(solver, TetherCGMRES):
+        return simulate(
+            solver, x0, t_final, dt, actuator_gain=actuator_gain, progress=progress,
+            chunks=chunks, snapshots=snapshots,
+        )  # fmt: skip
+    n = int(round(t_final / dt))
+    X = np.empty((n + 1, 4))
+    T = np.empty(n)
+    NF = np.empty(n)
+    X[0] = x0
+    edges = set(np.linspace(0, n, chunks + 1).astype(int)[:-1].tolist())
+    for k in range(n):
+        if k in edges and snapshots is not None:
+            snapshots.append((k, X[k].copy(), solver.U.copy()))
+        u, NF[k] = solver.update(X[k], k * dt, dt)
+        T[k] = u[0]
+        X[k + 1] = rk4_step(X[k], actuator_gain * T[k], dt)
+        if progress is not None and (k + 1) in edges | {n}:
+            progress(f"t = {(k + 1) * dt / tm.ORBIT:.2f} orbits, ||F|| = {NF[k]:.2e}")
+    return dt * np.arange(n + 1), X, T, NF
+
+
+def newton_checks(solver: CGMRES, snapshots, dt: float) -> list[dict]:
+    """The real-time ``U`` at sampled instants against a converged dense-Newton solve of the same
+    discretised horizon (:meth:`CGMRES.newton_dense`), started from it.
+
+    Each row: ``t_orbits``, ``norm_F`` (C/GMRES), ``norm_F_newton``, ``rel_dU``
+    (``||U - U*|| / ||U*||``), ``dT0`` (applied tension minus the optimum's), and
+    ``bound_ratio``: ``||U - U*||`` over its first-order bound ``||J^-1|| ||F(U)||``.
+    """
+    rows = []
+    for k, x, U in snapshots:
+        T = solver.horizon(k * dt)
+        if T <= 0:
+            continue
+        nf = float(np.linalg.norm(solver.residual_T(U, x, T)))
+        r = solver.newton_dense(x, T, U)
+        dU = float(np.linalg.norm(U - r["U"]))
+        rows.append(
+            {
+                "t_orbits": k * dt / tm.ORBIT,
+                "horizon": T,
+                "norm_F": nf,
+                "norm_F_newton": r["norm_F"],
+                "newton_iterations": r["iterations"],
+                "converged": r["converged"],
+                "rel_dU": dU / float(np.linalg.norm(r["U"])),
+                "dT0": float(U[0] - r["U"][0]),
+                "bound_ratio": dU / (r["inv_jacobian_norm"] * nf) if nf > 0 else 0.0,
+            }
+        )
+    return rows
+
+
 def simulate_cgmres(
     ocp: TetherOCP,
     x0,
@@ -87,30 +204,24 @@ def simulate_cgmres(
     zeta,
     progress=None,
     actuator_gain: float = 1.0,
+    backend: str = "numba",
+    check_newton: bool = False,
+    f_bound: float = 1e6,
 ):
     """Closed loop with the real-time C/GMRES controller (receding horizon).
 
     The plant receives ``actuator_gain`` times the commanded tension (1: a perfect actuator);
-    ``tension`` records the command.
+    ``tension`` records the command.  ``check_newton``: compare the real-time solution with a
+    converged Newton solve at ten instants (:func:`newton_checks`).
 
-    Raises :class:`gncrepro.rhc.cgmres.CGMRESDiverged` (naming the time) if ``||F||`` blows up.
+    Raises :class:`gncrepro.rhc.cgmres.CGMRESDiverged` (naming the time) if ``||F||`` is NaN
+    or exceeds ``f_bound``.
     """
-    s = CGMRES(ocp, N=N, Tf=horizon, mode="receding", alpha=alpha, zeta=zeta, h=1e-6, kmax=kmax)
+    s = make_solver(ocp, N, horizon, "receding", alpha, kmax, zeta, backend, f_bound)
     x0 = np.asarray(x0, dtype=float)
     s.initialise(x0, 0.0, ocp.initial_guess(tm.equilibrium_tension(x0[0])))
-    n = int(round(t_final / dt))
-    X = np.empty((n + 1, 4))
-    T = np.empty(n)
-    NF = np.empty(n)
-    X[0] = x0
-    for k in range(n):
-        u, NF[k] = s.update(X[k], k * dt, dt)
-        T[k] = u[0]
-        X[k + 1] = rk4_step(X[k], actuator_gain * T[k], dt)
-        if progress is not None and k % max(n // 10, 1) == 0:
-            progress(f"t = {k * dt / tm.ORBIT:.2f} orbits, ||F|| = {NF[k]:.2e}")
-    t = dt * np.arange(n + 1)
-    cost = float(np.sum(ocp.stage_cost(X[:-1], T)) * dt + ocp.terminal_cost(X[-1]))
+    snaps = [] if check_newton else None
+    t, X, T, NF = _run_loop(s, x0, t_final, dt, actuator_gain, progress, snaps)
     out = {
         "t": t,
         "x": X,
@@ -118,7 +229,9 @@ def simulate_cgmres(
         "norm_F": NF,
         "summary": _summary(t[:-1], X[:-1], T, ocp.x_target, NF),
     }
-    out["summary"]["closed_loop_cost"] = cost
+    out["summary"]["closed_loop_cost"] = closed_loop_cost(ocp, X, T, dt)
+    if check_newton:
+        out["newton_check"] = newton_checks(s, snaps, dt)
     return out
 
 
@@ -144,18 +257,15 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     ocp = _ocp(case, cfg["weights"], formulation)
     dt = cfg["dt"]
     tf = cfg["orbits"] * tm.ORBIT
-    run = simulate_cgmres(
-        ocp,
-        x0,
-        tf,
-        dt,
-        cfg["N"],
-        cfg["horizon"],
-        cfg["alpha"],
-        cfg["kmax"],
-        cfg["zeta_factor"] / dt,
-        progress=progress,
-    )
+    name = f"{formulation} {'deployment' if xf[0] > x0[0] else 'retrieval'}"
+    name += f" {x0[0]:g} -> {xf[0]:g}"
+    try:
+        run = simulate_cgmres(
+            ocp, x0, tf, dt, *_solver_args(cfg), progress=progress, check_newton=True,
+            **_solver_options(cfg),
+        )  # fmt: skip
+    except CGMRESDiverged as exc:
+        raise CGMRESDiverged(f"tether case {name!r} diverged: {exc}") from exc
     b = cfg["baselines"]
     lqr_law = lqr_tension_law(case["target"], b["lqr_q"], b["lqr_r"])
     base = {
@@ -171,6 +281,7 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
         "cgmres": _decimate(run, ev),
         "baselines": {k: _decimate(v, ev) for k, v in base.items()},
         "summary": {"cgmres": run["summary"], **{k: v["summary"] for k, v in base.items()}},
+        "newton_check": run["newton_check"],
     }
 
 
@@ -213,8 +324,9 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
     ocp = _ocp(case, cfg["weights"], "deviation")
     dt, tf = cfg["dt"], cfg["orbits"] * tm.ORBIT
-    args = (cfg["N"], cfg["horizon"], cfg["alpha"], cfg["kmax"], cfg["zeta_factor"] / dt)
-    nominal = simulate_cgmres(ocp, x0, tf, dt, *args, progress=progress)
+    args = _solver_args(cfg)
+    opts = _solver_options(cfg)
+    nominal = simulate_cgmres(ocp, x0, tf, dt, *args, progress=progress, **opts)
     T_nom = nominal["tension"]
     x_pert = x0 + np.array([0.0, perturbation["dtheta"], perturbation["dlength_rate"], 0.0])
     g = perturbation["actuator_gain"]
@@ -227,7 +339,7 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
         return X
 
     def cgmres_with_gain(x_init, gain):
-        return simulate_cgmres(ocp, x_init, tf, dt, *args, actuator_gain=gain)["x"]
+        return simulate_cgmres(ocp, x_init, tf, dt, *args, actuator_gain=gain, **opts)["x"]
 
     def err(X):
         return float(np.linalg.norm(X[-1] - xf))
@@ -258,8 +370,6 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
     formulation, the other settings from ``cfg``).  A run whose solver diverges is recorded
     with its error message instead of numbers.
     """
-    from gncrepro.rhc.cgmres import CGMRESDiverged
-
     rows = []
     for R in R_values:
         for Tf in horizons:
@@ -271,15 +381,7 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
             dt = c["dt"]
             try:
                 run = simulate_cgmres(
-                    ocp,
-                    x0,
-                    c["orbits"] * tm.ORBIT,
-                    dt,
-                    c["N"],
-                    Tf,
-                    c["alpha"],
-                    c["kmax"],
-                    c["zeta_factor"] / dt,
+                    ocp, x0, c["orbits"] * tm.ORBIT, dt, *_solver_args(c), **_solver_options(c)
                 )
                 s = run["summary"]
                 rows.append(
@@ -312,4 +414,116 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
         "R": list(map(float, R_values)),
         "horizon": list(map(float, horizons)),
         "rows": rows,
+    }
+
+
+def _slope(n, err) -> float | None:
+    """Least-squares slope of ``log err`` against ``log n`` (the observed order is minus it)."""
+    n, err = np.asarray(n, float), np.asarray(err, float)
+    if n.size < 2 or np.any(err <= 0):
+        return None
+    return float(np.polyfit(np.log(n), np.log(err), 1)[0])
+
+
+def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, progress=None):
+    """Real-time vs optimal (issue 5, study 2), fixed final time ``t_final``.
+
+    For each horizon resolution ``N``: the optimal input sequence at ``t = 0`` by the
+    stabilized continuation in the horizon length (from ``T = 0``, an initial-value problem)
+    polished by Newton; then the closed loop in the fixed-final-time mode (``T(t) = t_f - t``,
+    ``kmax`` GMRES iterations per update, the plant integrated by RK4).  Both are compared with
+    the open-loop optimum of the same bounded cost solved independently as a two-point BVP
+    (``solve_bvp``, :func:`open_loop_optimum_bvp` with ``bound=True``), whose accuracy is
+    checked by a second solve at a 100x tighter tolerance.
+
+    Euler prediction over the horizon makes the input applied at ``t`` first-order accurate in
+    ``(t_f - t) / N``: expect the terminal-state error to fall as ``1/N`` and, the cost being
+    stationary at the optimum, the cost error as ``1/N^2``.
+    """
+    x0 = np.array([case["start"], 0.0, 0.0, 0.0])
+    ocp = _ocp(case, cfg["weights"], "deviation")
+    dt = cfg["dt"]
+    bvp = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-8)
+    bvp_fine = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-10, n_nodes=800)
+    if not (bvp["success"] and bvp_fine["success"]):
+        raise RuntimeError(f"solve_bvp failed for the fixed-final-time case: {bvp['message']}")
+    opts = _solver_options(cfg)
+    rows = []
+    for N in N_values:
+        s = make_solver(
+            ocp, int(N), t_final, "fixed_final_time", kmax=cfg["kmax"],
+            zeta=cfg["zeta_factor"] / dt, **opts,
+        )  # fmt: skip
+        nf_cont = s.continuation_in_horizon(x0, t_final, ocp.initial_guess(3 * x0[0]), steps=400)
+        U, nf = s.newton(x0, t_final, s.U, iters=40, tol=1e-10)
+        if not nf < 1e-8:
+            raise RuntimeError(
+                f"fixed-final-time start, N = {N}: Newton after the continuation in the horizon "
+                f"left ||F|| = {nf:.2e} (continuation alone: {nf_cont:.2e})"
+            )
+        xs = s.predicted(U, x0, t_final)
+        Ts = U.reshape(int(N), 3)[:, 0]
+        discrete = float(
+            np.sum(ocp.stage_cost(xs[:-1], Ts) + ocp.dummy_cost(Ts)) * t_final / N
+            + ocp.terminal_cost(xs[-1])
+        )
+        s.U = U.copy()
+        s.Udot = np.zeros_like(U)
+        t, X, T, NF = _run_loop(s, x0, t_final, dt, 1.0, None, None)
+        cost = closed_loop_cost(ocp, X, T, dt, dummy=True)
+        rows.append(
+            {
+                "N": int(N),
+                "continuation_norm_F": nf_cont,
+                "newton_norm_F": nf,
+                "discrete_optimum_cost": discrete,
+                "discrete_rel_cost_error": (discrete - bvp["cost"]) / bvp["cost"],
+                "closed_loop_cost": cost,
+                "rel_cost_error": (cost - bvp["cost"]) / bvp["cost"],
+                "terminal_state": X[-1],
+                "terminal_state_error": float(np.linalg.norm(X[-1] - bvp["x_final"])),
+                "max_norm_F": float(np.max(NF)),
+                "min_tension": float(np.min(T)),
+                "t": t[::5],
+                "x": X[::5],
+                "tension": T[::5],
+            }
+        )
+        if progress is not None:
+            r = rows[-1]
+            progress(
+                f"N = {N}: closed-loop cost {cost:.6f} (optimum {bvp['cost']:.6f}, rel. "
+                f"{r['rel_cost_error']:+.2e}), terminal-state error {r['terminal_state_error']:.2e}"
+            )
+    Ns = [r["N"] for r in rows]
+    # Richardson extrapolation of the closed-loop cost with the expected 1/N^2 error
+    extrap = None
+    if len(rows) >= 2:
+        (n1, c1), (n2, c2) = [(r["N"], r["closed_loop_cost"]) for r in rows[-2:]]
+        extrap = (n2**2 * c2 - n1**2 * c1) / (n2**2 - n1**2)
+    return {
+        "case": case,
+        "t_final": float(t_final),
+        "t_final_orbits": float(t_final / tm.ORBIT),
+        "bvp": {
+            "cost": bvp["cost"],
+            "physical_cost": bvp["physical_cost"],
+            "x_final": bvp["x_final"],
+            "min_tension": float(np.min(bvp["That"])),
+            "max_tension": float(np.max(bvp["That"])),
+            "cost_check_diff": abs(bvp["cost"] - bvp_fine["cost"]),
+            "state_check_diff": float(np.linalg.norm(bvp["x_final"] - bvp_fine["x_final"])),
+            "t": bvp["t"][::10],
+            "x": bvp["x"].T[::10],
+            "tension": bvp["That"][::10],
+        },
+        "rows": rows,
+        "cost_error_slope": _slope(Ns, [abs(r["rel_cost_error"]) for r in rows]),
+        "state_error_slope": _slope(Ns, [r["terminal_state_error"] for r in rows]),
+        "discrete_cost_error_slope": _slope(Ns, [abs(r["discrete_rel_cost_error"]) for r in rows]),
+        "finest": rows[-1] if rows else None,
+        "extrapolated_cost": extrap,
+        "extrapolated_rel_cost_error": None
+        if extrap is None
+        else (extrap - bvp["cost"]) / bvp["cost"],
     }
