@@ -651,7 +651,7 @@
   range: [0.5, null]
   reason: "Positive correlation means: small determinant, better (smaller) closed-loop H2."
 
-# --- Kokubun, Anazawa & Fujii: tethered subsatellite (issue 5, partial) --------------------
+# --- Kokubun, Anazawa & Fujii: tethered subsatellite (issue 5) ---------------------------
 - id: tether-stationkeeping-tension
   paper: tether
   equation: "Eq. 1"
@@ -783,3 +783,103 @@
     key: final_error.actuator_replay
   range: [0.1, null]
   reason: "Same norm; the replay diverges."
+- id: tether-newton-check
+  paper: tether
+  equation: "C/GMRES (Ohtsuka 2004), dF/dt = -zeta F"
+  statement: "At sampled instants of the deployment and retrieval runs the real-time input sequence U is the solution of the discretised horizon problem to first order in ||F||: ||U - U*|| <= ||J^-1|| ||F(U)||, U* from a converged dense-Newton solve (central-difference Jacobian, LU) of the same horizon."
+  kind: independent
+  result:
+    files: [results/tables/tether/deployment_deviation.json, results/tables/tether/retrieval_deviation.json]
+    key: newton_check_summary.max_bound_ratio
+    reduce: max
+  range: [0.0, 1.0]
+  reason: "Worst ratio of ||U - U*|| to its first-order bound over nine instants per run (the Newton solves end at ||F|| <= 1e-11); a ratio above 1 would mean the real-time iterate is not the nearby optimum."
+- id: tether-newton-check-tension
+  paper: tether
+  equation: "C/GMRES (Ohtsuka 2004)"
+  statement: "The tension C/GMRES applies differs from the converged optimum of the same horizon by less than 1e-2 at every sampled instant (deployment and retrieval)."
+  kind: independent
+  result:
+    files: [results/tables/tether/deployment_deviation.json, results/tables/tether/retrieval_deviation.json]
+    key: newton_check_summary.max_abs_dT0
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-2
+  reason: "|That_cgmres - That*| at the first horizon step; the largest ||F|| at the sampled instants is about 2e-2 and ||J^-1|| is O(1) (the bound ratio above), so a few 1e-3 is expected."
+- id: tether-fft-bvp-accuracy
+  paper: tether
+  equation: "Euler-Lagrange two-point BVP (solve_bvp)"
+  statement: "The independent open-loop optimum (solve_bvp, dummy input eliminated) is converged: a second solve at a 100x tighter tolerance and twice the initial mesh changes its cost by less than 1e-8."
+  kind: independent
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: bvp.cost_check_diff
+  reference: 0.0
+  tolerance: 1.0e-8
+  reason: "solve_bvp's collocation residual tolerance 1e-8 bounds the cost's change well below the 1e-4 differences the comparisons resolve."
+- id: tether-fft-cost-order
+  paper: tether
+  equation: "fixed-final-time C/GMRES vs open-loop optimum"
+  statement: "The closed-loop cost's error against the open-loop optimum falls as N^-2 with the horizon resolution N (the applied input is first-order accurate in (t_f - t)/N, and the cost is stationary at the optimum)."
+  kind: independent
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: cost_error_slope
+  reference: -2.0
+  tolerance: 0.3
+  reason: "Least-squares slope of log|cost error| against log N over the config's N; the expected order is 2, and three resolutions pin the slope to a few tenths."
+- id: tether-fft-state-order
+  paper: tether
+  equation: "fixed-final-time C/GMRES vs open-loop optimum"
+  statement: "The closed-loop terminal state's error against the open-loop optimum falls as 1/N (first order, Euler prediction over the horizon)."
+  kind: independent
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: state_error_slope
+  reference: -1.0
+  tolerance: 0.2
+  reason: "Least-squares slope of log ||x(t_f) - x*(t_f)|| against log N; first order expected."
+- id: tether-fft-cost
+  paper: tether
+  equation: "fixed-final-time C/GMRES vs open-loop optimum"
+  statement: "At the finest resolution the real-time closed loop's cost matches the open-loop optimum's to the Euler discretisation: relative error below 2e-3 at N = 80."
+  kind: independent
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: finest.rel_cost_error
+  reference: 0.0
+  tolerance: 2.0e-3
+  reason: "N^-2 scaling from 1.9e-2 at N = 20 predicts 1.2e-3 at N = 80; 2e-3 allows the measured slope's spread."
+- id: tether-fft-terminal-state
+  paper: tether
+  equation: "fixed-final-time C/GMRES vs open-loop optimum"
+  statement: "At the finest resolution the closed loop's terminal state is within 7e-3 of the open-loop optimum's (N = 80)."
+  kind: independent
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: finest.terminal_state_error
+  reference: 0.0
+  tolerance: 7.0e-3
+  reason: "First-order scaling from 2.2e-2 at N = 20 predicts 5.5e-3 at N = 80."
+- id: tether-fft-extrapolated-cost
+  paper: tether
+  equation: "fixed-final-time C/GMRES vs open-loop optimum"
+  statement: "Richardson-extrapolating the closed-loop cost of the two finest resolutions with the N^-2 law gives the open-loop optimum's cost to within 5e-4 (relative)."
+  kind: independent
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: extrapolated_rel_cost_error
+  reference: 0.0
+  tolerance: 5.0e-4
+  reason: "The next term of the error is O(N^-3): (20/80)^3 of the N = 20 error (1.9e-2) is 3e-4."
+- id: tether-continuation-ivp
+  paper: tether
+  equation: "stabilized continuation (Ohtsuka & Fujii)"
+  statement: "\"the two-point boundary-value problem is converted into the initial-value problem by the continuation method\" and, combined with the receding horizon, gives the real-time optimal state feedback."
+  kind: paper
+  reading: "Started by the continuation in the horizon length (an initial-value problem from T = 0, no iteration on the boundary-value problem) and run as feedback in the fixed-final-time mode, C/GMRES delivers the optimum: its closed-loop cost, extrapolated in N, is within 0.1 % of the independent solve_bvp optimum."
+  result:
+    files: [results/tables/tether/fixed_final_time.json]
+    key: extrapolated_rel_cost_error
+  range: [-1.0e-3, 1.0e-3]
+  reason: "Relative cost difference; the terminal state converges at first order (tether-fft-state-order)."

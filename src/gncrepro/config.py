@@ -170,6 +170,32 @@ def _cross_checks(cfg: dict) -> list[str]:
     problems += _pole_example_checks(cfg, plants)
     problems += _asymptote_checks(cfg, plants)
     problems += _lqg_checks(cfg, plants)
+    problems += _tether_checks(cfg)
+    return problems
+
+
+def _tether_checks(cfg: dict) -> list[str]:
+    """Manoeuvres must change the length and end where the tension bound can hold them."""
+    t = cfg.get("tether")
+    if not isinstance(t, dict):
+        return []
+    problems = []
+    t_max = (t.get("weights") or {}).get("T_max")
+    for name in ("deployment", "retrieval", "fixed_final_time"):
+        m = t.get(name)
+        if not isinstance(m, dict) or not {"start", "target"} <= set(m):
+            continue
+        if m["start"] == m["target"]:
+            problems.append(f"tether.{name}: start and target are both {m['start']} (no manoeuvre)")
+        if isinstance(t_max, int | float) and 3 * m["target"] >= t_max:
+            problems.append(
+                f"tether.{name}.target = {m['target']}: its stationkeeping tension 3 * target = "
+                f"{3 * m['target']:g} is not below tether.weights.T_max = {t_max:g} "
+                f"(allowed: target < T_max / 3)"
+            )
+    ns = (t.get("fixed_final_time") or {}).get("N")
+    if isinstance(ns, list) and any(b <= a for a, b in zip(ns[:-1], ns[1:], strict=True)):
+        problems.append(f"tether.fixed_final_time.N = {ns}: must be strictly increasing")
     return problems
 
 

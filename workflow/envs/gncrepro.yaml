@@ -13,3 +13,4 @@ dependencies:
   - jinja2>=3.1
   - pyyaml>=6
   - jsonschema>=4.18
+  - numba>=0.60

@@ -15,6 +15,7 @@ FIGURES = {
     "tether_runs": "results/figures/tether_runs.svg",
     "tether_feedback": "results/figures/tether_feedback.svg",
     "tether_sensitivity": "results/figures/tether_sensitivity.svg",
+    "tether_fixed_final_time": "results/figures/tether_fixed_final_time.svg",
 }
 
 

@@ -1,5 +1,14 @@
 # Kokubun, Anazawa & Fujii: tethered subsatellite, real-time optimal feedback (issue 5).
 
+# The settings every run shares (solver, weights, baselines); each study adds its own section,
+# so that editing one study's section reruns that study only.
+TETHER_SOLVER_CFG = {
+    k: v
+    for k, v in config["tether"].items()
+    if k not in ("deployment", "retrieval", "formulations", "perturbation", "sensitivity",
+                 "fixed_final_time")
+}
+
 
 rule tether_run:
     input:
@@ -11,9 +20,7 @@ rule tether_run:
         formulation="deviation|eq3",
     params:
         case=lambda wc: config["tether"][wc.case],
-        cfg=lambda wc: {k: v for k, v in config["tether"].items()
-                        if k not in ("deployment", "retrieval", "formulations", "perturbation",
-                                     "sensitivity")},
+        cfg=TETHER_SOLVER_CFG,
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -67,9 +74,7 @@ rule tether_feedback:
     params:
         case=config["tether"]["deployment"],
         perturbation=config["tether"]["perturbation"],
-        cfg={k: v for k, v in config["tether"].items()
-             if k not in ("deployment", "retrieval", "formulations", "perturbation",
-                          "sensitivity")},
+        cfg=TETHER_SOLVER_CFG,
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -104,9 +109,7 @@ rule tether_sensitivity:
     params:
         case=config["tether"]["deployment"],
         grid=config["tether"]["sensitivity"],
-        cfg={k: v for k, v in config["tether"].items()
-             if k not in ("deployment", "retrieval", "formulations", "perturbation",
-                          "sensitivity")},
+        cfg=TETHER_SOLVER_CFG,
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -131,3 +134,37 @@ rule plot_tether_sensitivity:
         "results/benchmarks/plot_tether_sensitivity.tsv"
     script:
         "../scripts/plot_tether_sensitivity.py"
+
+
+rule tether_fixed_final_time:
+    input:
+        code=code("tether_fixed_final_time.py"),
+    output:
+        "results/tables/tether/fixed_final_time.json",
+    params:
+        study=config["tether"]["fixed_final_time"],
+        cfg=TETHER_SOLVER_CFG,
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/fixed_final_time.log",
+    benchmark:
+        "results/benchmarks/tether_fixed_final_time.tsv"
+    script:
+        "../scripts/tether_fixed_final_time.py"
+
+
+rule plot_tether_fixed_final_time:
+    input:
+        table="results/tables/tether/fixed_final_time.json",
+        code=code("plot_tether_fixed_final_time.py"),
+    output:
+        "results/figures/tether_fixed_final_time.svg",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/plot_tether_fixed_final_time.log",
+    benchmark:
+        "results/benchmarks/plot_tether_fixed_final_time.tsv"
+    script:
+        "../scripts/plot_tether_fixed_final_time.py"

@@ -314,6 +314,29 @@ properties:
           r_v: {type: number, exclusiveMinimum: 0, description: "dummy-input weight, a number > 0"}
       deployment: {$ref: "#/$defs/manoeuvre", default: {start: 0.2, target: 1.0}}
       retrieval: {$ref: "#/$defs/manoeuvre", default: {start: 1.0, target: 0.2}}
+      backend:
+        description: the C/GMRES implementation, 'numba' (compiled, cached) or 'numpy' (the generic reference solver)
+        enum: [numba, numpy]
+        default: numba
+      f_bound:
+        description: "||F|| above which a run stops as diverged, a number > 0"
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e+6
+      fixed_final_time:
+        description: the real-time vs open-loop-optimum study (fixed final time)
+        type: object
+        additionalProperties: false
+        default: {start: 1.0, target: 0.8, t_final: 2.0, N: [20, 40, 80]}
+        properties:
+          start: {type: number, exclusiveMinimum: 0, description: "initial length Lambda, a number > 0"}
+          target: {type: number, exclusiveMinimum: 0, description: "target length Lambda, a number > 0"}
+          t_final: {type: number, exclusiveMinimum: 0, maximum: 31.5, description: "manoeuvre duration (dimensionless time), a number in (0, 31.5]"}
+          N:
+            description: horizon resolutions, at least two increasing integers from 2 to 400
+            type: array
+            minItems: 2
+            items: {type: integer, minimum: 2, maximum: 400, description: "an integer from 2 to 400"}
       formulations:
         description: cost formulations to run, each 'deviation' or 'eq3'
         type: array

@@ -7,7 +7,7 @@ import numpy as np
 from gncrepro.figures.style import apply_style, plt
 from gncrepro.io import float_array
 
-__all__ = ["plot_runs", "plot_feedback", "plot_sensitivity"]
+__all__ = ["plot_runs", "plot_feedback", "plot_sensitivity", "plot_fixed_final_time"]
 
 _ORBIT = 2 * np.pi
 
@@ -125,6 +125,52 @@ def plot_sensitivity(table: dict):
     fig.suptitle(
         "Deployment with C/GMRES: sensitivity to the tension weight R and the horizon "
         "(missing points: the solver diverged)",
+        fontsize=9,
+    )
+    return fig
+
+
+def plot_fixed_final_time(table: dict):
+    """Closed loop (fixed final time) at each horizon resolution N against the solve_bvp
+    optimum: Lambda, Theta and That against time, and the errors against N (log-log)."""
+    apply_style()
+    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.4), layout="constrained")
+    b = table["bvp"]
+    tb = float_array(b["t"])
+    Xb = float_array(b["x"])
+    axes[0].plot(tb, Xb[:, 0], "k-", lw=2.2, alpha=0.35, label="open-loop optimum (solve_bvp)")
+    axes[1].plot(tb, Xb[:, 1], "k-", lw=2.2, alpha=0.35)
+    axes[2].plot(tb, float_array(b["tension"]), "k-", lw=2.2, alpha=0.35)
+    for r in table["rows"]:
+        t = float_array(r["t"])
+        X = float_array(r["x"])
+        lab = f"C/GMRES closed loop, N = {r['N']}"
+        axes[0].plot(t, X[:, 0], "-", lw=1.0, label=lab)
+        axes[1].plot(t, X[:, 1], "-", lw=1.0)
+        axes[2].plot(t[: len(r["tension"])], float_array(r["tension"]), "-", lw=1.0)
+    for ax, lab in zip(axes[:3], ("Lambda", "Theta (rad)", "tension That"), strict=True):
+        ax.set_xlabel("dimensionless time tau")
+        ax.set_ylabel(lab)
+    axes[0].legend(fontsize=7)
+    N = [r["N"] for r in table["rows"]]
+    ax = axes[3]
+    ax.loglog(
+        N, [abs(r["rel_cost_error"]) for r in table["rows"]], "o-", label="|cost error| (rel.)"
+    )
+    ax.loglog(
+        N, [r["terminal_state_error"] for r in table["rows"]], "s-", label="terminal-state error"
+    )
+    ax.loglog(
+        N, [abs(r["discrete_rel_cost_error"]) for r in table["rows"]], "^--",
+        label="|cost error| of the N-step optimum (open loop)",
+    )  # fmt: skip
+    ax.set_xlabel("horizon steps N")
+    ax.set_ylabel("error against solve_bvp")
+    ax.legend(fontsize=7)
+    fig.suptitle(
+        f"Fixed final time {table['t_final']:g} ({table['t_final_orbits']:.2f} orbits), "
+        f"Lambda {table['case']['start']:g} -> {table['case']['target']:g}: real-time feedback "
+        "against the open-loop optimum",
         fontsize=9,
     )
     return fig

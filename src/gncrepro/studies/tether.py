@@ -282,6 +282,19 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
         "baselines": {k: _decimate(v, ev) for k, v in base.items()},
         "summary": {"cgmres": run["summary"], **{k: v["summary"] for k, v in base.items()}},
         "newton_check": run["newton_check"],
+        "newton_check_summary": _newton_summary(run["newton_check"]),
+    }
+
+
+def _newton_summary(rows: list[dict]) -> dict:
+    """Worst cases of :func:`newton_checks` rows."""
+    return {
+        "samples": len(rows),
+        "all_converged": all(r["converged"] for r in rows),
+        "max_norm_F_newton": max(r["norm_F_newton"] for r in rows),
+        "max_bound_ratio": max(r["bound_ratio"] for r in rows),
+        "max_rel_dU": max(r["rel_dU"] for r in rows),
+        "max_abs_dT0": max(abs(r["dT0"]) for r in rows),
     }
 
 
