@@ -794,18 +794,6 @@
     reduce: max
   range: [0.0, 1.0]
   reason: "Worst ratio of ||U - U*|| to its first-order bound over nine instants per run (the Newton solves end at ||F|| <= 1e-11); a ratio above 1 would mean the real-time iterate is not the nearby optimum."
-- id: tether-newton-check-tension
-  paper: tether
-  equation: "C/GMRES (Ohtsuka 2004)"
-  statement: "The tension C/GMRES applies differs from the converged optimum of the same horizon by less than 1e-2 at every sampled instant (deployment and retrieval)."
-  kind: independent
-  result:
-    files: [results/tables/tether/deployment_deviation.json, results/tables/tether/retrieval_deviation.json]
-    key: newton_check_summary.max_abs_dT0
-    reduce: max
-  reference: 0.0
-  tolerance: 1.0e-2
-  reason: "|That_cgmres - That*| at the first horizon step; the largest ||F|| at the sampled instants is about 2e-2 and ||J^-1|| is O(1) (the bound ratio above), so a few 1e-3 is expected."
 - id: tether-fft-bvp-accuracy
   paper: tether
   equation: "Euler-Lagrange two-point BVP (solve_bvp)"

@@ -358,7 +358,9 @@ sections:
       dense-Newton solve of the same horizon (central-difference Jacobian, LU; independent of GMRES) lies within the
       first-order bound ||J<sup>&minus;1</sup>|| ||F|| of the C/GMRES iterate (worst ratio
       {{ value('tether-newton-check') | sci }}); the applied tension differs from the optimum's by at most
-      {{ value('tether-newton-check-tension') | sci }}.</p>
+      {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (deployment)
+      and {{ result('results/tables/tether/retrieval_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }}
+      (retrieval), largest early in the run while the horizon grows.</p>
       <p><b>Findings.</b> With the deviation cost the real-time controller deploys to within
       {{ value('tether-deployment-feedback') | sci }} and retrieves to within {{ value('tether-retrieval-feedback') | sci }}
       of the target length in three orbits. With Eq. 3 as printed the deployed tether settles

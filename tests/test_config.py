@@ -85,6 +85,27 @@ def test_partial_range_gets_default_points(cfg):
             "single-mode",
         ),
         (lambda c: c["report"].update(colour="red"), "report", "allowed keys: timestamp, title"),
+        (lambda c: c["tether"].update(N=0), "tether.N", "from 1 to 500"),
+        (lambda c: c["tether"].update(horizon=-1.0), "tether.horizon", "> 0"),
+        (lambda c: c["tether"].update(zeta_factor=0.0), "tether.zeta_factor", "> 0"),
+        (lambda c: c["tether"]["weights"].update(R=0.0), "tether.weights.R", "> 0"),
+        (lambda c: c["tether"]["deployment"].update(start=-0.2), "tether.deployment.start", "> 0"),
+        (lambda c: c["tether"].update(backend="jax"), "tether.backend", "numba"),
+        (
+            lambda c: c["tether"]["deployment"].update(target=4.0),
+            "tether.deployment.target",
+            "target < T_max / 3",
+        ),
+        (
+            lambda c: c["tether"]["fixed_final_time"].update(N=[40, 20]),
+            "tether.fixed_final_time.N",
+            "strictly increasing",
+        ),
+        (
+            lambda c: c["tether"]["retrieval"].update(target=1.0),
+            "tether.retrieval",
+            "no manoeuvre",
+        ),
     ],
 )
 def test_bad_input_names_field_and_allowed_values(cfg, edit, field, allowed):

@@ -65,6 +65,7 @@ def project(root, tmp_path_factory):
         cfg["pole_assignment"]["sweep"]["samples"] = 20
         cfg["tether"]["orbits"] = 0.5
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
+        cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
 
     _edit_config(dst, small)
     return dst
@@ -77,6 +78,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
+    assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (
@@ -140,6 +142,41 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
         "report": 1,
         "all": 1,
     }
+    _snakemake(project)
+
+
+def test_tether_study_edit_reruns_that_study_only(project):
+    _edit_config(project, lambda c: c["tether"]["fixed_final_time"].update(N=[10, 20, 30]))
+    assert _planned_jobs(project) == {
+        "tether_fixed_final_time": 1,
+        "plot_tether_fixed_final_time": 1,
+        "check": 1,
+        "provenance": 1,
+        "report": 1,
+        "all": 1,
+    }
+    _snakemake(project)
+
+
+def test_diverging_run_stops_naming_case_and_time(project):
+    tables = project / "results" / "tables" / "tether"
+    figure = project / "results" / "figures" / "tether_runs.svg"
+    fig_stamp = figure.stat().st_mtime_ns
+    good = (project / "config" / "config.yaml").read_text()
+    try:
+        _edit_config(project, lambda c: c["tether"].update(f_bound=1e-30))
+        proc = _snakemake(project, "results/figures/tether_runs.svg", check=False)
+        msg = proc.stdout + proc.stderr
+        assert proc.returncode != 0
+        failed = re.findall(r"tether case '(\w+) (deployment|retrieval) [^']*' diverged", msg)
+        assert failed, msg
+        assert "at t = 0.0000 (0.000 orbits" in msg, msg
+        # the failed runs leave no table, and no figure was drawn from them
+        for formulation, case in failed:
+            assert not (tables / f"{case}_{formulation}.json").exists()
+        assert figure.stat().st_mtime_ns == fig_stamp
+    finally:
+        (project / "config" / "config.yaml").write_text(good)
     _snakemake(project)
 
 

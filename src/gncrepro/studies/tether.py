@@ -339,7 +339,10 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
     dt, tf = cfg["dt"], cfg["orbits"] * tm.ORBIT
     args = _solver_args(cfg)
     opts = _solver_options(cfg)
-    nominal = simulate_cgmres(ocp, x0, tf, dt, *args, progress=progress, **opts)
+    try:
+        nominal = simulate_cgmres(ocp, x0, tf, dt, *args, progress=progress, **opts)
+    except CGMRESDiverged as exc:
+        raise CGMRESDiverged(f"tether feedback study, nominal run diverged: {exc}") from exc
     T_nom = nominal["tension"]
     x_pert = x0 + np.array([0.0, perturbation["dtheta"], perturbation["dlength_rate"], 0.0])
     g = perturbation["actuator_gain"]
@@ -482,7 +485,10 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
         )
         s.U = U.copy()
         s.Udot = np.zeros_like(U)
-        t, X, T, NF = _run_loop(s, x0, t_final, dt, 1.0, None, None)
+        try:
+            t, X, T, NF = _run_loop(s, x0, t_final, dt, 1.0, None, None)
+        except CGMRESDiverged as exc:
+            raise CGMRESDiverged(f"tether fixed-final-time case (N = {N}) diverged: {exc}") from exc
         cost = closed_loop_cost(ocp, X, T, dt, dummy=True)
         rows.append(
             {

@@ -1,0 +1,125 @@
+"""The compiled tether C/GMRES against the generic numpy solver, the independent checks of the
+real-time solution (dense Newton, solve_bvp) and the divergence handling (issue 5)."""
+
+import numpy as np
+import pytest
+
+from gncrepro.rhc.baselines import open_loop_optimum_bvp
+from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
+from gncrepro.rhc.tether_jit import TetherCGMRES, simulate
+from gncrepro.rhc.tether_ocp import TetherOCP
+from gncrepro.studies.tether import fixed_final_time_study, simulate_cgmres, tether_case
+
+OCP = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[10.0] * 4, Q=[1.0] * 4, R=1.0)
+KW = dict(N=20, Tf=2.0, mode="receding", alpha=1.0, zeta=100.0, h=1e-6, kmax=5)
+CFG = {
+    "dt": 0.01,
+    "orbits": 0.3,
+    "N": 10,
+    "horizon": 1.0,
+    "alpha": 1.0,
+    "kmax": 5,
+    "zeta_factor": 1.0,
+    "store_every": 5,
+    "weights": {"S_f": [10.0] * 4, "Q": [1.0] * 4, "R": 1.0, "T_max": 10.0, "r_v": 0.01},
+    "baselines": {"lqr_q": [1.0] * 4, "lqr_r": 1.0, "kp": 6.0, "kd": 4.0},
+}
+
+
+def test_compiled_residual_equals_numpy_residual():
+    rng = np.random.default_rng(3)
+    a, b = CGMRES(OCP, **KW), TetherCGMRES(OCP, **KW)
+    for _ in range(5):
+        U = rng.normal(size=60) + 1.0
+        x = np.array([rng.uniform(0.2, 2), rng.normal(0, 0.3), rng.normal(0, 0.1), 0.0])
+        Fa, Fb = a.residual_T(U, x, 1.3), b.residual_T(U, x, 1.3)
+        # same arithmetic in another order: rounding only
+        np.testing.assert_allclose(Fb, Fa, rtol=0, atol=1e-12 * np.abs(Fa).max())
+
+
+def test_compiled_update_equals_numpy_update():
+    rng = np.random.default_rng(4)
+    a, b = CGMRES(OCP, **KW), TetherCGMRES(OCP, **KW)
+    U = rng.normal(size=60) + 1.0
+    x = np.array([0.5, 0.1, 0.05, -0.02])
+    a.U, b.U = U.copy(), U.copy()
+    for k in range(5):
+        ua, fa = a.update(x, 1.0 + 0.01 * k, 0.01)
+        ub, fb = b.update(x, 1.0 + 0.01 * k, 0.01)
+        np.testing.assert_allclose(ub, ua, rtol=1e-6)  # U after an update: as dU/dt below
+        assert fb == pytest.approx(fa, rel=1e-6)
+        # forward differences of step 1e-6 amplify the residuals' rounding (1e-14) to ~1e-8
+        # relative in dU/dt (measured 4e-8 at most)
+        assert np.abs(a.Udot - b.Udot).max() < 1e-6 * np.abs(a.Udot).max()
+
+
+def test_compiled_run_matches_numpy_run():
+    x0 = np.array([0.2, 0.0, 0.0, 0.0])
+    args = (x0, 1.5, 0.01, 20, 2.0, 1.0, 5, 100.0)
+    ra = simulate_cgmres(OCP, *args, backend="numpy")
+    rb = simulate_cgmres(OCP, *args, backend="numba")
+    # Fed the same U and state, the two agree to 1e-9 per update (test above); along a closed
+    # loop, while the horizon grows and ||F|| is 0.1-1, the fixed-k GMRES recursion amplifies
+    # those differences ~1e6-fold within 0.3 time units (measured: 2.6e-9 at t = 0.4, 4.6e-3 at
+    # t = 0.74), then they decay with ||F|| (7e-9 at three orbits).  The bound is that size.
+    np.testing.assert_allclose(rb["x"], ra["x"], atol=1e-2)
+    assert rb["summary"]["closed_loop_cost"] == pytest.approx(
+        ra["summary"]["closed_loop_cost"], rel=1e-2
+    )
+
+
+def test_divergence_names_the_time_and_the_case():
+    s = TetherCGMRES(OCP, **{**KW, "f_bound": 1e-30})
+    with pytest.raises(CGMRESDiverged, match="t = 0"):
+        s.update(np.array([0.5, 0, 0, 0]), 0.0, 0.01)
+    s = TetherCGMRES(OCP, **{**KW, "f_bound": 1e-30})
+    with pytest.raises(CGMRESDiverged, match=r"at t = 0\.0000 \(0\.000 orbits"):
+        simulate(s, np.array([0.5, 0, 0, 0]), 1.0, 0.01)
+    with pytest.raises(CGMRESDiverged, match=r"'deviation deployment 0.2 -> 1' diverged.*at t ="):
+        tether_case({"start": 0.2, "target": 1.0}, "deviation", {**CFG, "f_bound": 1e-30})
+
+
+def test_dense_newton_confirms_the_realtime_iterate():
+    t = tether_case({"start": 0.2, "target": 1.0}, "deviation", CFG)
+    rows = t["newton_check"]
+    assert len(rows) >= 5
+    for r in rows:
+        assert r["converged"] and r["norm_F_newton"] < 1e-10
+        # first-order bound ||U - U*|| <= ||J^-1|| ||F||; measured ratios <= 0.45
+        assert r["bound_ratio"] < 1.0
+    assert t["newton_check_summary"]["max_bound_ratio"] == max(r["bound_ratio"] for r in rows)
+
+
+def test_optimal_tension_solves_the_stationarity_condition():
+    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[1.0] * 4, Q=[0.0] * 4, r_v=0.05)
+    lam3 = np.array([-50.0, -3.0, 0.0, 2.5, 40.0])
+    T = ocp.optimal_tension(lam3)
+    assert np.all((T > 0) & (T < ocp.T_max))
+    v = np.sqrt(T * (ocp.T_max - T))
+    g = ocp.R * (T - ocp.T_ref) - lam3 + ocp.r_v * (2 * T - ocp.T_max) / (2 * v)
+    # bisection to T_max 2^-60; g' is at least R = 1 so |g| is of that order or rounding
+    np.testing.assert_allclose(g, 0.0, atol=1e-9)
+
+
+def test_bounded_bvp_tends_to_unbounded_as_the_dummy_weight_vanishes():
+    x0 = np.array([1.0, 0, 0, 0])
+    kw = dict(x_target=[0.8, 0, 0, 0], S_f=[10.0] * 4, Q=[1.0] * 4)
+    free = open_loop_optimum_bvp(TetherOCP(**kw), x0, 2.0)
+    tiny = open_loop_optimum_bvp(TetherOCP(**kw, r_v=1e-7), x0, 2.0, bound=True)
+    assert free["success"] and tiny["success"]
+    # the dummy term changes the tension by ~r_v and the cost by ~r_v * int v (v <= 5)
+    assert tiny["physical_cost"] == pytest.approx(free["cost"], abs=1e-5)
+    np.testing.assert_allclose(tiny["x_final"], free["x_final"], atol=1e-5)
+
+
+@pytest.mark.slow
+def test_fixed_final_time_feedback_converges_to_the_optimum():
+    r = fixed_final_time_study({"start": 1.0, "target": 0.8}, CFG, 1.0, [10, 20, 40])
+    # Euler over the horizon: cost error O(N^-2) (stationary at the optimum), state O(1/N);
+    # measured slopes -2.06 and -1.08 on this short manoeuvre
+    assert r["cost_error_slope"] == pytest.approx(-2.0, abs=0.3)
+    assert r["state_error_slope"] == pytest.approx(-1.0, abs=0.2)
+    errs = [abs(row["rel_cost_error"]) for row in r["rows"]]
+    assert errs == sorted(errs, reverse=True) and errs[-1] < 1e-3  # measured 3.2e-4
+    assert abs(r["extrapolated_rel_cost_error"]) < 3e-4  # measured 6e-5
+    assert r["bvp"]["cost_check_diff"] < 1e-8
