@@ -366,7 +366,14 @@ sections:
       of the target length in three orbits. With Eq. 3 as printed the deployed tether settles
       {{ value('tether-eq3-settles-short') | sci }} short of the target: the cost penalises the tension that holds the tether
       at rest. The dummy-input bound is tracked only approximately: the tension dips to
-      {{ value('tether-tension-nonnegative') | sci }}. The libration angle is negative in deployment
+      {{ value('tether-tension-nonnegative') | sci }}, in
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates,
+      the last at {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }}
+      orbits, while ||F|| is still
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }}: the
+      horizon is growing from zero and the iterate has not caught up, so the constraint That(That &minus; T<sub>max</sub>) +
+      v<sup>2</sup> = 0 does not yet hold; once ||F|| is small it does (the hard bound of IPOPT in the benchmark never
+      lets the tension below zero). The libration angle is negative in deployment
       ({{ value('tether-coriolis-deployment') | sci }} rad mean over the first orbit) and positive in retrieval
       ({{ value('tether-coriolis-retrieval') | sci }}), as Eq. 2's Coriolis term demands; the length-rate law lets the
       retrieval's libration grow until the subsatellite flips (peak |&Theta;| =

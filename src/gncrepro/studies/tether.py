@@ -78,9 +78,13 @@ def _summary(t, X, T, target, nf=None, tol=0.02):
         "mean_theta_first_orbit": float(np.mean(X[one_orbit, 1])),
         "settling_time_orbits": settle / tm.ORBIT if np.isfinite(settle) else None,
     }
+    neg = np.nonzero(np.asarray(T) < 0)[0]
+    out["negative_tension_steps"] = int(neg.size)
+    out["last_negative_tension_orbits"] = float(t[neg[-1]] / tm.ORBIT) if neg.size else None
     if nf is not None:
         out["max_norm_F"] = float(np.max(nf))
         out["final_norm_F"] = float(nf[-1])
+        out["norm_F_at_min_tension"] = float(nf[int(np.argmin(T))])
     return out
 
 
