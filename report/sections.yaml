@@ -381,6 +381,30 @@ sections:
       the known instability of retrieval, while the LQR law (peak
       {{ result('results/tables/tether/retrieval_deviation.json', 'summary.lqr.peak_abs_theta') | sci }} rad) and C/GMRES
       (peak {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.peak_abs_theta') | sci }} rad) hold it.</p>
+      <p><b>How the run starts matters.</b> Started instead from the full horizon's optimum (the continuation in the
+      horizon length at the initial state, the seed's device) rather than growing the horizon from zero, the same
+      controller deploys at closed-loop cost
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }}
+      instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}
+      (retrieval: {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }}
+      instead of {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}),
+      with ||F|| at most
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.max_norm_F') | sci }}
+      instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}
+      and a minimum tension of
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.min_tension') | sci }}
+      instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.min_tension') | sci }}: the
+      growing horizon starts myopic and its iterate lags the optimum.</p>
+      <p><b>How reproducible a real-time run is.</b> With 5 GMRES iterations per update the iterate is not converged
+      while ||F|| is large, and the update recursion amplifies small differences: scaling the initial input sequence
+      by 1 + 10<sup>&minus;12</sup> changes the deployment's closed-loop cost by
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.rel_cost_change') | sci }}
+      (relative) and its state by up to
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.max_state_change') | sci }}
+      mid-run, though the final state only by
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.final_state_change') | sci }}.
+      Trajectory values from another machine, BLAS or implementation (the numpy and the compiled solver, for one)
+      agree to about that, not to rounding; the claims on these runs are ranges wide enough for it.</p>
       <p><b>Why feedback.</b> From a perturbed start the real-time controller ends
       {{ value('tether-feedback-perturbed-start') | sci }} from the target state while the replayed nominal tension ends
       {{ value('tether-replay-perturbed-start') | sci }} away (it diverges: stationkeeping at constant tension is
@@ -400,8 +424,8 @@ sections:
           <b>Real-time optimal feedback deploys and retrieves; Eq. 3 as printed does not reach the target.</b>
           Deployment (top) from &Lambda; = 0.2 to 1 and retrieval (bottom) from 1 to 0.2: C/GMRES with the tension-deviation
           cost (solid) and with Eq. 3 as printed (dashed); the LQR tension law about the target (orange dotted) and a
-          length-rate law (green dotted). Columns: length, libration angle, tension, the C/GMRES residual ||F||, and the
-          (&Lambda;, &Theta;) phase plane.
+          length-rate law (green dotted). Columns: length, libration angle, length rate, tension, the C/GMRES residual
+          ||F||, and the (&Lambda;, &Theta;) phase plane.
         code: [workflow/scripts/tether_run.py, src/gncrepro/rhc/cgmres.py, src/gncrepro/rhc/tether_ocp.py,
                src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]
       - id: tether_fixed_final_time

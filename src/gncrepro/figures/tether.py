@@ -13,7 +13,8 @@ _ORBIT = 2 * np.pi
 
 
 def plot_runs(tables: list[dict]):
-    """Lambda, Theta, That and ||F|| against orbits, and the (Lambda, Theta) phase plane.
+    """Lambda, Theta, Lambda', That and ||F|| against orbits, and the (Lambda, Theta) phase
+    plane.
 
     One row per manoeuvre; C/GMRES solid (deviation formulation) or dashed (Eq. 3 as printed),
     the LQR and length-rate tension laws dotted.
@@ -21,11 +22,20 @@ def plot_runs(tables: list[dict]):
     apply_style()
     cases = sorted({t["case"]["start"] < t["case"]["target"] for t in tables}, reverse=True)
     fig, axes = plt.subplots(
-        len(cases), 5, figsize=(16.0, 3.4 * len(cases)), squeeze=False, layout="constrained"
+        len(cases), 6, figsize=(19.0, 3.4 * len(cases)), squeeze=False, layout="constrained"
     )
+
+    def curves(ax, tt, X, T, style, color, label=None):
+        ax[0].plot(tt, X[:, 0], style, color=color, label=label)
+        ax[1].plot(tt, X[:, 1], style, color=color)
+        ax[2].plot(tt, X[:, 2], style, color=color)
+        ax[3].plot(tt[: T.size], T, style, color=color)
+        ax[5].plot(X[:, 0], X[:, 1], style, color=color)
+
     for row, deploy in enumerate(cases):
         rows = [t for t in tables if (t["case"]["start"] < t["case"]["target"]) == deploy]
         title = "deployment" if deploy else "retrieval"
+        ax = axes[row]
         for t in rows:
             ls = "-" if t["formulation"] == "deviation" else "--"
             lab = (
@@ -35,38 +45,32 @@ def plot_runs(tables: list[dict]):
             )
             r = t["cgmres"]
             tt = float_array(r["t"]) / _ORBIT
-            X = float_array(r["x"])
             T = float_array(r["tension"])
-            axes[row, 0].plot(tt, X[:, 0], ls, color="tab:blue", label=lab)
-            axes[row, 1].plot(tt, X[:, 1], ls, color="tab:blue")
-            axes[row, 2].plot(tt[: T.size], T, ls, color="tab:blue")
-            axes[row, 3].semilogy(
+            curves(ax, tt, float_array(r["x"]), T, ls, "tab:blue", lab)
+            ax[4].semilogy(
                 tt[: T.size], np.maximum(float_array(r["norm_F"]), 1e-16), ls, color="tab:blue"
             )
-            axes[row, 4].plot(X[:, 0], X[:, 1], ls, color="tab:blue")
         base = rows[0]["baselines"]
         for key, color, lab in (
             ("lqr", "tab:orange", "LQR tension law"),
             ("length_rate", "tab:green", "length-rate law"),
         ):
             r = base[key]
-            tt = float_array(r["t"]) / _ORBIT
-            X = float_array(r["x"])
-            T = float_array(r["tension"])
-            axes[row, 0].plot(tt, X[:, 0], ":", color=color, label=lab)
-            axes[row, 1].plot(tt, X[:, 1], ":", color=color)
-            axes[row, 2].plot(tt[: T.size], T, ":", color=color)
-            axes[row, 4].plot(X[:, 0], X[:, 1], ":", color=color)
-        axes[row, 2].axhline(0, color="k", lw=0.6)
-        axes[row, 0].set_ylabel(f"{title}\nlength Lambda (dimensionless)")
-        axes[row, 1].set_ylabel("libration angle Theta (rad)")
-        axes[row, 2].set_ylabel("tension That (dimensionless)")
-        axes[row, 3].set_ylabel("||F|| (C/GMRES residual)")
-        axes[row, 4].set_xlabel("Lambda (dimensionless)")
-        axes[row, 4].set_ylabel("Theta (rad)")
-        for c in range(4):
-            axes[row, c].set_xlabel("time (orbits)")
-        axes[row, 0].legend(fontsize=7)
+            curves(
+                ax, float_array(r["t"]) / _ORBIT, float_array(r["x"]), float_array(r["tension"]),
+                ":", color, lab,
+            )  # fmt: skip
+        ax[3].axhline(0, color="k", lw=0.6)
+        ax[0].set_ylabel(f"{title}\nlength Lambda (dimensionless)")
+        ax[1].set_ylabel("libration angle Theta (rad)")
+        ax[2].set_ylabel("length rate Lambda' (dimensionless)")
+        ax[3].set_ylabel("tension That (dimensionless)")
+        ax[4].set_ylabel("||F|| (C/GMRES residual)")
+        ax[5].set_xlabel("Lambda (dimensionless)")
+        ax[5].set_ylabel("Theta (rad)")
+        for c in range(5):
+            ax[c].set_xlabel("time (orbits)")
+        ax[0].legend(fontsize=7)
     fig.suptitle(
         "Tethered subsatellite: real-time C/GMRES feedback vs classical tension laws", fontsize=9
     )

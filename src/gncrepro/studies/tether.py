@@ -102,6 +102,7 @@ def simulate_law(law, x0, target, t_final, dt):
 
 
 BACKENDS = ("numba", "numpy")
+STARTS = ("grow", "continuation")
 
 
 def make_solver(
@@ -211,8 +212,17 @@ def simulate_cgmres(
     backend: str = "numba",
     check_newton: bool = False,
     f_bound: float = 1e6,
+    start: str = "grow",
+    perturb_U: float = 0.0,
 ):
     """Closed loop with the real-time C/GMRES controller (receding horizon).
+
+    ``start="grow"``: the horizon grows from zero, ``T(t) = horizon (1 - exp(-alpha t))``
+    (Ohtsuka 2004), from the trivial solution at ``T = 0``; ``start="continuation"``: the
+    full horizon from ``t = 0`` (``alpha`` unused), started from its optimum found by the
+    stabilized continuation in the horizon length at the initial state, then Newton.
+    ``perturb_U``: scale the starting input sequence by ``1 + perturb_U`` (a sensitivity
+    probe: how much a rounding-sized change of the start moves the closed loop).
 
     The plant receives ``actuator_gain`` times the commanded tension (1: a perfect actuator);
     ``tension`` records the command.  ``check_newton``: compare the real-time solution with a
@@ -221,9 +231,24 @@ def simulate_cgmres(
     Raises :class:`gncrepro.rhc.cgmres.CGMRESDiverged` (naming the time) if ``||F||`` is NaN
     or exceeds ``f_bound``.
     """
-    s = make_solver(ocp, N, horizon, "receding", alpha, kmax, zeta, backend, f_bound)
+    if start not in STARTS:
+        raise ValueError(f"start must be one of {STARTS}, got {start!r}")
     x0 = np.asarray(x0, dtype=float)
-    s.initialise(x0, 0.0, ocp.initial_guess(tm.equilibrium_tension(x0[0])))
+    guess = ocp.initial_guess(tm.equilibrium_tension(x0[0]))
+    if start == "grow":
+        s = make_solver(ocp, N, horizon, "receding", alpha, kmax, zeta, backend, f_bound)
+        s.initialise(x0, 0.0, guess)
+    else:  # the full horizon from t = 0, its optimum found by continuation in the horizon
+        s = make_solver(ocp, N, horizon, "receding", 0.0, kmax, zeta, backend, f_bound)
+        nf_cont = s.continuation_in_horizon(x0, horizon, guess, steps=400)
+        s.U, nf = s.newton(x0, horizon, s.U, iters=40, tol=1e-10)
+        if not nf < 1e-8:
+            raise CGMRESDiverged(
+                f"start by continuation in the horizon: Newton left ||F|| = {nf:.2e} at t = 0 "
+                f"(continuation alone: {nf_cont:.2e})"
+            )
+    if perturb_U:
+        s.U = s.U * (1.0 + perturb_U)
     snaps = [] if check_newton else None
     t, X, T, NF = _run_loop(s, x0, t_final, dt, actuator_gain, progress, snaps)
     out = {
@@ -270,6 +295,23 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
         )  # fmt: skip
     except CGMRESDiverged as exc:
         raise CGMRESDiverged(f"tether case {name!r} diverged: {exc}") from exc
+    # the same controller started from the full horizon's optimum (continuation in T)
+    alt = simulate_cgmres(
+        ocp, x0, tf, dt, *_solver_args(cfg), start="continuation", **_solver_options(cfg)
+    )
+    # how far rounding-sized differences travel: the same run with U(0) scaled by 1 + 1e-12
+    probe = simulate_cgmres(
+        ocp, x0, tf, dt, *_solver_args(cfg), perturb_U=1e-12, **_solver_options(cfg)
+    )
+    run["summary"]["rounding_probe"] = {
+        "perturbation": 1e-12,
+        "rel_cost_change": (
+            probe["summary"]["closed_loop_cost"] - run["summary"]["closed_loop_cost"]
+        )
+        / run["summary"]["closed_loop_cost"],
+        "max_state_change": float(np.max(np.abs(probe["x"] - run["x"]))),
+        "final_state_change": float(np.max(np.abs(probe["x"][-1] - run["x"][-1]))),
+    }
     b = cfg["baselines"]
     lqr_law = lqr_tension_law(case["target"], b["lqr_q"], b["lqr_r"])
     base = {
@@ -284,7 +326,12 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
         "formulation": formulation,
         "cgmres": _decimate(run, ev),
         "baselines": {k: _decimate(v, ev) for k, v in base.items()},
-        "summary": {"cgmres": run["summary"], **{k: v["summary"] for k, v in base.items()}},
+        "cgmres_continuation_start": _decimate(alt, ev),
+        "summary": {
+            "cgmres": run["summary"],
+            "cgmres_continuation_start": alt["summary"],
+            **{k: v["summary"] for k, v in base.items()},
+        },
         "newton_check": run["newton_check"],
         "newton_check_summary": _newton_summary(run["newton_check"]),
     }
