@@ -191,10 +191,11 @@ tether:
   kmax: 5               # GMRES iterations per update
   zeta_factor: 1.0      # zeta = zeta_factor / dt
   store_every: 10       # steps between stored samples
-  weights: {S_f: [10.0, 10.0, 10.0, 10.0], Q: [1.0, 1.0, 1.0, 1.0], R: 1.0, T_max: 10.0, r_v: 0.01}
+  weights: {S_f: [10.0, 10.0, 10.0, 10.0], Q: [1.0, 1.0, 1.0, 1.0], R: 1.0, T_max: 10.0, r_v: 0.01}  # r_v: dummy input only
   deployment: {start: 0.2, target: 1.0}
   retrieval: {start: 1.0, target: 0.2}
   formulations: [deviation, eq3]
+  bound: fb             # tension bound: fb (Fischer-Burmeister, exact) or dummy (dummy input, -r_v v)
   backend: numba        # C/GMRES implementation: numba (compiled, cached) or numpy (reference)
   f_bound: 1.0e+6       # ||F|| above which a run stops as diverged
   # real-time vs optimal: a fixed-final-time manoeuvre of t_final, closed loop at each horizon

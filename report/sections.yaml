@@ -325,98 +325,100 @@ sections:
     status: "Regenerated as far as the seed goes (it stops before the paper's numbers): every weight, horizon and manoeuvre is a config parameter; the paper's own figures could not be compared."
     intro: |
       <p>Dimensionless in-plane dynamics (Eqs. 1-2, <code>gncrepro.models.tether</code>), state
-      [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770; &ge; 0 (a dummy input enforces it); one orbit is 2&pi;.
-      <code>gncrepro.rhc.cgmres</code> implements Ohtsuka's continuation/GMRES (Euler prediction over N = 20 steps,
-      backward costates, dF/dt = &minus;&zeta;F by 5 GMRES iterations per update, horizon grown as
-      T<sub>f</sub>(1 &minus; e<sup>&minus;&alpha;t</sup>)). Cost: Eq. 3 as printed, or with the tension's deviation from its
-      stationkeeping value 3&Lambda;<sub>f</sub>, plus a stage state weight (config). The runs use a compiled
-      (numba) kernel of the same algorithm, checked against the generic numpy solver in the tests.</p>
-      <p><b>Real-time vs optimal</b> (fixed final time t<sub>f</sub> =
-      {{ result('results/tables/tether/fixed_final_time.json', 't_final') }}, &Lambda;
-      {{ result('results/tables/tether/fixed_final_time.json', 'case.start') }} &rarr;
-      {{ result('results/tables/tether/fixed_final_time.json', 'case.target') }}). The controller starts from the optimum
-      found by the stabilized continuation in the horizon length at the initial state (an initial-value problem from
-      T = 0; ||F|| after it
-      {% for r in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ r.continuation_norm_F | sci }}{% if not loop.last %}, {% endif %}{% endfor %},
-      polished by Newton) and runs as feedback with the horizon shrinking to the final time. Against the open-loop
-      optimum of the same bounded cost solved independently by <code>solve_bvp</code> (cost
-      {{ result('results/tables/tether/fixed_final_time.json', 'bvp.cost') | sci }}, converged to
-      {{ value('tether-fft-bvp-accuracy') | sci }}), the closed-loop cost is off by
-      {% for r in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ r.rel_cost_error | sci }} (N = {{ r.N }}){% if not loop.last %}, {% endif %}{% endfor %}
-      and the terminal state by
-      {% for r in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ r.terminal_state_error | sci }}{% if not loop.last %}, {% endif %}{% endfor %}:
-      the errors fall as N<sup>{{ value('tether-fft-cost-order') | sci }}</sup> and N<sup>{{ value('tether-fft-state-order') | sci }}</sup>,
-      the orders of the Euler prediction over the horizon (cost stationary at the optimum: second order; state: first).
-      Extrapolated in N the closed-loop cost differs from the optimum's by {{ value('tether-fft-extrapolated-cost') | sci }}
-      (relative), so the method does deliver the optimal solution as state feedback. The N-step open-loop optimum itself
-      is coarser (cost error
-      {% for r in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ r.discrete_rel_cost_error | sci }}{% if not loop.last %}, {% endif %}{% endfor %},
-      first order): feedback re-solves on an ever finer grid as the horizon shrinks. The manoeuvre is kept short
-      (config): over a whole orbit the unstable mode, growing as e<sup>t &radic;(&radic;13 &minus; 2)</sup>, amplifies the
-      Euler prediction's error some three-thousandfold and these N no longer resolve the optimum.</p>
-      <p><b>Is the real-time iterate the optimum?</b> At nine instants of each deployment and retrieval run, a converged
-      dense-Newton solve of the same horizon (central-difference Jacobian, LU; independent of GMRES) lies within the
-      first-order bound ||J<sup>&minus;1</sup>|| ||F|| of the C/GMRES iterate (worst ratio
-      {{ value('tether-newton-check') | sci }}); the applied tension differs from the optimum's by at most
-      {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (deployment)
-      and {{ result('results/tables/tether/retrieval_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }}
-      (retrieval), largest early in the run while the horizon grows.</p>
+      [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770;; one orbit is 2&pi;. <code>gncrepro.rhc.cgmres</code>
+      implements Ohtsuka's continuation/GMRES: Euler prediction over N = {{ result('results/tables/tether/deployment_deviation.json', 'settings.N') }} steps, backward
+      costates, dF/dt = &minus;&zeta;F (&zeta; = {{ result('results/tables/tether/deployment_deviation.json', 'settings.zeta') | sci }}) by {{ result('results/tables/tether/deployment_deviation.json', 'settings.kmax') }} GMRES iterations per
+      update of step {{ result('results/tables/tether/deployment_deviation.json', 'settings.dt') | sci }}, horizon grown as T<sub>f</sub>(1 &minus; e<sup>&minus;&alpha;t</sup>) with
+      T<sub>f</sub> = {{ result('results/tables/tether/deployment_deviation.json', 'settings.horizon') | sci }}, &alpha; = {{ result('results/tables/tether/deployment_deviation.json', 'settings.alpha') | sci }}. Cost: Eq. 3 as printed, or with the
+      tension's deviation from its stationkeeping value 3&Lambda;<sub>f</sub>, plus a stage state weight (config). The
+      bound 0 &le; T&#770; &le; T<sub>max</sub> enters by the method named {{ result('results/tables/tether/deployment_deviation.json', 'settings.bound') }} in the config:
+      <code>fb</code>, multipliers with Fischer-Burmeister complementarity equations (exact, and regular where the
+      bound is active), or <code>dummy</code>, Ohtsuka's dummy input with its small cost &minus;r<sub>v</sub>v. The
+      plant never receives a negative tension (a tether cannot push): it saturates commands at zero, and the minimum
+      tensions quoted below are the controller's commands. The runs use a compiled (numba) kernel of the same
+      algorithm, checked against the generic numpy solver in the tests.</p>
       <p><b>Findings.</b> With the deviation cost the real-time controller deploys to within
       {{ value('tether-deployment-feedback') | sci }} and retrieves to within {{ value('tether-retrieval-feedback') | sci }}
       of the target length in three orbits. With Eq. 3 as printed the deployed tether settles
       {{ value('tether-eq3-settles-short') | sci }} short of the target: the cost penalises the tension that holds the tether
-      at rest. The dummy-input bound is tracked only approximately: the tension dips to
-      {{ value('tether-tension-nonnegative') | sci }}, in
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates,
-      the last at {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }}
-      orbits, while ||F|| is still
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }}: the
-      horizon is growing from zero and the iterate has not caught up, so the constraint That(That &minus; T<sub>max</sub>) +
-      v<sup>2</sup> = 0 does not yet hold; once ||F|| is small it does (the hard bound of IPOPT in the benchmark never
-      lets the tension below zero). The libration angle is negative in deployment
+      at rest. The libration angle is negative in deployment
       ({{ value('tether-coriolis-deployment') | sci }} rad mean over the first orbit) and positive in retrieval
       ({{ value('tether-coriolis-retrieval') | sci }}), as Eq. 2's Coriolis term demands; the length-rate law lets the
       retrieval's libration grow until the subsatellite flips (peak |&Theta;| =
-      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.length_rate.peak_abs_theta') | sci }} rad),
-      the known instability of retrieval, while the LQR law (peak
-      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.lqr.peak_abs_theta') | sci }} rad) and C/GMRES
-      (peak {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.peak_abs_theta') | sci }} rad) hold it.</p>
+      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.length_rate.peak_abs_theta') | sci }} rad), the known instability of retrieval, while the LQR law (peak
+      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.lqr.peak_abs_theta') | sci }} rad) and C/GMRES (peak {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.peak_abs_theta') | sci }} rad) hold it.</p>
+      <p><b>The tension bound.</b> The commanded tension dips to {{ value('tether-tension-nonnegative') | sci }} in the
+      deployment, in {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates, the last at
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }} orbits, while ||F|| is still
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }}: the horizon is growing from zero, the iterate lags the optimum and the
+      complementarity equations do not yet hold; once ||F|| is small they do. With the other method (the table's {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.bound') }}) the deployment is worse on every count: ||F|| up to
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.max_norm_F') | sci }} (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}), final length error
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.final_length_error') | sci }} (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.final_length_error') | sci }}; the
+      dummy cost biases the optimum) and {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.negative_tension_steps') }} negative
+      commands. Its equations are singular where the bound is active (v = 0), and an iterate passing through it can land
+      on the non-minimising branch (v &lt; 0, &mu; &lt; 0, which pulls the tension towards the bound); the dummy variant
+      therefore maps (v, &mu;) to (|v|, |&mu;|) after each update.</p>
+      <p><b>Real-time vs optimal</b> (fixed final time t<sub>f</sub> = {{ result('results/tables/tether/fixed_final_time.json', 't_final') }}, &Lambda;
+      {{ result('results/tables/tether/fixed_final_time.json', 'case.start') }} &rarr; {{ result('results/tables/tether/fixed_final_time.json', 'case.target') }}). The controller starts from the optimum found by the
+      stabilized continuation in the horizon length at the initial state (an initial-value problem from T = 0; ||F|| after
+      it {% for x in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ x.continuation_norm_F | sci }}{% if not loop.last %}, {% endif %}{% endfor %},
+      then Newton) and runs as feedback with the horizon shrinking to the final time. Against the open-loop optimum of the
+      same cost solved independently by <code>solve_bvp</code> (cost {{ result('results/tables/tether/fixed_final_time.json', 'bvp.cost') | sci }}; a second solve at a 100&times;
+      tighter tolerance moves it by {{ result('results/tables/tether/fixed_final_time.json', 'bvp.cost_check_diff') | sci }}), the closed-loop cost is off by
+      {% for x in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ x.rel_cost_error | sci }} (N = {{ x.N }}){% if not loop.last %}, {% endif %}{% endfor %},
+      and the terminal state by
+      {% for x in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ x.terminal_state_error | sci }}{% if not loop.last %}, {% endif %}{% endfor %}:
+      the errors fall as N<sup>{{ value('tether-fft-cost-order') | sci }}</sup> and N<sup>{{ value('tether-fft-state-order') | sci }}</sup>,
+      the orders of the Euler prediction over the horizon (the cost is stationary at the optimum: second order; the state:
+      first), and no run beats the optimum (smallest difference {{ value('tether-fft-lower-bound') | sci }}). The method does
+      deliver the optimal solution as state feedback, to the accuracy of its discretisation. The N-step open-loop optimum
+      itself is coarser (cost error
+      {% for x in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ x.discrete_rel_cost_error | sci }}{% if not loop.last %}, {% endif %}{% endfor %},
+      first order): feedback re-solves on an ever finer grid as the horizon shrinks. The manoeuvre is kept short
+      (config): over a whole orbit the unstable mode, growing as e<sup>t &radic;(&radic;13 &minus; 2)</sup>, amplifies the
+      Euler prediction's error some three-thousandfold and these N no longer resolve the optimum.</p>
+      <p><b>Is the real-time iterate the optimum?</b> At {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.samples') }} instants of each of the
+      deployment and retrieval runs (densely through the start-up, from {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.first_sample_orbits') | sci }}
+      orbits, where ||F|| reaches {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_norm_F') | sci }}), a dense-Newton solve of the same horizon
+      started from the iterate (central-difference Jacobian, LU; independent of GMRES) converges (largest final ||F||
+      {{ value('tether-newton-converged') | sci }}) to a point with nonnegative multipliers (smallest
+      {{ value('tether-newton-branch') | sci }}) and a positive definite condensed Hessian (smallest eigenvalue ratio
+      {{ value('tether-newton-minimum') | sci }}): a strict local minimum. The iterate's distance to it stays within the
+      first-order bound ||J<sup>&minus;1</sup>|| ||F|| (worst ratio {{ value('tether-newton-bound') | sci }}); the applied
+      tension differs from the optimum's by at most {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (deployment) and
+      {{ result('results/tables/tether/retrieval_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (retrieval), largest early in the run. The costate recursion's gradient
+      agrees with central differences of the horizon cost written out directly to {{ value('tether-adjoint-check') | sci }}
+      (relative).</p>
       <p><b>How the run starts matters.</b> Started instead from the full horizon's optimum (the continuation in the
       horizon length at the initial state, the seed's device) rather than growing the horizon from zero, the same
-      controller deploys at closed-loop cost
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }}
-      instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}
-      (retrieval: {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }}
-      instead of {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}),
-      with ||F|| at most
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.max_norm_F') | sci }}
-      instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}
-      and a minimum tension of
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.min_tension') | sci }}
-      instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.min_tension') | sci }}: the
-      growing horizon starts myopic and its iterate lags the optimum.</p>
-      <p><b>How reproducible a real-time run is.</b> With 5 GMRES iterations per update the iterate is not converged
-      while ||F|| is large, and the update recursion amplifies small differences: scaling the initial input sequence
-      by 1 + 10<sup>&minus;12</sup> changes the deployment's closed-loop cost by
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.rel_cost_change') | sci }}
-      (relative) and its state by up to
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.max_state_change') | sci }}
-      mid-run, though the final state only by
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.final_state_change') | sci }}.
-      Trajectory values from another machine, BLAS or implementation (the numpy and the compiled solver, for one)
-      agree to about that, not to rounding; the claims on these runs are ranges wide enough for it.</p>
+      controller deploys at closed-loop cost {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }} instead of
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }} (retrieval: {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }}
+      instead of {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}), with ||F|| at most
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.max_norm_F') | sci }} instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }} and a minimum
+      commanded tension of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.min_tension') | sci }} instead of
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.min_tension') | sci }}: the growing horizon starts myopic and its iterate lags the optimum.</p>
+      <p><b>How reproducible a real-time run is.</b> Scaling the initial input sequence by 1 +
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.perturbation') | sci }} changes the deployment's closed-loop cost by
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.rel_cost_change') | sci }} (relative) and its state by at most
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.max_state_change') | sci }}: with the complementarity formulation the run is stable
+      to rounding. With the dummy input and its projection the same probe moves the cost by
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.rounding_probe.rel_cost_change') | sci }}
+      and the state by up to
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.rounding_probe.max_state_change') | sci }}:
+      the projection's jumps make the update recursion amplify rounding, so such runs agree across machines or
+      implementations only to about that.</p>
       <p><b>Why feedback.</b> From a perturbed start the real-time controller ends
       {{ value('tether-feedback-perturbed-start') | sci }} from the target state while the replayed nominal tension ends
       {{ value('tether-replay-perturbed-start') | sci }} away (it diverges: stationkeeping at constant tension is
-      unstable). With the applied tension 10% below the command the controller stays bounded but settles
-      {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while the replay again
-      diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
+      unstable). With the applied tension {{ result('results/tables/tether/feedback.json', 'perturbation.actuator_gain') | sci }} times the command the controller stays
+      bounded but settles {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while
+      the replay again diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
       <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>):
-      {% for r in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ r.R }}, T<sub>f</sub> = {{ r.horizon }}:
-      {% if r.diverged %}solver diverged ({{ r.diverged }}){% else %}final length error {{ r.final_length_error | sci }},
-      {% if r.settling_time_orbits is none %}did not settle{% else %}settling {{ r.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ r.peak_abs_theta | sci }} rad, minimum tension
-      {{ r.min_tension | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}. A cheap tension (small R) drives
-      the tension far below zero through the approximate dummy-input bound; an expensive one lets the tether run away.</p>
+      {% for x in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ x.R }}, T<sub>f</sub> = {{ x.horizon }}:
+      {% if x.diverged %}solver diverged ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
+      {% if x.settling_time_orbits is none %}did not settle{% else %}settling {{ x.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ x.peak_abs_theta | sci }} rad, minimum
+      commanded tension {{ x.min_tension | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}. A cheap tension (small
+      R) makes the start-up transient violent (large negative commands, which the plant cuts off).</p>
     figures:
       - id: tether_runs
         alt: "length, libration angle, tension and residual against orbits for deployment and retrieval"

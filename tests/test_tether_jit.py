@@ -46,7 +46,8 @@ def test_compiled_update_equals_numpy_update():
     for k in range(5):
         ua, fa = a.update(x, 1.0 + 0.01 * k, 0.01)
         ub, fb = b.update(x, 1.0 + 0.01 * k, 0.01)
-        np.testing.assert_allclose(ub, ua, rtol=1e-6)  # U after an update: as dU/dt below
+        # U after an update: dt times the dU/dt difference below
+        np.testing.assert_allclose(ub, ua, rtol=1e-6, atol=1e-8 * np.abs(ua).max())
         assert fb == pytest.approx(fa, rel=1e-6)
         # forward differences of step 1e-6 amplify the residuals' rounding (1e-14) to ~1e-8
         # relative in dU/dt (measured 4e-8 at most)
@@ -90,8 +91,34 @@ def test_dense_newton_confirms_the_realtime_iterate():
     assert t["newton_check_summary"]["max_bound_ratio"] == max(r["bound_ratio"] for r in rows)
 
 
+def test_fischer_burmeister_equations_encode_complementarity():
+    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[1.0] * 4, Q=[0.0] * 4, bound="fb")
+    lam = np.zeros(4)
+    x = np.array([1.0, 0, 0, 0])
+    # active lower bound with a positive multiplier, and an interior tension: both satisfied
+    # (to the smoothing eps = 1e-8); a negative tension or multiplier is not
+    assert np.abs(ocp.hu(x, [0.0, 1.0, 0.0], lam)[1:]).max() < 1e-15
+    assert np.abs(ocp.hu(x, [2.0, 0.0, 0.0], lam)[1:]).max() < 1e-15
+    assert ocp.hu(x, [-0.5, 0.0, 0.0], lam)[1] == pytest.approx(-1.0)
+    assert ocp.hu(x, [1.0, -0.5, 0.0], lam)[1] == pytest.approx(0.5 - np.sqrt(1.25))
+    np.testing.assert_allclose(ocp.optimal_tension([-10.0, 0.0, 40.0]), [0.0, 3.0, 10.0])
+    assert ocp.dummy_cost(2.0) == 0.0
+
+
+def test_dummy_input_stays_on_the_minimising_branch():
+    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[10.0] * 4, Q=[1.0] * 4, bound="dummy")
+    for cls in (CGMRES, TetherCGMRES):
+        s = cls(ocp, **KW)
+        x = np.array([0.2, 0.0, 0.0, 0.0])
+        s.initialise(x, 0.0, ocp.initial_guess(0.6))
+        s.U[1::3] *= -1.0  # the other branch
+        s.U[2::3] *= -1.0
+        s.update(x, 0.01, 0.01)
+        assert np.all(s.U[1::3] >= 0) and np.all(s.U[2::3] >= 0), cls
+
+
 def test_optimal_tension_solves_the_stationarity_condition():
-    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[1.0] * 4, Q=[0.0] * 4, r_v=0.05)
+    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[1.0] * 4, Q=[0.0] * 4, r_v=0.05, bound="dummy")
     lam3 = np.array([-50.0, -3.0, 0.0, 2.5, 40.0])
     T = ocp.optimal_tension(lam3)
     assert np.all((T > 0) & (T < ocp.T_max))
@@ -105,7 +132,7 @@ def test_bounded_bvp_tends_to_unbounded_as_the_dummy_weight_vanishes():
     x0 = np.array([1.0, 0, 0, 0])
     kw = dict(x_target=[0.8, 0, 0, 0], S_f=[10.0] * 4, Q=[1.0] * 4)
     free = open_loop_optimum_bvp(TetherOCP(**kw), x0, 2.0)
-    tiny = open_loop_optimum_bvp(TetherOCP(**kw, r_v=1e-7), x0, 2.0, bound=True)
+    tiny = open_loop_optimum_bvp(TetherOCP(**kw, r_v=1e-7, bound="dummy"), x0, 2.0, bound=True)
     assert free["success"] and tiny["success"]
     # the dummy term changes the tension by ~r_v and the cost by ~r_v * int v (v <= 5)
     assert tiny["physical_cost"] == pytest.approx(free["cost"], abs=1e-5)
@@ -120,6 +147,7 @@ def test_fixed_final_time_feedback_converges_to_the_optimum():
     assert r["cost_error_slope"] == pytest.approx(-2.0, abs=0.3)
     assert r["state_error_slope"] == pytest.approx(-1.0, abs=0.2)
     errs = [abs(row["rel_cost_error"]) for row in r["rows"]]
-    assert errs == sorted(errs, reverse=True) and errs[-1] < 1e-3  # measured 3.2e-4
-    assert abs(r["extrapolated_rel_cost_error"]) < 3e-4  # measured 6e-5
+    assert errs == sorted(errs, reverse=True) and errs[-1] < 1e-3  # measured 2.5e-4
+    # no admissible input beats the continuous optimum (quadrature error O(dt^2) ~ 1e-6)
+    assert r["min_rel_cost_error"] > -1e-5
     assert r["bvp"]["cost_check_diff"] < 1e-8

@@ -314,6 +314,10 @@ properties:
           r_v: {type: number, exclusiveMinimum: 0, description: "dummy-input weight, a number > 0"}
       deployment: {$ref: "#/$defs/manoeuvre", default: {start: 0.2, target: 1.0}}
       retrieval: {$ref: "#/$defs/manoeuvre", default: {start: 1.0, target: 0.2}}
+      bound:
+        description: how the tension bound 0 <= That <= T_max enters, 'fb' (Fischer-Burmeister complementarity, exact) or 'dummy' (Ohtsuka's dummy input with the cost -r_v v)
+        enum: [fb, dummy]
+        default: fb
       backend:
         description: the C/GMRES implementation, 'numba' (compiled, cached) or 'numpy' (the generic reference solver)
         enum: [numba, numpy]

@@ -45,6 +45,8 @@ class Problem(Protocol):
 
     def phix(self, x: np.ndarray) -> np.ndarray: ...
 
+    # optional: ``project(U) -> U`` applied after every real-time update (see TetherOCP)
+
 
 class CGMRESDiverged(RuntimeError):
     """||F|| grew past its bound or became NaN."""
@@ -247,12 +249,14 @@ class CGMRES:
         }
 
     def initialise(self, x0: np.ndarray, t0: float, U_guess: np.ndarray) -> float:
-        """Set ``U`` by a Newton solve at ``t0`` from ``U_guess`` (one step's unknowns, tiled)."""
+        """Set ``U`` by a (dense) Newton solve at ``t0`` from ``U_guess`` (one step's unknowns,
+        tiled); returns the final ``||F||``."""
         guess = np.tile(np.asarray(U_guess, dtype=float), self.N)
         T = self.horizon(t0)
-        self.U, nf = self.newton(x0, T if T > 0 else 1e-12, guess)
+        r = self.newton_dense(x0, T if T > 0 else 1e-12, guess, iters=50, tol=1e-12)
+        self.U = r["U"]
         self.Udot = np.zeros_like(self.U)
-        return nf
+        return r["norm_F"]
 
     def continuation_in_horizon(
         self, x: np.ndarray, T_target: float, U_guess: np.ndarray, steps: int = 200, inner: int = 60
@@ -310,4 +314,7 @@ class CGMRES:
         self.Udot = gmres_fixed(mv, b, self.Udot, self.kmax)
         u_now = self.U[: p.nu].copy()
         self.U = self.U + dt * self.Udot
+        project = getattr(p, "project", None)
+        if project is not None:  # e.g. keep dummy inputs on their minimising branch
+            self.U = project(self.U)
         return u_now, nf

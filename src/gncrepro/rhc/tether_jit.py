@@ -7,9 +7,10 @@ give the same input sequence along a run.  Compiled functions are cached on disk
 (``cache=True``), so a pipeline job reuses the machine code of an earlier job instead of
 recompiling.
 
-Layout of the problem parameters ``p`` (16,): ``x_f`` (4), ``S_f`` (4), ``Q`` (4), ``R``,
-``T_ref``, ``T_max``, ``r_v``.  Unknowns per horizon step: ``[That, v, mu]`` (tension, dummy
-input, multiplier of ``That (That - T_max) + v^2 = 0``).  Horizon mode ``0``: receding,
+Layout of the problem parameters ``p`` (18,): ``x_f`` (4), ``S_f`` (4), ``Q`` (4), ``R``,
+``T_ref``, ``T_max``, ``r_v``, the bound method (0: Fischer-Burmeister, 1: dummy input) and the
+Fischer-Burmeister smoothing ``eps``.  Unknowns per horizon step: ``[That, mu_lo, mu_hi]``
+(``"fb"``) or ``[That, v, mu]`` (``"dummy"``), as :class:`TetherOCP`.  Horizon mode ``0``: receding,
 ``T(t) = T_f (1 - exp(-alpha t))`` (``alpha <= 0``: ``T_f``); mode ``1``: fixed final time,
 ``T(t) = max(T_f - t, 0)``.
 """
@@ -24,15 +25,16 @@ from numba import njit
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
 from gncrepro.rhc.tether_ocp import TetherOCP
 
-__all__ = ["TetherCGMRES", "ocp_params", "residual", "simulate"]
+__all__ = ["TetherCGMRES", "ocp_params", "residual", "simulate"]  # noqa: RUF022
 
 _MODES = {"receding": 0, "fixed_final_time": 1}
 
 
 def ocp_params(ocp: TetherOCP) -> np.ndarray:
-    """The parameter vector ``p`` (16,) of a :class:`TetherOCP` (layout in the module doc)."""
+    """The parameter vector ``p`` (18,) of a :class:`TetherOCP` (layout in the module doc)."""
+    method = 0.0 if ocp.bound == "fb" else 1.0
     return np.concatenate(
-        [ocp.x_target, ocp.S_f, ocp.Q, [ocp.R, ocp.T_ref, ocp.T_max, ocp.r_v]]
+        [ocp.x_target, ocp.S_f, ocp.Q, [ocp.R, ocp.T_ref, ocp.T_max, ocp.r_v, method, ocp.fb_eps]]
     ).astype(float)
 
 
@@ -84,9 +86,16 @@ def residual(U, x, Tlen, N, p, xs, F):
         T = U[3 * i]
         v = U[3 * i + 1]
         mu = U[3 * i + 2]
-        F[3 * i] = R * (T - Tref) - l2 + mu * (2.0 * T - Tmax)
-        F[3 * i + 1] = -rv + 2.0 * mu * v
-        F[3 * i + 2] = T * (T - Tmax) + v * v
+        if p[16] == 0.0:  # Fischer-Burmeister: v, mu are the lower and upper multipliers
+            e2 = p[17] * p[17]
+            g = Tmax - T
+            F[3 * i] = R * (T - Tref) - l2 - v + mu
+            F[3 * i + 1] = v + T - math.sqrt(v * v + T * T + e2)
+            F[3 * i + 2] = mu + g - math.sqrt(mu * mu + g * g + e2)
+        else:
+            F[3 * i] = R * (T - Tref) - l2 + mu * (2.0 * T - Tmax)
+            F[3 * i + 1] = -rv + 2.0 * mu * v
+            F[3 * i + 2] = T * (T - Tmax) + v * v
         lam, th, dlam, dth = xs[i, 0], xs[i, 1], xs[i, 2], xs[i, 3]
         c = math.cos(th)
         s = math.sin(th)
@@ -183,8 +192,9 @@ def _gmres(U, xh, Th, N, p, h, Fxh, b, x0, kmax, xs, Ftmp, V, Hm, out):
 
 
 @njit(cache=True)
-def _update(U, Udot, x, t, dt, N, p, mode, Tf, alpha, zeta, h, kmax, ws):
-    """One C/GMRES update in place (``U``, ``Udot``); returns ``||F||`` before the update."""
+def _update(U, Udot, x, t, dt, N, p, mode, Tf, alpha, zeta, h, kmax, ws, project, bound):
+    """One C/GMRES update in place (``U``, ``Udot``); returns ``||F||`` before the update
+    (if it is NaN or above ``bound`` nothing is changed)."""
     xs, F, Fxh, Ftmp, b, V, Hm, xdot, xh, newdot = ws
     n = U.size
     T = _horizon(t, mode, Tf, alpha)
@@ -197,7 +207,7 @@ def _update(U, Udot, x, t, dt, N, p, mode, Tf, alpha, zeta, h, kmax, ws):
     for i in range(n):
         nf += F[i] * F[i]
     nf = math.sqrt(nf)
-    if not (nf < np.inf):  # NaN or inf: leave U alone, let the caller raise
+    if not (nf <= bound):  # NaN, inf or past the bound: leave U alone, the caller raises
         return nf
     residual(U, xh, Th, N, p, xs, Fxh)
     for i in range(n):
@@ -206,7 +216,17 @@ def _update(U, Udot, x, t, dt, N, p, mode, Tf, alpha, zeta, h, kmax, ws):
     for i in range(n):
         Udot[i] = newdot[i]
         U[i] += dt * newdot[i]
+    if project:
+        _project_branch(U)
     return nf
+
+
+@njit(cache=True)
+def _project_branch(U):
+    """Keep the dummy input and its multiplier on the minimising branch ``v > 0, mu > 0``."""
+    for i in range(U.size // 3):
+        U[3 * i + 1] = abs(U[3 * i + 1])
+        U[3 * i + 2] = abs(U[3 * i + 2])
 
 
 def _workspace(N: int, kmax: int):
@@ -243,19 +263,24 @@ def _rk4(x, T, dt, k1, k2, k3, k4, tmp, out):
 
 
 @njit(cache=True)
-def _simulate(U, Udot, X, T, NF, k0, k1, dt, N, p, mode, Tf, alpha, zeta, h, kmax, gain, bound, ws):
+def _simulate(
+    U, Udot, X, T, NF, k0, k1, dt, N, p, mode, Tf, alpha, zeta, h, kmax, gain, bound, ws, project
+):
     """Closed loop from step ``k0`` to ``k1`` (RK4 plant, zero-order hold).
 
     Returns the first step whose ``||F||`` is NaN or above ``bound`` (``-1``: none)."""
     k1v, k2v, k3v, k4v, tmp = np.empty(4), np.empty(4), np.empty(4), np.empty(4), np.empty(4)
     for k in range(k0, k1):
         u0 = U[0]
-        nf = _update(U, Udot, X[k], k * dt, dt, N, p, mode, Tf, alpha, zeta, h, kmax, ws)
+        nf = _update(
+            U, Udot, X[k], k * dt, dt, N, p, mode, Tf, alpha, zeta, h, kmax, ws, project, bound
+        )
         NF[k] = nf
         if not (nf <= bound):
             return k
         T[k] = u0
-        _rk4(X[k], gain * u0, dt, k1v, k2v, k3v, k4v, tmp, X[k + 1])
+        # the plant: a tether cannot push, whatever the controller commands
+        _rk4(X[k], max(gain * u0, 0.0), dt, k1v, k2v, k3v, k4v, tmp, X[k + 1])
     return -1
 
 
@@ -268,14 +293,17 @@ def simulate(
     progress=None,
     chunks: int = 10,
     snapshots: list | None = None,
+    snapshot_steps=None,
 ):
     """Closed loop of the compiled solver from its current ``U`` (call ``initialise`` first).
 
-    The run is done in ``chunks`` compiled pieces; after each, ``progress(message)`` is called
-    (if given) and, before each, ``(k, x_k, U)`` is appended to ``snapshots`` (if given).
+    The run is done in compiled pieces; after each of ``chunks`` equal parts
+    ``progress(message)`` is called (if given).  If ``snapshots`` is a list, ``(k, x_k, U)`` is
+    appended before the updates ``k`` in ``snapshot_steps`` (default: the chunk starts).
 
     Returns ``(t (n + 1,), X (n + 1, 4), T (n,), NF (n,))``: times, states, commanded tensions
-    (the plant receives ``actuator_gain`` times them) and ``||F||`` before each update.
+    (the plant receives ``max(actuator_gain T, 0)``: a tether cannot push) and ``||F||`` before
+    each update.
 
     Raises
     ------
@@ -287,23 +315,33 @@ def simulate(
     X[0] = x0
     T = np.empty(n)
     NF = np.empty(n)
-    edges = np.linspace(0, n, max(chunks, 1) + 1).astype(int)
+    prog, snap, edges = _edges(n, chunks, snapshot_steps)
     for k0, k1 in zip(edges[:-1], edges[1:], strict=True):
-        if snapshots is not None and k1 > k0:
+        if snapshots is not None and k0 in snap:
             snapshots.append((int(k0), X[k0].copy(), solver.U.copy()))
         bad = _simulate(
             solver.U, solver.Udot, X, T, NF, int(k0), int(k1), dt, solver.N, solver.p,
             solver.mode_code, solver.Tf, solver.alpha, solver.zeta, solver.h, solver.kmax,
-            float(actuator_gain), solver.f_bound, solver.ws,
+            float(actuator_gain), solver.f_bound, solver.ws, solver.project,
         )  # fmt: skip
         if bad >= 0:
             raise CGMRESDiverged(
                 f"||F|| = {NF[bad]:.3e} at t = {bad * dt:.4f} "
                 f"({bad * dt / (2 * np.pi):.3f} orbits; bound {solver.f_bound:.1e})"
             )
-        if progress is not None and k1 > k0:
+        if progress is not None and k1 in prog:
             progress(f"t = {k1 * dt / (2 * np.pi):.2f} orbits, ||F|| = {NF[k1 - 1]:.2e}")
     return dt * np.arange(n + 1), X, T, NF
+
+
+def _edges(n: int, chunks: int, snapshot_steps):
+    """Progress points, snapshot steps and all piece boundaries of an ``n``-step run."""
+    prog = set(np.linspace(0, n, max(chunks, 1) + 1).astype(int).tolist()) - {0}
+    if snapshot_steps is None:
+        snap = (prog | {0}) - {n}
+    else:
+        snap = {int(k) for k in snapshot_steps if 0 <= k < n}
+    return prog, snap, sorted(prog | snap | {0, n})
 
 
 class TetherCGMRES(CGMRES):
@@ -318,6 +356,7 @@ class TetherCGMRES(CGMRES):
             raise TypeError("TetherCGMRES needs a TetherOCP problem")
         super().__post_init__()
         self.p = ocp_params(self.problem)
+        self.project = self.problem.bound == "dummy" and self.problem.project_dummy
         self.mode_code = _MODES[self.mode]
         self.ws = _workspace(self.N, self.kmax)
         self._xs = np.empty((self.N + 1, 4))
@@ -340,7 +379,7 @@ class TetherCGMRES(CGMRES):
         nf = _update(
             self.U, self.Udot, np.ascontiguousarray(x, dtype=float), float(t), float(dt),
             self.N, self.p, self.mode_code, self.Tf, self.alpha, self.zeta, self.h, self.kmax,
-            self.ws,
+            self.ws, self.project, self.f_bound,
         )  # fmt: skip
         if not np.isfinite(nf) or nf > self.f_bound:
             raise CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self.f_bound:.1e})")

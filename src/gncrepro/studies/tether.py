@@ -6,12 +6,14 @@ Numerics only (figures in :mod:`gncrepro.figures.tether`).  Time is dimensionles
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from gncrepro.models import tether as tm
 from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law, open_loop_optimum_bvp
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
-from gncrepro.rhc.tether_jit import TetherCGMRES, simulate
+from gncrepro.rhc.tether_jit import TetherCGMRES, _edges, simulate
 from gncrepro.rhc.tether_ocp import TetherOCP
 
 __all__ = [
@@ -29,9 +31,10 @@ __all__ = [
 ]
 
 
-def _ocp(case: dict, weights: dict, formulation: str) -> TetherOCP:
+def _ocp(case: dict, weights: dict, formulation: str, bound: str = "fb") -> TetherOCP:
     """The tether problem for a manoeuvre ``case`` (``start``/``target`` lengths)."""
     return TetherOCP(
+        bound=bound,
         x_target=[case["target"], 0.0, 0.0, 0.0],
         S_f=weights["S_f"],
         Q=weights["Q"],
@@ -54,6 +57,16 @@ def rk4_step(x, u, dt):
 def _solver_args(cfg: dict) -> tuple:
     """``(N, horizon, alpha, kmax, zeta)`` of the config's ``tether`` section."""
     return (cfg["N"], cfg["horizon"], cfg["alpha"], cfg["kmax"], cfg["zeta_factor"] / cfg["dt"])
+
+
+def _settings(cfg: dict) -> dict:
+    """The solver settings a table was made with (quoted by the report)."""
+    keys = ("dt", "N", "horizon", "alpha", "kmax", "zeta_factor", "bound", "backend", "f_bound")
+    out = {k: cfg.get(k) for k in keys}
+    out["bound"] = out["bound"] or "fb"
+    out["backend"] = out["backend"] or "numba"
+    out["zeta"] = cfg["zeta_factor"] / cfg["dt"]
+    return out
 
 
 def _solver_options(cfg: dict) -> dict:
@@ -141,28 +154,78 @@ def closed_loop_cost(ocp: TetherOCP, X, T, dt: float, dummy: bool = False) -> fl
     return float(run + ocp.terminal_cost(X[-1]))
 
 
-def _run_loop(solver, x0, t_final, dt, actuator_gain, progress, snapshots, chunks=10):
+def _run_loop(
+    solver, x0, t_final, dt, actuator_gain, progress, snapshots, chunks=10, snapshot_steps=None
+):
     """Closed loop of either solver (the numpy path has the contract of ``tether_jit.simulate``)."""
     if isinstance(solver, TetherCGMRES):
         return simulate(
             solver, x0, t_final, dt, actuator_gain=actuator_gain, progress=progress,
-            chunks=chunks, snapshots=snapshots,
+            chunks=chunks, snapshots=snapshots, snapshot_steps=snapshot_steps,
         )  # fmt: skip
     n = int(round(t_final / dt))
     X = np.empty((n + 1, 4))
     T = np.empty(n)
     NF = np.empty(n)
     X[0] = x0
-    edges = set(np.linspace(0, n, chunks + 1).astype(int)[:-1].tolist())
+    prog, snap, _ = _edges(n, chunks, snapshot_steps)
     for k in range(n):
-        if k in edges and snapshots is not None:
+        if k in snap and snapshots is not None:
             snapshots.append((k, X[k].copy(), solver.U.copy()))
         u, NF[k] = solver.update(X[k], k * dt, dt)
         T[k] = u[0]
-        X[k + 1] = rk4_step(X[k], actuator_gain * T[k], dt)
-        if progress is not None and (k + 1) in edges | {n}:
+        X[k + 1] = rk4_step(X[k], max(actuator_gain * T[k], 0.0), dt)  # a tether cannot push
+        if progress is not None and (k + 1) in prog:
             progress(f"t = {(k + 1) * dt / tm.ORBIT:.2f} orbits, ||F|| = {NF[k]:.2e}")
     return dt * np.arange(n + 1), X, T, NF
+
+
+def check_steps(n: int, uniform: int = 10) -> list[int]:
+    """Updates at which :func:`newton_checks` samples an ``n``-step run: densely through the
+    start-up (steps 1, 2, 4, ..., 64), where ``||F||`` is largest, then ``uniform`` evenly."""
+    early = [2**j for j in range(7) if 2**j < n]
+    even = np.linspace(0, n, uniform + 1).astype(int)[1:-1].tolist()
+    return sorted(set(early) | set(even))
+
+
+def condensed_cost(ocp: TetherOCP, tensions, x, T: float) -> float:
+    """The discretised horizon cost as a function of the tensions alone (for the dummy input,
+    eliminated: ``v = sqrt(That (T_max - That))``; for ``"fb"``, inactive bounds), Euler over
+    ``len(tensions)`` steps of ``T / N``; written independently of the costate recursion, to
+    check it."""
+    N = len(tensions)
+    dtau = T / N
+    lam, th, dlam, dth = (float(c) for c in x)
+    xf, Q = ocp.x_target, ocp.Q
+    J = 0.0
+    for Ti in tensions:
+        e = (lam - xf[0], th - xf[1], dlam - xf[2], dth - xf[3])
+        J += dtau * (
+            0.5 * ocp.R * (Ti - ocp.T_ref) ** 2
+            + 0.5 * (Q[0] * e[0] ** 2 + Q[1] * e[1] ** 2 + Q[2] * e[2] ** 2 + Q[3] * e[3] ** 2)
+        )
+        if ocp.bound == "dummy":
+            J -= dtau * ocp.r_v * math.sqrt(max(Ti * (ocp.T_max - Ti), 0.0))
+        c, sn = math.cos(th), math.sin(th)
+        lam, th, dlam, dth = (
+            lam + dtau * dlam,
+            th + dtau * dth,
+            dlam + dtau * (lam * dth * dth + 2 * lam * dth + 3 * lam * c * c - Ti),
+            dth + dtau * (-2 * (dlam / lam) * (dth + 1) - 3 * sn * c),
+        )
+    return J + ocp.terminal_cost(np.array([lam, th, dlam, dth]))
+
+
+def _on_manifold(ocp: TetherOCP, tensions) -> np.ndarray:
+    """``U`` for the tensions with the other unknowns where their equations vanish (dummy:
+    ``v = sqrt(That (T_max - That))``, ``mu = r_v / (2 v)``; ``"fb"``: zero multipliers, exact
+    for interior tensions up to ``fb_eps``), so that ``dtau H_That`` is the condensed cost's
+    gradient."""
+    Ts = np.asarray(tensions, dtype=float)
+    if ocp.bound == "fb":  # inactive bounds: zero multipliers
+        return np.column_stack([Ts, np.zeros_like(Ts), np.zeros_like(Ts)]).ravel()
+    v = np.sqrt(Ts * (ocp.T_max - Ts))
+    return np.column_stack([Ts, v, ocp.r_v / (2 * v)]).ravel()
 
 
 def newton_checks(solver: CGMRES, snapshots, dt: float) -> list[dict]:
@@ -170,31 +233,83 @@ def newton_checks(solver: CGMRES, snapshots, dt: float) -> list[dict]:
     discretised horizon (:meth:`CGMRES.newton_dense`), started from it.
 
     Each row: ``t_orbits``, ``norm_F`` (C/GMRES), ``norm_F_newton``, ``rel_dU``
-    (``||U - U*|| / ||U*||``), ``dT0`` (applied tension minus the optimum's), and
-    ``bound_ratio``: ``||U - U*||`` over its first-order bound ``||J^-1|| ||F(U)||``.
+    (``||U - U*|| / ||U*||``), ``dT0`` (applied tension minus the optimum's), ``bound_ratio``
+    (``||U - U*||`` over its first-order bound ``||J^-1|| ||F(U)||``), and the checks that
+    ``U*`` is the minimum: ``min_aux``, the smallest auxiliary unknown (multipliers for ``"fb"``,
+    ``v`` and ``mu`` for the dummy input: all >= 0 on the minimising branch) and
+    ``hessian_min_ratio``, the smallest over the largest eigenvalue of the condensed cost's
+    Hessian in the tensions off their bounds (> 0: a strict local minimum; ``None`` when the
+    dummy input sits at a bound, where its condensed cost is not smooth).
+    ``adjoint_rel_error`` compares ``dtau H_That`` from the costate recursion with central
+    differences of :func:`condensed_cost` at interior tensions near the real-time ones (an
+    independent check of the derivation and its implementation).
     """
+    ocp = solver.problem
     rows = []
     for k, x, U in snapshots:
         T = solver.horizon(k * dt)
         if T <= 0:
             continue
+        N = solver.N
         nf = float(np.linalg.norm(solver.residual_T(U, x, T)))
         r = solver.newton_dense(x, T, U)
+        Us = r["U"].reshape(N, 3)
         dU = float(np.linalg.norm(U - r["U"]))
-        rows.append(
-            {
-                "t_orbits": k * dt / tm.ORBIT,
-                "horizon": T,
-                "norm_F": nf,
-                "norm_F_newton": r["norm_F"],
-                "newton_iterations": r["iterations"],
-                "converged": r["converged"],
-                "rel_dU": dU / float(np.linalg.norm(r["U"])),
-                "dT0": float(U[0] - r["U"][0]),
-                "bound_ratio": dU / (r["inv_jacobian_norm"] * nf) if nf > 0 else 0.0,
-            }
-        )
+        row = {
+            "t_orbits": k * dt / tm.ORBIT,
+            "horizon": T,
+            "norm_F": nf,
+            "norm_F_newton": r["norm_F"],
+            "newton_iterations": r["iterations"],
+            "converged": r["converged"],
+            "rel_dU": dU / float(np.linalg.norm(r["U"])),
+            "dT0": float(U[0] - r["U"][0]),
+            "bound_ratio": dU / (r["inv_jacobian_norm"] * nf) if nf > 0 else 0.0,
+            "min_aux": float(Us[:, 1:].min()),
+            "min_tension": float(Us[:, 0].min()),
+        }
+        if isinstance(ocp, TetherOCP):
+            row.update(_minimum_checks(solver, ocp, x, T, U, Us))
+        rows.append(row)
     return rows
+
+
+def _minimum_checks(solver, ocp: TetherOCP, x, T: float, U, Us) -> dict:
+    N = solver.N
+    dtau = T / N
+    # adjoint gradient vs finite differences of the condensed cost, at interior tensions
+    rng = np.random.default_rng(0)
+    Ts = np.clip(U.reshape(N, 3)[:, 0], 0.05 * ocp.T_max, 0.95 * ocp.T_max)
+    Ts = Ts + 0.01 * ocp.T_max * rng.uniform(-1, 1, N)
+    g_adj = dtau * solver.residual_T(_on_manifold(ocp, Ts), x, T)[0::3]
+    h = 1e-6
+    g_fd = np.array(
+        [
+            (condensed_cost(ocp, Ts + h * e, x, T) - condensed_cost(ocp, Ts - h * e, x, T))
+            / (2 * h)
+            for e in np.eye(N)
+        ]
+    )
+    out = {
+        "adjoint_rel_error": float(np.linalg.norm(g_adj - g_fd) / np.linalg.norm(g_fd)),
+        "hessian_min_ratio": None,
+    }
+    Tst = Us[:, 0]
+    margin = 1e-6 * ocp.T_max
+    free = np.nonzero((Tst > margin) & (Tst < ocp.T_max - margin))[0]
+    smooth = ocp.bound == "fb" or free.size == N
+    if smooth and free.size:
+        H = np.empty((free.size, free.size))
+        for c, j in enumerate(free):
+            e = np.zeros(N)
+            e[j] = 1e-6
+            gp = solver.residual_T(_on_manifold(ocp, Tst + e), x, T)[0::3]
+            gm = solver.residual_T(_on_manifold(ocp, Tst - e), x, T)[0::3]
+            H[:, c] = (dtau * (gp - gm) / 2e-6)[free]
+        ev = np.linalg.eigvalsh(0.5 * (H + H.T))
+        out["hessian_min_ratio"] = float(ev[0] / ev[-1])
+        out["active_steps"] = int(N - free.size)
+    return out
 
 
 def simulate_cgmres(
@@ -237,7 +352,9 @@ def simulate_cgmres(
     guess = ocp.initial_guess(tm.equilibrium_tension(x0[0]))
     if start == "grow":
         s = make_solver(ocp, N, horizon, "receding", alpha, kmax, zeta, backend, f_bound)
-        s.initialise(x0, 0.0, guess)
+        nf0 = s.initialise(x0, 0.0, guess)
+        if not nf0 < 1e-8:
+            raise CGMRESDiverged(f"initial solve at t = 0 left ||F|| = {nf0:.2e}")
     else:  # the full horizon from t = 0, its optimum found by continuation in the horizon
         s = make_solver(ocp, N, horizon, "receding", 0.0, kmax, zeta, backend, f_bound)
         nf_cont = s.continuation_in_horizon(x0, horizon, guess, steps=400)
@@ -250,7 +367,10 @@ def simulate_cgmres(
     if perturb_U:
         s.U = s.U * (1.0 + perturb_U)
     snaps = [] if check_newton else None
-    t, X, T, NF = _run_loop(s, x0, t_final, dt, actuator_gain, progress, snaps)
+    steps = check_steps(int(round(t_final / dt))) if check_newton else None
+    t, X, T, NF = _run_loop(
+        s, x0, t_final, dt, actuator_gain, progress, snaps, snapshot_steps=steps
+    )
     out = {
         "t": t,
         "x": X,
@@ -258,7 +378,10 @@ def simulate_cgmres(
         "norm_F": NF,
         "summary": _summary(t[:-1], X[:-1], T, ocp.x_target, NF),
     }
-    out["summary"]["closed_loop_cost"] = closed_loop_cost(ocp, X, T, dt)
+    # the cost of the tension the tether carries (the plant saturates commands below zero)
+    out["summary"]["closed_loop_cost"] = closed_loop_cost(
+        ocp, X, np.maximum(actuator_gain * T, 0.0), dt
+    )
     if check_newton:
         out["newton_check"] = newton_checks(s, snaps, dt)
     return out
@@ -283,7 +406,7 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     """
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
-    ocp = _ocp(case, cfg["weights"], formulation)
+    ocp = _ocp(case, cfg["weights"], formulation, cfg.get("bound", "fb"))
     dt = cfg["dt"]
     tf = cfg["orbits"] * tm.ORBIT
     name = f"{formulation} {'deployment' if xf[0] > x0[0] else 'retrieval'}"
@@ -299,19 +422,13 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     alt = simulate_cgmres(
         ocp, x0, tf, dt, *_solver_args(cfg), start="continuation", **_solver_options(cfg)
     )
-    # how far rounding-sized differences travel: the same run with U(0) scaled by 1 + 1e-12
-    probe = simulate_cgmres(
-        ocp, x0, tf, dt, *_solver_args(cfg), perturb_U=1e-12, **_solver_options(cfg)
-    )
-    run["summary"]["rounding_probe"] = {
-        "perturbation": 1e-12,
-        "rel_cost_change": (
-            probe["summary"]["closed_loop_cost"] - run["summary"]["closed_loop_cost"]
-        )
-        / run["summary"]["closed_loop_cost"],
-        "max_state_change": float(np.max(np.abs(probe["x"] - run["x"]))),
-        "final_state_change": float(np.max(np.abs(probe["x"][-1] - run["x"][-1]))),
-    }
+    # the same controller with the other way of imposing the tension bound
+    other = "dummy" if ocp.bound == "fb" else "fb"
+    ocp_other = _ocp(case, cfg["weights"], formulation, other)
+    alt_bound = simulate_cgmres(ocp_other, x0, tf, dt, *_solver_args(cfg), **_solver_options(cfg))
+    # how far rounding-sized differences travel: the same runs with U(0) scaled by 1 + 1e-12
+    for o, r in ((ocp, run), (ocp_other, alt_bound)):
+        r["summary"]["rounding_probe"] = _rounding_probe(o, x0, tf, cfg, r)
     b = cfg["baselines"]
     lqr_law = lqr_tension_law(case["target"], b["lqr_q"], b["lqr_r"])
     base = {
@@ -326,10 +443,12 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
         "formulation": formulation,
         "cgmres": _decimate(run, ev),
         "baselines": {k: _decimate(v, ev) for k, v in base.items()},
+        "settings": _settings(cfg),
         "cgmres_continuation_start": _decimate(alt, ev),
         "summary": {
             "cgmres": run["summary"],
             "cgmres_continuation_start": alt["summary"],
+            "cgmres_other_bound": {"bound": other, **alt_bound["summary"]},
             **{k: v["summary"] for k, v in base.items()},
         },
         "newton_check": run["newton_check"],
@@ -337,15 +456,35 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     }
 
 
+def _rounding_probe(ocp, x0, tf, cfg, run, perturbation=1e-12) -> dict:
+    """Change of a run when its starting input sequence is scaled by ``1 + perturbation``."""
+    probe = simulate_cgmres(
+        ocp, x0, tf, cfg["dt"], *_solver_args(cfg), perturb_U=perturbation, **_solver_options(cfg)
+    )
+    c0 = run["summary"]["closed_loop_cost"]
+    return {
+        "perturbation": perturbation,
+        "rel_cost_change": (probe["summary"]["closed_loop_cost"] - c0) / c0,
+        "max_state_change": float(np.max(np.abs(probe["x"] - run["x"]))),
+        "final_state_change": float(np.max(np.abs(probe["x"][-1] - run["x"][-1]))),
+    }
+
+
 def _newton_summary(rows: list[dict]) -> dict:
-    """Worst cases of :func:`newton_checks` rows."""
+    """Worst cases of :func:`newton_checks` rows (a missing Hessian counts as not a minimum)."""
+    hess = [r.get("hessian_min_ratio") for r in rows]
     return {
         "samples": len(rows),
+        "first_sample_orbits": rows[0]["t_orbits"] if rows else None,
         "all_converged": all(r["converged"] for r in rows),
+        "max_norm_F": max(r["norm_F"] for r in rows),
         "max_norm_F_newton": max(r["norm_F_newton"] for r in rows),
         "max_bound_ratio": max(r["bound_ratio"] for r in rows),
         "max_rel_dU": max(r["rel_dU"] for r in rows),
         "max_abs_dT0": max(abs(r["dT0"]) for r in rows),
+        "min_aux": min(r["min_aux"] for r in rows),
+        "min_hessian_ratio": min((-1.0 if h is None else h) for h in hess),
+        "max_adjoint_rel_error": max(r.get("adjoint_rel_error", 0.0) for r in rows),
     }
 
 
@@ -386,7 +525,7 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
     """
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
-    ocp = _ocp(case, cfg["weights"], "deviation")
+    ocp = _ocp(case, cfg["weights"], "deviation", cfg.get("bound", "fb"))
     dt, tf = cfg["dt"], cfg["orbits"] * tm.ORBIT
     args = _solver_args(cfg)
     opts = _solver_options(cfg)
@@ -402,7 +541,7 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
         X = np.empty((T_nom.size + 1, 4))
         X[0] = x_init
         for k, T in enumerate(T_nom):
-            X[k + 1] = rk4_step(X[k], gain * T, dt)
+            X[k + 1] = rk4_step(X[k], max(gain * T, 0.0), dt)
         return X
 
     def cgmres_with_gain(x_init, gain):
@@ -444,7 +583,7 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
             c["weights"] = {**cfg["weights"], "R": float(R)}
             c["horizon"] = float(Tf)
             x0 = np.array([case["start"], 0.0, 0.0, 0.0])
-            ocp = _ocp(case, c["weights"], "deviation")
+            ocp = _ocp(case, c["weights"], "deviation", c.get("bound", "fb"))
             dt = c["dt"]
             try:
                 run = simulate_cgmres(
@@ -460,6 +599,8 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
                         "peak_abs_theta": s["peak_abs_theta"],
                         "min_tension": s["min_tension"],
                         "final_length_error": s["final_length_error"],
+                        "max_norm_F": s["max_norm_F"],
+                        "negative_tension_steps": s["negative_tension_steps"],
                     }
                 )
             except CGMRESDiverged as exc:
@@ -472,6 +613,8 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
                         "peak_abs_theta": None,
                         "min_tension": None,
                         "final_length_error": None,
+                        "max_norm_F": None,
+                        "negative_tension_steps": None,
                     }
                 )
             if progress is not None:
@@ -508,7 +651,7 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
     stationary at the optimum, the cost error as ``1/N^2``.
     """
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
-    ocp = _ocp(case, cfg["weights"], "deviation")
+    ocp = _ocp(case, cfg["weights"], "deviation", cfg.get("bound", "fb"))
     dt = cfg["dt"]
     bvp = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-8)
     bvp_fine = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-10, n_nodes=800)
@@ -516,7 +659,7 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
         raise RuntimeError(f"solve_bvp failed for the fixed-final-time case: {bvp['message']}")
     opts = _solver_options(cfg)
     rows = []
-    for N in N_values:
+    for N in sorted(int(n) for n in N_values):
         s = make_solver(
             ocp, int(N), t_final, "fixed_final_time", kmax=cfg["kmax"],
             zeta=cfg["zeta_factor"] / dt, **opts,
@@ -566,13 +709,9 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
                 f"{r['rel_cost_error']:+.2e}), terminal-state error {r['terminal_state_error']:.2e}"
             )
     Ns = [r["N"] for r in rows]
-    # Richardson extrapolation of the closed-loop cost with the expected 1/N^2 error
-    extrap = None
-    if len(rows) >= 2:
-        (n1, c1), (n2, c2) = [(r["N"], r["closed_loop_cost"]) for r in rows[-2:]]
-        extrap = (n2**2 * c2 - n1**2 * c1) / (n2**2 - n1**2)
     return {
         "case": case,
+        "settings": _settings(cfg),
         "t_final": float(t_final),
         "t_final_orbits": float(t_final / tm.ORBIT),
         "bvp": {
@@ -592,8 +731,6 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
         "state_error_slope": _slope(Ns, [r["terminal_state_error"] for r in rows]),
         "discrete_cost_error_slope": _slope(Ns, [abs(r["discrete_rel_cost_error"]) for r in rows]),
         "finest": rows[-1] if rows else None,
-        "extrapolated_cost": extrap,
-        "extrapolated_rel_cost_error": None
-        if extrap is None
-        else (extrap - bvp["cost"]) / bvp["cost"],
+        # the continuous optimum bounds every admissible input's cost from below
+        "min_rel_cost_error": min(r["rel_cost_error"] for r in rows) if rows else None,
     }
