@@ -6,9 +6,10 @@ Writes benchmarks/results/cgmres.json.
 
 Every solver controls the same closed loop: the config's deployment (tension-deviation cost,
 config weights and receding horizon T(t) = T_f (1 - exp(-alpha t)), dt, RK4 plant), and solves
-the same discretised horizon (Euler over N steps; the tension bound as the dummy input's
-``-r_v v`` with ``v = sqrt(That (T_max - That))``, which IPOPT and SQP see as that term plus
-the hard bounds 0 <= That <= T_max).  Per update:
+the same discretised horizon (Euler over N steps, the config's tension bound: for ``"fb"``,
+the exact bounds 0 <= That <= T_max, which IPOPT and SQP take as variable bounds; for
+``"dummy"``, also the dummy input's ``-r_v v``, ``v = sqrt(That (T_max - That))``).  The plant
+saturates every command at zero.  Per update:
 
 * ``numba``: the compiled C/GMRES (k = 5 GMRES iterations), timed inside the compiled loop
   (total loop time / updates, median of 5 whole runs; the RK4 plant step, ~0.1 us, included)
@@ -47,6 +48,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def _ocp(cfg) -> TetherOCP:
     w = cfg["weights"]
     return TetherOCP(
+        bound=cfg["bound"],
         x_target=[cfg["deployment"]["target"], 0.0, 0.0, 0.0],
         S_f=w["S_f"],
         Q=w["Q"],
@@ -86,7 +88,7 @@ def bench_cgmres(ocp, cfg, N, x0, t_final, backend):
         for k in range(n):
             u, _ = s.update(X[k], k * dt, dt)
             T[k] = u[0]
-            X[k + 1] = rk4_step(X[k], T[k], dt)
+            X[k + 1] = rk4_step(X[k], max(T[k], 0.0), dt)  # as the compiled loop
         in_loop = (time.perf_counter() - t0) / n
     # per Python call, at the state and solution one orbit into the run
     k_mid = min(int(round(tm.ORBIT / dt)), n - 1)
@@ -105,7 +107,7 @@ def bench_cgmres(ocp, cfg, N, x0, t_final, backend):
     return {
         "per_update_in_loop_s": in_loop,
         "per_update_call_s": per_call,
-        "closed_loop_cost": closed_loop_cost(ocp, X, T, dt),
+        "closed_loop_cost": closed_loop_cost(ocp, X, np.maximum(T, 0.0), dt),
         "final_length_error": float(abs(X[-1, 0] - ocp.x_target[0])),
         "min_tension": float(T.min()),
     }
@@ -128,8 +130,9 @@ def casadi_solver(ocp, N, method):
         J += dtau * (
             0.5 * ocp.R * (u[i] - ocp.T_ref) ** 2
             + 0.5 * sum(ocp.Q[j] * e[j] ** 2 for j in range(4))
-            - ocp.r_v * ca.sqrt(u[i] * (ocp.T_max - u[i]))
         )
+        if ocp.bound == "dummy":  # the dummy input eliminated: its cost -r_v v
+            J -= dtau * ocp.r_v * ca.sqrt(u[i] * (ocp.T_max - u[i]))
         f = ca.vertcat(
             dlam,
             dth,
@@ -182,7 +185,8 @@ def bench_casadi(ocp, cfg, N, x0, t_final, method):
     fails = 0
     w = np.full(N, tm.equilibrium_tension(x0[0]))
     lam_x = np.zeros(N)
-    eps = 1e-6 * ocp.T_max
+    # exact bounds for "fb"; for the dummy input's sqrt, a hair inside them
+    eps = 0.0 if ocp.bound == "fb" else 1e-6 * ocp.T_max
     for k in range(n):
         Th = max(cfg["horizon"] * (1 - np.exp(-cfg["alpha"] * k * dt)), 1e-9)
         t0 = time.perf_counter()
@@ -193,7 +197,7 @@ def bench_casadi(ocp, cfg, N, x0, t_final, method):
         w = np.asarray(sol["x"]).ravel()
         lam_x = np.asarray(sol["lam_x"]).ravel()
         T[k] = w[0]
-        X[k + 1] = rk4_step(X[k], T[k], dt)
+        X[k + 1] = rk4_step(X[k], max(T[k], 0.0), dt)
     return {
         "per_update_median_s": statistics.median(times),
         "per_update_p90_s": float(np.percentile(times, 90)),
@@ -235,6 +239,7 @@ def main():
             r = row[method]
             if "error" not in r:
                 r["speedup_vs_numba"] = r["per_update_median_s"] / nb["per_update_in_loop_s"]
+                r["speedup_vs_numba_call"] = r["per_update_median_s"] / nb["per_update_call_s"]
                 r["cost_rel_diff_numba"] = (nb["closed_loop_cost"] - r["closed_loop_cost"]) / r[
                     "closed_loop_cost"
                 ]

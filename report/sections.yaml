@@ -421,12 +421,15 @@ sections:
       R) makes the start-up transient violent (large negative commands, which the plant cuts off).</p>
     figures:
       - id: tether_runs
-        alt: "length, libration angle, tension and residual against orbits for deployment and retrieval"
+        alt: "length, libration angle, length rate, tension and residual against orbits for deployment and retrieval"
         caption: |
           <b>Real-time optimal feedback deploys and retrieves; Eq. 3 as printed does not reach the target.</b>
-          Deployment (top) from &Lambda; = 0.2 to 1 and retrieval (bottom) from 1 to 0.2: C/GMRES with the tension-deviation
+          Deployment (top) from &Lambda; = {{ result('results/tables/tether/deployment_deviation.json', 'case.start') }} to
+          {{ result('results/tables/tether/deployment_deviation.json', 'case.target') }} and retrieval (bottom) from
+          {{ result('results/tables/tether/retrieval_deviation.json', 'case.start') }} to
+          {{ result('results/tables/tether/retrieval_deviation.json', 'case.target') }}: C/GMRES with the tension-deviation
           cost (solid) and with Eq. 3 as printed (dashed); the LQR tension law about the target (orange dotted) and a
-          length-rate law (green dotted). Columns: length, libration angle, length rate, tension, the C/GMRES residual
+          length-rate law (green dotted). Columns: length, libration angle, length rate, commanded tension, the C/GMRES residual
           ||F||, and the (&Lambda;, &Theta;) phase plane.
         code: [workflow/scripts/tether_run.py, src/gncrepro/rhc/cgmres.py, src/gncrepro/rhc/tether_ocp.py,
                src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]
@@ -447,9 +450,9 @@ sections:
           tension history replayed open loop (dashed); black: nominal.
         code: [workflow/scripts/tether_feedback.py, src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]
       - id: tether_sensitivity
-        alt: "settling time, peak libration and minimum tension against horizon for three tension weights"
+        alt: "settling time, peak libration and minimum commanded tension against horizon, one curve per tension weight"
         caption: |
-          <b>The nominal weights sit in a narrow working range.</b> Settling time (length within 0.02 and angle within
-          0.02 rad for the rest of the run), peak |&Theta;| and minimum tension of the deployment against the horizon, one
+          <b>Settling, libration and commanded tension against the horizon, for each tension weight.</b> Settling time (length within 0.02 and angle within
+          0.02 rad for the rest of the run), peak |&Theta;| and minimum commanded tension of the deployment against the horizon, one
           curve per tension weight R; a missing point is a run that did not settle or whose solver diverged.
         code: [workflow/scripts/tether_sensitivity.py, src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]

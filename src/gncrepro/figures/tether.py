@@ -64,7 +64,7 @@ def plot_runs(tables: list[dict]):
         ax[0].set_ylabel(f"{title}\nlength Lambda (dimensionless)")
         ax[1].set_ylabel("libration angle Theta (rad)")
         ax[2].set_ylabel("length rate Lambda' (dimensionless)")
-        ax[3].set_ylabel("tension That (dimensionless)")
+        ax[3].set_ylabel("commanded tension That")
         ax[4].set_ylabel("||F|| (C/GMRES residual)")
         ax[5].set_xlabel("Lambda (dimensionless)")
         ax[5].set_ylabel("Theta (rad)")
@@ -113,7 +113,7 @@ def plot_sensitivity(table: dict):
     keys = (
         ("settling_time_orbits", "settling time (orbits)"),
         ("peak_abs_theta", "peak |Theta| (rad)"),
-        ("min_tension", "minimum tension That (dimensionless)"),
+        ("min_tension", "minimum commanded tension That"),
     )
     for R in table["R"]:
         rows = [r for r in table["rows"] if r["R"] == R]
