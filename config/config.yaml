@@ -200,8 +200,9 @@ tether:
   f_bound: 1.0e+6       # ||F|| above which a run stops as diverged
   # real-time vs optimal: a fixed-final-time manoeuvre of t_final, closed loop at each horizon
   # resolution N against the solve_bvp optimum. Kept to about 1/3 orbit: over a whole orbit the
-  # unstable mode, e^(1.27 t), amplifies Euler's error ~3000-fold (a trial, retrieval 1 -> 0.5:
-  # the N = 20 optimum was 45 % off in cost, and the continuation failed at N = 50)
+  # unstable mode, e^(1.27 t), amplifies Euler's error ~3000-fold (a trial, retrieval 1 -> 0.5 in
+  # one orbit: the N = 20 optimum was 40 % off in cost, its closed loop 13 %, and the
+  # continuation in the horizon broke down at N = 50)
   fixed_final_time: {start: 1.0, target: 0.8, t_final: 2.0, N: [20, 40, 80]}
   baselines: {lqr_q: [1.0, 1.0, 1.0, 1.0], lqr_r: 1.0, kp: 6.0, kd: 4.0}
   # why feedback: deployment from a perturbed state, and with a tension actuator error

@@ -664,8 +664,18 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
             ocp, int(N), t_final, "fixed_final_time", kmax=cfg["kmax"],
             zeta=cfg["zeta_factor"] / dt, **opts,
         )  # fmt: skip
-        nf_cont = s.continuation_in_horizon(x0, t_final, ocp.initial_guess(3 * x0[0]), steps=400)
-        U, nf = s.newton(x0, t_final, s.U, iters=40, tol=1e-10)
+        try:
+            with np.errstate(all="ignore"):
+                nf_cont = s.continuation_in_horizon(
+                    x0, t_final, ocp.initial_guess(3 * x0[0]), steps=400
+                )
+                U, nf = s.newton(x0, t_final, s.U, iters=40, tol=1e-10)
+        except np.linalg.LinAlgError as exc:
+            raise RuntimeError(
+                f"fixed-final-time start, N = {N}, t_final = {t_final:g}: the continuation in the "
+                f"horizon broke down ({exc}); a shorter manoeuvre (tether.fixed_final_time."
+                "t_final) or a smaller N is better conditioned"
+            ) from exc
         if not nf < 1e-8:
             raise RuntimeError(
                 f"fixed-final-time start, N = {N}: Newton after the continuation in the horizon "
