@@ -764,14 +764,14 @@
 - id: tether-feedback-actuator-error
   paper: tether
   equation: "real-time optimal state feedback"
-  statement: "With a tension actuator error (applied = 0.9 x commanded) the real-time controller deploys to the target."
+  statement: "With a tension actuator error (the applied tension a fixed fraction of the command, tether.perturbation.actuator_gain) the real-time controller still deploys to the target (the issue's study 3: the controller reaches the target where the replay does not)."
   kind: paper
-  reading: "final state error below 0.01 with C/GMRES (no integral action: a steady offset is expected)."
+  reading: "final state error below 0.01 with C/GMRES. Expected to fail: the controller has no integral action, so a constant actuator error leaves a steady offset."
   result:
     files: [results/tables/tether/feedback.json]
     key: final_error.actuator_cgmres
   range: [0.0, 0.01]
-  reason: "The controller keeps the tether bounded but settles off target; the replay under the same error diverges (tether-replay-actuator-error)."
+  reason: "Norm of the final state error; the replay under the same error diverges (tether-replay-actuator-error)."
 - id: tether-replay-actuator-error
   paper: tether
   equation: "real-time optimal state feedback"
@@ -828,17 +828,6 @@
     reduce: min
   range: [1.0e-12, null]
   reason: "Smallest over largest eigenvalue of the symmetrised central-difference Hessian (-1 when it could not be formed: a dummy input at a bound); positive definite means the KKT point is a minimum, not a saddle."
-- id: tether-newton-branch
-  paper: tether
-  equation: "KKT conditions of the tension bound"
-  statement: "The tracked optimum's bound multipliers are nonnegative (with the dummy input: v > 0 and mu > 0, the minimising branch) at every sampled instant."
-  kind: independent
-  result:
-    files: [results/tables/tether/deployment_deviation.json, results/tables/tether/retrieval_deviation.json]
-    key: newton_check_summary.min_aux
-    reduce: min
-  range: [-1.0e-6, null]
-  reason: "The smoothed Fischer-Burmeister equations (eps = 1e-8) hold mu g = eps^2 / 2 with mu, g > 0, so a multiplier below -1e-6 is a wrong KKT point, not smoothing."
 - id: tether-newton-bound
   paper: tether
   equation: "C/GMRES (Ohtsuka 2004)"
@@ -883,3 +872,24 @@
     key: finest.rel_cost_error
   range: [0.0, 0.01]
   reason: "Relative closed-loop cost error at the finest N of the config; the terminal state converges at first order (tether-fft-state-order)."
+- id: tether-bound-active
+  paper: tether
+  equation: "Fischer-Burmeister complementarity"
+  statement: "Where the tension bound is active in the tracked optimum, it is the bounded minimum of the horizon cost: L-BFGS-B minimising the cost written out directly, with the bounds as box constraints and finite-difference gradients, started from it, finds no lower cost."
+  kind: independent
+  result:
+    files: [results/tables/tether/deployment_deviation.json, results/tables/tether/retrieval_deviation.json]
+    key: newton_check_summary.max_bounded_cost_excess
+    reduce: max
+  range: [null, 1.0e-10]
+  reason: "Relative cost decrease L-BFGS-B achieves (J(U*) - J_lbfgs) / |J|; rounding of J is about 1e-16, L-BFGS-B's tolerance 1e-15, so anything above 1e-10 is a real improvement, i.e. a wrong bound treatment."
+- id: tether-bound-active-samples
+  paper: tether
+  equation: "Fischer-Burmeister complementarity"
+  statement: "The check above is exercised: at least one sampled instant of the deployment has the bound active in the tracked optimum."
+  kind: independent
+  result:
+    files: [results/tables/tether/deployment_deviation.json]
+    key: newton_check_summary.active_bound_samples
+  range: [1, null]
+  reason: "Count of sampled instants with a tension at a bound; zero would make tether-bound-active vacuous."

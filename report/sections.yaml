@@ -351,13 +351,19 @@ sections:
       deployment, in {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates, the last at
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }} orbits, while ||F|| is still
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }}: the horizon is growing from zero, the iterate lags the optimum and the
-      complementarity equations do not yet hold; once ||F|| is small they do. With the other method (the table's {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.bound') }}) the deployment is worse on every count: ||F|| up to
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.max_norm_F') | sci }} (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}), final length error
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.final_length_error') | sci }} (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.final_length_error') | sci }}; the
-      dummy cost biases the optimum) and {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.negative_tension_steps') }} negative
-      commands. Its equations are singular where the bound is active (v = 0), and an iterate passing through it can land
-      on the non-minimising branch (v &lt; 0, &mu; &lt; 0, which pulls the tension towards the bound); the dummy variant
-      therefore maps (v, &mu;) to (|v|, |&mu;|) after each update.</p>
+      complementarity equations do not yet hold; once ||F|| is small they do. With the other method ({{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.bound') }})
+      the deployment reaches ||F|| up to {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.max_norm_F') | sci }}
+      (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}), ends
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.final_length_error') | sci }} from the
+      target length (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.final_length_error') | sci }};
+      the dummy cost biases the optimum), commands a negative tension in
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.negative_tension_steps') }} updates
+      (minimum {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.min_tension') | sci }}) and
+      costs {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.closed_loop_cost') | sci }}
+      (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}; a
+      different problem, with the dummy cost). The dummy input's equations are singular where the bound is active (v = 0),
+      and an iterate passing through it can land on the non-minimising branch (v &lt; 0, &mu; &lt; 0, which pulls the
+      tension towards the bound); the dummy variant therefore maps (v, &mu;) to (|v|, |&mu;|) after each update.</p>
       <p><b>Real-time vs optimal</b> (fixed final time t<sub>f</sub> = {{ result('results/tables/tether/fixed_final_time.json', 't_final') }}, &Lambda;
       {{ result('results/tables/tether/fixed_final_time.json', 'case.start') }} &rarr; {{ result('results/tables/tether/fixed_final_time.json', 'case.target') }}). The controller starts from the optimum found by the
       stabilized continuation in the horizon length at the initial state (an initial-value problem from T = 0; ||F|| after
@@ -376,19 +382,25 @@ sections:
       {% for x in result('results/tables/tether/fixed_final_time.json', 'rows') %}{{ x.discrete_rel_cost_error | sci }}{% if not loop.last %}, {% endif %}{% endfor %},
       first order): feedback re-solves on an ever finer grid as the horizon shrinks. The manoeuvre is kept short
       (config): over a whole orbit the unstable mode, growing as e<sup>t &radic;(&radic;13 &minus; 2)</sup>, amplifies the
-      Euler prediction's error some three-thousandfold and these N no longer resolve the optimum.</p>
+      Euler prediction's error
+      {{ result('results/tables/tether/physics.json', 'unstable_growth_per_orbit') | sci }}-fold and these N no longer resolve the
+      optimum.</p>
       <p><b>Is the real-time iterate the optimum?</b> At {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.samples') }} instants of each of the
       deployment and retrieval runs (densely through the start-up, from {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.first_sample_orbits') | sci }}
       orbits, where ||F|| reaches {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_norm_F') | sci }}), a dense-Newton solve of the same horizon
       started from the iterate (central-difference Jacobian, LU; independent of GMRES) converges (largest final ||F||
       {{ value('tether-newton-converged') | sci }}) to a point with nonnegative multipliers (smallest
-      {{ value('tether-newton-branch') | sci }}) and a positive definite condensed Hessian (smallest eigenvalue ratio
+      {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.min_aux') | sci }}) and a positive definite condensed Hessian (smallest eigenvalue ratio
       {{ value('tether-newton-minimum') | sci }}): a strict local minimum. The iterate's distance to it stays within the
       first-order bound ||J<sup>&minus;1</sup>|| ||F|| (worst ratio {{ value('tether-newton-bound') | sci }}); the applied
       tension differs from the optimum's by at most {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (deployment) and
       {{ result('results/tables/tether/retrieval_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (retrieval), largest early in the run. The costate recursion's gradient
       agrees with central differences of the horizon cost written out directly to {{ value('tether-adjoint-check') | sci }}
-      (relative).</p>
+      (relative). Where the bound is active in the optimum
+      ({{ value('tether-bound-active-samples') }} of the deployment's sampled instants), L-BFGS-B minimising that cost with
+      the bounds as box constraints finds no lower cost (largest relative excess {{ value('tether-bound-active') | sci }},
+      tensions within
+      {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_bounded_tension_diff') | sci }}).</p>
       <p><b>How the run starts matters.</b> Started instead from the full horizon's optimum (the continuation in the
       horizon length at the initial state, the seed's device) rather than growing the horizon from zero, the same
       controller deploys at closed-loop cost {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }} instead of
@@ -405,8 +417,9 @@ sections:
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.rounding_probe.rel_cost_change') | sci }}
       and the state by up to
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.rounding_probe.max_state_change') | sci }}:
-      the projection's jumps make the update recursion amplify rounding, so such runs agree across machines or
-      implementations only to about that.</p>
+      near the singular active bound the update recursion amplifies rounding, so such runs agree across machines or
+      implementations only to about that (the tests find the numpy and compiled solvers apart by a few 1e-2 in state
+      with the dummy input, to rounding with the complementarity formulation).</p>
       <p><b>Why feedback.</b> From a perturbed start the real-time controller ends
       {{ value('tether-feedback-perturbed-start') | sci }} from the target state while the replayed nominal tension ends
       {{ value('tether-replay-perturbed-start') | sci }} away (it diverges: stationkeeping at constant tension is
@@ -417,8 +430,8 @@ sections:
       {% for x in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ x.R }}, T<sub>f</sub> = {{ x.horizon }}:
       {% if x.diverged %}solver diverged ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
       {% if x.settling_time_orbits is none %}did not settle{% else %}settling {{ x.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ x.peak_abs_theta | sci }} rad, minimum
-      commanded tension {{ x.min_tension | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}. A cheap tension (small
-      R) makes the start-up transient violent (large negative commands, which the plant cuts off).</p>
+      commanded tension {{ x.min_tension | sci }}, ||F|| up to {{ x.max_norm_F | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}.
+      Negative commands come from the start-up transient; the plant cuts them off.</p>
     figures:
       - id: tether_runs
         alt: "length, libration angle, length rate, tension and residual against orbits for deployment and retrieval"

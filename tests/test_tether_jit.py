@@ -59,14 +59,26 @@ def test_compiled_run_matches_numpy_run():
     args = (x0, 1.5, 0.01, 20, 2.0, 1.0, 5, 100.0)
     ra = simulate_cgmres(OCP, *args, backend="numpy")
     rb = simulate_cgmres(OCP, *args, backend="numba")
-    # Fed the same U and state, the two agree to 1e-9 per update (test above); along a closed
-    # loop, while the horizon grows and ||F|| is 0.1-1, the fixed-k GMRES recursion amplifies
-    # those differences ~1e6-fold within 0.3 time units (measured: 2.6e-9 at t = 0.4, 4.6e-3 at
-    # t = 0.74), then they decay with ||F|| (7e-9 at three orbits).  The bound is that size.
-    np.testing.assert_allclose(rb["x"], ra["x"], atol=1e-2)
+    # Fischer-Burmeister bound: the closed loop is stable to rounding (measured 9e-12 in state
+    # over three orbits), so the two implementations agree to near rounding
+    np.testing.assert_allclose(rb["x"], ra["x"], atol=1e-9)
     assert rb["summary"]["closed_loop_cost"] == pytest.approx(
-        ra["summary"]["closed_loop_cost"], rel=1e-2
+        ra["summary"]["closed_loop_cost"], rel=1e-10
     )
+
+
+def test_dummy_input_runs_agree_only_roughly():
+    # With the dummy input (singular where the bound is active, projected onto v, mu >= 0) the
+    # update recursion amplifies rounding during the start-up: the implementations drift apart
+    # by a few 1e-2 in state (measured 0.034 over three orbits) but both reach the target.
+    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[10.0] * 4, Q=[1.0] * 4, bound="dummy")
+    x0 = np.array([0.2, 0.0, 0.0, 0.0])
+    args = (x0, 3 * 2 * np.pi, 0.01, 20, 2.0, 1.0, 5, 100.0)
+    ra = simulate_cgmres(ocp, *args, backend="numpy")
+    rb = simulate_cgmres(ocp, *args, backend="numba")
+    np.testing.assert_allclose(rb["x"], ra["x"], atol=0.1)
+    for r in (ra, rb):
+        assert r["summary"]["final_length_error"] < 2e-3  # measured 7.6e-4 (the dummy bias)
 
 
 def test_divergence_names_the_time_and_the_case():

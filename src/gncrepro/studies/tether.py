@@ -73,7 +73,9 @@ def _solver_options(cfg: dict) -> dict:
     return {"backend": cfg.get("backend", "numba"), "f_bound": cfg.get("f_bound", 1e6)}
 
 
-def _summary(t, X, T, target, nf=None, tol=0.02):
+def _summary(t_all, X_all, T, target, nf=None, tol=0.02):
+    """Run metrics; ``t_all``, ``X_all`` (n + 1) include the final state, ``T`` (n,)."""
+    t, X = t_all[:-1], X_all[:-1]  # aligned with the tensions
     err = np.abs(X[:, 0] - target[0]) + np.abs(X[:, 1])
     bad = np.nonzero(err > tol)[0]
     settle = (
@@ -83,9 +85,9 @@ def _summary(t, X, T, target, nf=None, tol=0.02):
     )
     one_orbit = t <= tm.ORBIT
     out = {
-        "final_state": X[-1],
-        "final_length_error": float(abs(X[-1, 0] - target[0])),
-        "final_angle": float(X[-1, 1]),
+        "final_state": X_all[-1],
+        "final_length_error": float(abs(X_all[-1, 0] - target[0])),
+        "final_angle": float(X_all[-1, 1]),
         "min_tension": float(np.min(T)),
         "peak_abs_theta": float(np.max(np.abs(X[:, 1]))),
         "mean_theta_first_orbit": float(np.mean(X[one_orbit, 1])),
@@ -111,7 +113,7 @@ def simulate_law(law, x0, target, t_final, dt):
         T[k] = law(X[k])
         X[k + 1] = rk4_step(X[k], T[k], dt)
     t = dt * np.arange(n + 1)
-    return {"t": t, "x": X, "tension": T, "summary": _summary(t[:-1], X[:-1], T, target)}
+    return {"t": t, "x": X, "tension": T, "summary": _summary(t, X, T, target)}
 
 
 BACKENDS = ("numba", "numpy")
@@ -184,7 +186,7 @@ def check_steps(n: int, uniform: int = 10) -> list[int]:
     """Updates at which :func:`newton_checks` samples an ``n``-step run: densely through the
     start-up (steps 1, 2, 4, ..., 64), where ``||F||`` is largest, then ``uniform`` evenly."""
     early = [2**j for j in range(7) if 2**j < n]
-    even = np.linspace(0, n, uniform + 1).astype(int)[1:-1].tolist()
+    even = np.linspace(0, n, uniform + 2).astype(int)[1:-1].tolist()
     return sorted(set(early) | set(even))
 
 
@@ -307,9 +309,32 @@ def _minimum_checks(solver, ocp: TetherOCP, x, T: float, U, Us) -> dict:
             gm = solver.residual_T(_on_manifold(ocp, Tst - e), x, T)[0::3]
             H[:, c] = (dtau * (gp - gm) / 2e-6)[free]
         ev = np.linalg.eigvalsh(0.5 * (H + H.T))
-        out["hessian_min_ratio"] = float(ev[0] / ev[-1])
-        out["active_steps"] = int(N - free.size)
+        # smallest eigenvalue over the largest magnitude: > 0 only if positive definite
+        out["hessian_min_ratio"] = float(ev[0] / np.abs(ev).max())
+    out["active_steps"] = int(N - free.size)
+    if ocp.bound == "fb" and free.size < N:
+        out.update(_bounded_minimum_check(ocp, x, T, Tst))
     return out
+
+
+def _bounded_minimum_check(ocp: TetherOCP, x, T: float, Tst) -> dict:
+    """With a bound active: the Fischer-Burmeister optimum against L-BFGS-B minimising
+    :func:`condensed_cost` with the bounds as box constraints (finite-difference gradients),
+    started from it.  ``bounded_cost_excess`` > 0 would mean L-BFGS-B found a lower cost."""
+    from scipy.optimize import minimize
+
+    J0 = condensed_cost(ocp, Tst, x, T)
+    res = minimize(
+        lambda Ts: condensed_cost(ocp, Ts, x, T),
+        np.clip(Tst, 0.0, ocp.T_max),
+        method="L-BFGS-B",
+        bounds=[(0.0, ocp.T_max)] * len(Tst),
+        options={"ftol": 1e-15, "gtol": 1e-10, "maxiter": 500},
+    )
+    return {
+        "bounded_cost_excess": float((J0 - res.fun) / abs(res.fun)),
+        "bounded_tension_diff": float(np.max(np.abs(res.x - Tst))),
+    }
 
 
 def simulate_cgmres(
@@ -376,7 +401,7 @@ def simulate_cgmres(
         "x": X,
         "tension": T,
         "norm_F": NF,
-        "summary": _summary(t[:-1], X[:-1], T, ocp.x_target, NF),
+        "summary": _summary(t, X, T, ocp.x_target, NF),
     }
     # the cost of the tension the tether carries (the plant saturates commands below zero)
     out["summary"]["closed_loop_cost"] = closed_loop_cost(
@@ -484,6 +509,15 @@ def _newton_summary(rows: list[dict]) -> dict:
         "max_abs_dT0": max(abs(r["dT0"]) for r in rows),
         "min_aux": min(r["min_aux"] for r in rows),
         "min_hessian_ratio": min((-1.0 if h is None else h) for h in hess),
+        "active_bound_samples": sum(1 for r in rows if r.get("bounded_cost_excess") is not None),
+        "max_bounded_cost_excess": max(
+            [r["bounded_cost_excess"] for r in rows if r.get("bounded_cost_excess") is not None],
+            default=0.0,
+        ),
+        "max_bounded_tension_diff": max(
+            [r["bounded_tension_diff"] for r in rows if r.get("bounded_tension_diff") is not None],
+            default=0.0,
+        ),
         "max_adjoint_rel_error": max(r.get("adjoint_rel_error", 0.0) for r in rows),
     }
 
@@ -505,6 +539,8 @@ def physics_checks(lengths=(0.2, 0.5, 1.0, 2.0)) -> dict:
     growth = float(np.max(np.linalg.eigvals(A_ret).real))
     return {
         "lengths": list(lengths),
+        # growth of the unstable mode over one orbit, exp(2 pi sqrt(sqrt(13) - 2))
+        "unstable_growth_per_orbit": float(np.exp(tm.ORBIT * np.sqrt(np.sqrt(13.0) - 2.0))),
         "equilibrium_residual_max": max(res),
         "eigenvalue_error_max": max(eig_err),
         "retrieval_rate": c,
@@ -693,7 +729,7 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
             t, X, T, NF = _run_loop(s, x0, t_final, dt, 1.0, None, None)
         except CGMRESDiverged as exc:
             raise CGMRESDiverged(f"tether fixed-final-time case (N = {N}) diverged: {exc}") from exc
-        cost = closed_loop_cost(ocp, X, T, dt, dummy=True)
+        cost = closed_loop_cost(ocp, X, np.maximum(T, 0.0), dt, dummy=True)
         rows.append(
             {
                 "N": int(N),
