@@ -10,3 +10,20 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT
+
+
+@pytest.fixture
+def tether_cfg() -> dict:
+    """A short tether section (0.3 orbits, N = 10) for fast study-level tests."""
+    return {
+        "dt": 0.01,
+        "orbits": 0.3,
+        "N": 10,
+        "horizon": 1.0,
+        "alpha": 1.0,
+        "kmax": 5,
+        "zeta_factor": 1.0,
+        "store_every": 5,
+        "weights": {"S_f": [10.0] * 4, "Q": [1.0] * 4, "R": 1.0, "T_max": 10.0, "r_v": 0.01},
+        "baselines": {"lqr_q": [1.0] * 4, "lqr_r": 1.0, "kp": 6.0, "kd": 4.0},
+    }

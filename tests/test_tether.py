@@ -104,23 +104,12 @@ def test_bad_parameters_are_refused():
         s.update(np.array([0.5, 0, 0, 0]), 0.0, 0.01)
 
 
-def test_physics_checks_and_short_case():
+def test_physics_checks_and_short_case(tether_cfg):
     from gncrepro.studies.tether import physics_checks, tether_case
 
     p = physics_checks()
     assert p["equilibrium_residual_max"] < 1e-14 and p["eigenvalue_error_max"] < 1e-12
-    cfg = {
-        "dt": 0.02,
-        "orbits": 0.3,
-        "N": 10,
-        "horizon": 1.0,
-        "alpha": 1.0,
-        "kmax": 5,
-        "zeta_factor": 1.0,
-        "store_every": 5,
-        "weights": {"S_f": [10] * 4, "Q": [1] * 4, "R": 1.0, "T_max": 10.0, "r_v": 0.01},
-        "baselines": {"lqr_q": [1] * 4, "lqr_r": 1.0, "kp": 6.0, "kd": 4.0},
-    }
+    cfg = {**tether_cfg, "dt": 0.02}
     t = tether_case({"start": 0.2, "target": 1.0}, "deviation", cfg)
     s = t["summary"]
     assert s["cgmres"]["mean_theta_first_orbit"] < 0  # Coriolis sign in deployment

@@ -12,18 +12,6 @@ from gncrepro.studies.tether import fixed_final_time_study, simulate_cgmres, tet
 
 OCP = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[10.0] * 4, Q=[1.0] * 4, R=1.0)
 KW = dict(N=20, Tf=2.0, mode="receding", alpha=1.0, zeta=100.0, h=1e-6, kmax=5)
-CFG = {
-    "dt": 0.01,
-    "orbits": 0.3,
-    "N": 10,
-    "horizon": 1.0,
-    "alpha": 1.0,
-    "kmax": 5,
-    "zeta_factor": 1.0,
-    "store_every": 5,
-    "weights": {"S_f": [10.0] * 4, "Q": [1.0] * 4, "R": 1.0, "T_max": 10.0, "r_v": 0.01},
-    "baselines": {"lqr_q": [1.0] * 4, "lqr_r": 1.0, "kp": 6.0, "kd": 4.0},
-}
 
 
 def test_compiled_residual_equals_numpy_residual():
@@ -81,7 +69,7 @@ def test_dummy_input_runs_agree_only_roughly():
         assert r["summary"]["final_length_error"] < 2e-3  # measured 7.6e-4 (the dummy bias)
 
 
-def test_divergence_names_the_time_and_the_case():
+def test_divergence_names_the_time_and_the_case(tether_cfg):
     s = TetherCGMRES(OCP, **{**KW, "f_bound": 1e-30})
     with pytest.raises(CGMRESDiverged, match="t = 0"):
         s.update(np.array([0.5, 0, 0, 0]), 0.0, 0.01)
@@ -89,11 +77,11 @@ def test_divergence_names_the_time_and_the_case():
     with pytest.raises(CGMRESDiverged, match=r"at t = 0\.0000 \(0\.000 orbits"):
         simulate(s, np.array([0.5, 0, 0, 0]), 1.0, 0.01)
     with pytest.raises(CGMRESDiverged, match=r"'deviation deployment 0.2 -> 1' diverged.*at t ="):
-        tether_case({"start": 0.2, "target": 1.0}, "deviation", {**CFG, "f_bound": 1e-30})
+        tether_case({"start": 0.2, "target": 1.0}, "deviation", {**tether_cfg, "f_bound": 1e-30})
 
 
-def test_dense_newton_confirms_the_realtime_iterate():
-    t = tether_case({"start": 0.2, "target": 1.0}, "deviation", CFG)
+def test_dense_newton_confirms_the_realtime_iterate(tether_cfg):
+    t = tether_case({"start": 0.2, "target": 1.0}, "deviation", tether_cfg)
     rows = t["newton_check"]
     assert len(rows) >= 5
     for r in rows:
@@ -152,8 +140,8 @@ def test_bounded_bvp_tends_to_unbounded_as_the_dummy_weight_vanishes():
 
 
 @pytest.mark.slow
-def test_fixed_final_time_feedback_converges_to_the_optimum():
-    r = fixed_final_time_study({"start": 1.0, "target": 0.8}, CFG, 1.0, [10, 20, 40])
+def test_fixed_final_time_feedback_converges_to_the_optimum(tether_cfg):
+    r = fixed_final_time_study({"start": 1.0, "target": 0.8}, tether_cfg, 1.0, [10, 20, 40])
     # Euler over the horizon: cost error O(N^-2) (stationary at the optimum), state O(1/N);
     # measured slopes -2.06 and -1.08 on this short manoeuvre
     assert r["cost_error_slope"] == pytest.approx(-2.0, abs=0.3)
