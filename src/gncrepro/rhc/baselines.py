@@ -4,11 +4,11 @@
   Bainum & Kumar), ``That = 3 Lc - K (x - x_c)``, clipped at 0.
 * :func:`length_rate_law`: a Kissel/Rupp-type length and length-rate feedback,
   ``That = 3 Lc + k_p (Lambda - Lc) + k_d Lambda'``, clipped at 0.
-* :func:`open_loop_optimum`: the fixed-final-time optimum of the *same discretised* problem
-  that C/GMRES solves (Newton on the stacked stationarity conditions, continued in the horizon
-  length from ``T = 0``), and :func:`open_loop_optimum_bvp`, the continuous two-point
-  boundary-value problem solved independently by ``scipy.integrate.solve_bvp`` (no tension
-  bound; used where the optimal tension stays positive).
+* :func:`open_loop_optimum`: the optimum of the *same discretised* horizon problem that C/GMRES
+  solves (continued in the horizon length from ``T = 0``, then Newton);
+* :func:`open_loop_optimum_bvp`: the continuous two-point boundary-value problem of the same
+  cost, solved independently by ``scipy.integrate.solve_bvp`` (unbounded tension, or the bound
+  as the problem treats it).
 """
 
 from __future__ import annotations
@@ -50,15 +50,38 @@ def length_rate_law(length: float, kp: float = 6.0, kd: float = 4.0):
     return law
 
 
-def open_loop_optimum(solver, x0, t_final: float, U_guess, steps: int = 400):
-    """Optimal input sequence of the discretised fixed-final-time problem, by continuation in
-    the horizon length and Newton polishing (an independent *solve*, not a receding run).
+def open_loop_optimum(solver, x0, T: float, U_guess, steps: int = 400) -> dict:
+    """Optimal input sequence of the discretised horizon of length ``T`` at ``x0``, by the
+    stabilized continuation in the horizon length from ``T = 0`` (an initial-value problem) and
+    Newton polishing.  Sets ``solver.U`` to it (``solver.Udot`` to zero).
 
-    Returns ``(U, ||F||, xs)`` with the predicted states ``xs`` (N + 1, 4).
+    Returns
+    -------
+    dict
+        ``U`` (N nu,), ``norm_F`` (after Newton), ``continuation_norm_F`` (before it) and the
+        predicted states ``x`` (N + 1, nx).
+
+    Raises
+    ------
+    RuntimeError
+        If the continuation breaks down (a singular Krylov system) or Newton does not bring
+        ``||F||`` below 1e-8.
     """
-    solver.continuation_in_horizon(np.asarray(x0, float), t_final, U_guess, steps=steps)
-    U, nf = solver.newton(np.asarray(x0, float), t_final, solver.U, iters=30, tol=1e-11)
-    return U, nf, solver.predicted(U, np.asarray(x0, float), t_final)
+    x0 = np.asarray(x0, float)
+    try:
+        with np.errstate(all="ignore"):
+            nf_cont = solver.continuation_in_horizon(x0, T, U_guess, steps=steps)
+            U, nf = solver.newton(x0, T, solver.U, iters=40, tol=1e-10)
+    except np.linalg.LinAlgError as exc:
+        raise RuntimeError(f"the continuation in the horizon broke down ({exc})") from exc
+    if not nf < 1e-8:
+        raise RuntimeError(
+            f"Newton after the continuation in the horizon left ||F|| = {nf:.2e} "
+            f"(continuation alone: {nf_cont:.2e})"
+        )
+    solver.U = U
+    solver.Udot = np.zeros_like(U)
+    return {"U": U, "norm_F": nf, "continuation_norm_F": nf_cont, "x": solver.predicted(U, x0, T)}
 
 
 def open_loop_optimum_bvp(

@@ -11,7 +11,12 @@ import math
 import numpy as np
 
 from gncrepro.models import tether as tm
-from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law, open_loop_optimum_bvp
+from gncrepro.rhc.baselines import (
+    length_rate_law,
+    lqr_tension_law,
+    open_loop_optimum,
+    open_loop_optimum_bvp,
+)
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
 from gncrepro.rhc.tether_jit import TetherCGMRES, _edges, simulate
 from gncrepro.rhc.tether_ocp import TetherOCP
@@ -382,13 +387,10 @@ def simulate_cgmres(
             raise CGMRESDiverged(f"initial solve at t = 0 left ||F|| = {nf0:.2e}")
     else:  # the full horizon from t = 0, its optimum found by continuation in the horizon
         s = make_solver(ocp, N, horizon, "receding", 0.0, kmax, zeta, backend, f_bound)
-        nf_cont = s.continuation_in_horizon(x0, horizon, guess, steps=400)
-        s.U, nf = s.newton(x0, horizon, s.U, iters=40, tol=1e-10)
-        if not nf < 1e-8:
-            raise CGMRESDiverged(
-                f"start by continuation in the horizon: Newton left ||F|| = {nf:.2e} at t = 0 "
-                f"(continuation alone: {nf_cont:.2e})"
-            )
+        try:
+            open_loop_optimum(s, x0, horizon, guess)
+        except RuntimeError as exc:
+            raise CGMRESDiverged(f"start by continuation in the horizon, t = 0: {exc}") from exc
     if perturb_U:
         s.U = s.U * (1.0 + perturb_U)
     snaps = [] if check_newton else None
@@ -701,30 +703,18 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
             zeta=cfg["zeta_factor"] / dt, **opts,
         )  # fmt: skip
         try:
-            with np.errstate(all="ignore"):
-                nf_cont = s.continuation_in_horizon(
-                    x0, t_final, ocp.initial_guess(3 * x0[0]), steps=400
-                )
-                U, nf = s.newton(x0, t_final, s.U, iters=40, tol=1e-10)
-        except np.linalg.LinAlgError as exc:
+            opt = open_loop_optimum(s, x0, t_final, ocp.initial_guess(3 * x0[0]))
+        except RuntimeError as exc:
             raise RuntimeError(
-                f"fixed-final-time start, N = {N}, t_final = {t_final:g}: the continuation in the "
-                f"horizon broke down ({exc}); a shorter manoeuvre (tether.fixed_final_time."
-                "t_final) or a smaller N is better conditioned"
+                f"fixed-final-time start, N = {N}, t_final = {t_final:g}: {exc}; a shorter "
+                "manoeuvre (tether.fixed_final_time.t_final) or a smaller N is better conditioned"
             ) from exc
-        if not nf < 1e-8:
-            raise RuntimeError(
-                f"fixed-final-time start, N = {N}: Newton after the continuation in the horizon "
-                f"left ||F|| = {nf:.2e} (continuation alone: {nf_cont:.2e})"
-            )
-        xs = s.predicted(U, x0, t_final)
+        U, nf, nf_cont, xs = opt["U"], opt["norm_F"], opt["continuation_norm_F"], opt["x"]
         Ts = U.reshape(int(N), 3)[:, 0]
         discrete = float(
             np.sum(ocp.stage_cost(xs[:-1], Ts) + ocp.dummy_cost(Ts)) * t_final / N
             + ocp.terminal_cost(xs[-1])
         )
-        s.U = U.copy()
-        s.Udot = np.zeros_like(U)
         try:
             t, X, T, NF = _run_loop(s, x0, t_final, dt, 1.0, None, None)
         except CGMRESDiverged as exc:
