@@ -128,7 +128,7 @@ def plot_sensitivity(table: dict):
     axes[0].legend(fontsize=7)
     fig.suptitle(
         "Deployment with C/GMRES: sensitivity to the tension weight R and the horizon "
-        "(missing points: the solver diverged)",
+        "(missing points: did not settle, or the solver diverged)",
         fontsize=9,
     )
     return fig
