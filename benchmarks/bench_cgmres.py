@@ -39,24 +39,14 @@ from _machine import machine, median_time  # noqa: E402
 from gncrepro.config import load_config  # noqa: E402
 from gncrepro.models import tether as tm  # noqa: E402
 from gncrepro.rhc.tether_jit import simulate  # noqa: E402
-from gncrepro.rhc.tether_ocp import TetherOCP  # noqa: E402
-from gncrepro.studies.tether import closed_loop_cost, make_solver, rk4_step  # noqa: E402
+from gncrepro.studies.tether import (  # noqa: E402
+    closed_loop_cost,
+    make_solver,
+    rk4_step,
+    tether_problem,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def _ocp(cfg) -> TetherOCP:
-    w = cfg["weights"]
-    return TetherOCP(
-        bound=cfg["bound"],
-        x_target=[cfg["deployment"]["target"], 0.0, 0.0, 0.0],
-        S_f=w["S_f"],
-        Q=w["Q"],
-        R=w["R"],
-        formulation="deviation",
-        T_max=w["T_max"],
-        r_v=w["r_v"],
-    )
 
 
 def _solver(ocp, cfg, N, backend):
@@ -215,7 +205,7 @@ def main():
     ap.add_argument("--N", type=int, nargs="+", default=[10, 20, 50])
     args = ap.parse_args()
     cfg = load_config(ROOT / "config" / "config.yaml")["tether"]
-    ocp = _ocp(cfg)
+    ocp = tether_problem(cfg["deployment"], cfg)
     x0 = np.array([cfg["deployment"]["start"], 0.0, 0.0, 0.0])
     t_final = (args.orbits or cfg["orbits"]) * tm.ORBIT
     # compile (or load the cache) outside the timings

@@ -25,7 +25,7 @@ from numba import njit
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
 from gncrepro.rhc.tether_ocp import TetherOCP
 
-__all__ = ["TetherCGMRES", "ocp_params", "residual", "simulate"]  # noqa: RUF022
+__all__ = ["TetherCGMRES", "chunk_edges", "ocp_params", "residual", "simulate"]  # noqa: RUF022
 
 _MODES = {"receding": 0, "fixed_final_time": 1}
 
@@ -315,7 +315,7 @@ def simulate(
     X[0] = x0
     T = np.empty(n)
     NF = np.empty(n)
-    prog, snap, edges = _edges(n, chunks, snapshot_steps)
+    prog, snap, edges = chunk_edges(n, chunks, snapshot_steps)
     for k0, k1 in zip(edges[:-1], edges[1:], strict=True):
         if snapshots is not None and k0 in snap:
             snapshots.append((int(k0), X[k0].copy(), solver.U.copy()))
@@ -334,7 +334,7 @@ def simulate(
     return dt * np.arange(n + 1), X, T, NF
 
 
-def _edges(n: int, chunks: int, snapshot_steps):
+def chunk_edges(n: int, chunks: int, snapshot_steps):
     """Progress points, snapshot steps and all piece boundaries of an ``n``-step run."""
     prog = set(np.linspace(0, n, max(chunks, 1) + 1).astype(int).tolist()) - {0}
     if snapshot_steps is None:

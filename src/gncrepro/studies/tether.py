@@ -18,11 +18,12 @@ from gncrepro.rhc.baselines import (
     open_loop_optimum_bvp,
 )
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
-from gncrepro.rhc.tether_jit import TetherCGMRES, _edges, simulate
+from gncrepro.rhc.tether_jit import TetherCGMRES, chunk_edges, simulate
 from gncrepro.rhc.tether_ocp import TetherOCP
 
 __all__ = [
     "rk4_step",
+    "tether_problem",
     "make_solver",
     "closed_loop_cost",
     "newton_checks",
@@ -36,17 +37,25 @@ __all__ = [
 ]
 
 
-def _ocp(case: dict, weights: dict, formulation: str, bound: str = "fb") -> TetherOCP:
-    """The tether problem for a manoeuvre ``case`` (``start``/``target`` lengths)."""
+#: Defaults of the optional solver settings (the config schema fills the same ones).
+_DEFAULTS = {"bound": "fb", "backend": "numba", "f_bound": 1e6}
+
+
+def tether_problem(
+    case: dict, cfg: dict, formulation: str = "deviation", bound: str | None = None
+) -> TetherOCP:
+    """The tether problem for a manoeuvre ``case`` (``start``/``target`` lengths) with the
+    weights of the config's ``tether`` section ``cfg``; ``bound`` defaults to ``cfg``'s."""
+    w = cfg["weights"]
     return TetherOCP(
-        bound=bound,
+        bound=bound or cfg.get("bound", _DEFAULTS["bound"]),
         x_target=[case["target"], 0.0, 0.0, 0.0],
-        S_f=weights["S_f"],
-        Q=weights["Q"],
-        R=weights["R"],
+        S_f=w["S_f"],
+        Q=w["Q"],
+        R=w["R"],
         formulation=formulation,
-        T_max=weights["T_max"],
-        r_v=weights["r_v"],
+        T_max=w["T_max"],
+        r_v=w["r_v"],
     )
 
 
@@ -66,16 +75,17 @@ def _solver_args(cfg: dict) -> tuple:
 
 def _settings(cfg: dict) -> dict:
     """The solver settings a table was made with (quoted by the report)."""
-    keys = ("dt", "N", "horizon", "alpha", "kmax", "zeta_factor", "bound", "backend", "f_bound")
-    out = {k: cfg.get(k) for k in keys}
-    out["bound"] = out["bound"] or "fb"
-    out["backend"] = out["backend"] or "numba"
-    out["zeta"] = cfg["zeta_factor"] / cfg["dt"]
-    return out
+    keys = ("dt", "N", "horizon", "alpha", "kmax", "zeta_factor")
+    return {
+        **{k: cfg.get(k) for k in keys},
+        **_solver_options(cfg),
+        "bound": cfg.get("bound", _DEFAULTS["bound"]),
+        "zeta": cfg["zeta_factor"] / cfg["dt"],
+    }
 
 
 def _solver_options(cfg: dict) -> dict:
-    return {"backend": cfg.get("backend", "numba"), "f_bound": cfg.get("f_bound", 1e6)}
+    return {k: cfg.get(k, _DEFAULTS[k]) for k in ("backend", "f_bound")}
 
 
 def _summary(t_all, X_all, T, target, nf=None, tol=0.02):
@@ -175,7 +185,7 @@ def _run_loop(
     T = np.empty(n)
     NF = np.empty(n)
     X[0] = x0
-    prog, snap, _ = _edges(n, chunks, snapshot_steps)
+    prog, snap, _ = chunk_edges(n, chunks, snapshot_steps)
     for k in range(n):
         if k in snap and snapshots is not None:
             snapshots.append((k, X[k].copy(), solver.U.copy()))
@@ -433,7 +443,7 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     """
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
-    ocp = _ocp(case, cfg["weights"], formulation, cfg.get("bound", "fb"))
+    ocp = tether_problem(case, cfg, formulation)
     dt = cfg["dt"]
     tf = cfg["orbits"] * tm.ORBIT
     name = f"{formulation} {'deployment' if xf[0] > x0[0] else 'retrieval'}"
@@ -451,7 +461,7 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
     )
     # the same controller with the other way of imposing the tension bound
     other = "dummy" if ocp.bound == "fb" else "fb"
-    ocp_other = _ocp(case, cfg["weights"], formulation, other)
+    ocp_other = tether_problem(case, cfg, formulation, other)
     alt_bound = simulate_cgmres(ocp_other, x0, tf, dt, *_solver_args(cfg), **_solver_options(cfg))
     # how far rounding-sized differences travel: the same runs with U(0) scaled by 1 + 1e-12
     for o, r in ((ocp, run), (ocp_other, alt_bound)):
@@ -563,7 +573,7 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
     """
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     xf = np.array([case["target"], 0.0, 0.0, 0.0])
-    ocp = _ocp(case, cfg["weights"], "deviation", cfg.get("bound", "fb"))
+    ocp = tether_problem(case, cfg)
     dt, tf = cfg["dt"], cfg["orbits"] * tm.ORBIT
     args = _solver_args(cfg)
     opts = _solver_options(cfg)
@@ -607,6 +617,16 @@ def feedback_study(case: dict, cfg: dict, perturbation: dict, progress=None) -> 
     }
 
 
+_SENSITIVITY_KEYS = (
+    "settling_time_orbits",
+    "peak_abs_theta",
+    "min_tension",
+    "final_length_error",
+    "max_norm_F",
+    "negative_tension_steps",
+)
+
+
 def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) -> dict:
     """Settling time, peak |Theta| and minimum tension vs the tension weight and the horizon.
 
@@ -621,40 +641,17 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
             c["weights"] = {**cfg["weights"], "R": float(R)}
             c["horizon"] = float(Tf)
             x0 = np.array([case["start"], 0.0, 0.0, 0.0])
-            ocp = _ocp(case, c["weights"], "deviation", c.get("bound", "fb"))
+            ocp = tether_problem(case, c)
             dt = c["dt"]
+            row = {"R": float(R), "horizon": float(Tf), "diverged": None}
             try:
                 run = simulate_cgmres(
                     ocp, x0, c["orbits"] * tm.ORBIT, dt, *_solver_args(c), **_solver_options(c)
                 )
-                s = run["summary"]
-                rows.append(
-                    {
-                        "R": float(R),
-                        "horizon": float(Tf),
-                        "diverged": None,
-                        "settling_time_orbits": s["settling_time_orbits"],
-                        "peak_abs_theta": s["peak_abs_theta"],
-                        "min_tension": s["min_tension"],
-                        "final_length_error": s["final_length_error"],
-                        "max_norm_F": s["max_norm_F"],
-                        "negative_tension_steps": s["negative_tension_steps"],
-                    }
-                )
+                row.update({k: run["summary"][k] for k in _SENSITIVITY_KEYS})
             except CGMRESDiverged as exc:
-                rows.append(
-                    {
-                        "R": float(R),
-                        "horizon": float(Tf),
-                        "diverged": str(exc),
-                        "settling_time_orbits": None,
-                        "peak_abs_theta": None,
-                        "min_tension": None,
-                        "final_length_error": None,
-                        "max_norm_F": None,
-                        "negative_tension_steps": None,
-                    }
-                )
+                row.update({"diverged": str(exc), **dict.fromkeys(_SENSITIVITY_KEYS)})
+            rows.append(row)
             if progress is not None:
                 progress(f"R = {R:g}, T_f = {Tf:g}: {rows[-1]}")
     return {
@@ -689,7 +686,7 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
     stationary at the optimum, the cost error as ``1/N^2``.
     """
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
-    ocp = _ocp(case, cfg["weights"], "deviation", cfg.get("bound", "fb"))
+    ocp = tether_problem(case, cfg)
     dt = cfg["dt"]
     bvp = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-8)
     bvp_fine = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-10, n_nodes=800)
