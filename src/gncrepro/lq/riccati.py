@@ -17,17 +17,35 @@ How a solve is made trustworthy
 -------------------------------
 1. The input weight is scaled out: with ``R = G G^T`` (Cholesky), ``Bs = B G^-T`` and the
    problem is solved with ``R = I`` (for ``R = rho I`` this is ``B / sqrt(rho)``).
-2. ``scipy.linalg.solve_continuous_are`` (Hamiltonian Schur method with symplectic balancing)
-   gives ``P0``.
-3. Two Newton (Kleinman) steps in defect-correction form refine it: solve
-   ``(A - G P)^T dP + dP (A - G P) = -Res(P)`` and set ``P <- P + dP``.  For an undamped mode
-   at ``rho = 1e10`` the Schur solution's gain is off by 1.2e-6 relative while its residual is
-   1e-11, and at ``rho = 1e-10`` its ``P`` is off by 2e-7; after refinement both agree with
-   the closed form to about 1e-15 (gain) and 2e-11 (``P``) (see ``tests/test_riccati.py``).
+2. An initial solution ``P0`` from the stable invariant subspace of the Hamiltonian
+   ``H = [[A, -Bs Bs^T], [-Q, -A^T]]`` (Laub's Schur method): ``H`` is first balanced by a
+   symplectic diagonal similarity ``diag(D, D^-1)`` (Benner's recipe: the diagonal of a
+   balancing of ``|H|``, made symplectic by taking the geometric mean of each state's two
+   scalings, rounded to powers of two so that it is exact), then one ordered real Schur
+   decomposition ``H = Z T Z^T`` with the ``n`` stable eigenvalues first gives
+   ``P0 = D (Z21 Z11^-1) D``.  This is the floor of the dense method: its cost is that of one
+   ordered Schur decomposition of a ``2n x 2n`` matrix (scipy's ``solve_continuous_are`` works
+   on the ``(2n + m)`` extended pencil with QZ, which was measured 3-6x slower at 200-400
+   states and less accurate on stiff structural models).  When the Schur path cannot separate
+   the stable subspace (``Z11`` singular, too few stable eigenvalues, ``Z11^T Z21`` not
+   symmetric) or its refined solution fails a check below, scipy's balanced QZ solver
+   (``method="scipy"``) is tried instead and ``info.method`` says so.
+3. Two refinement steps in defect-correction form: solve
+   ``(A - G P)^T dP + dP (A - G P) = -Res(P)`` (Bartels-Stewart on the real Schur form of
+   the closed loop, :mod:`gncrepro.lq.lyapunov`) and set ``P <- P + dP``.  The first is a
+   Newton (Kleinman) step; the second reuses its Schur form (a chord step, as accurate here
+   because the second correction is at rounding level).  A step is kept only when it does not
+   make the residual worse.  For an undamped mode at ``rho = 1e10`` an unrefined solution's
+   gain is off by 1.2e-6 relative while its residual is 1e-11, and at ``rho = 1e-10`` its
+   ``P`` is off by 2e-7; after refinement both agree with the closed form to about 1e-15
+   (gain) and 2e-11 (``P``) (see ``tests/test_riccati.py``).  One step is not enough there:
+   the gain is still 1.8e-12 off at a residual of 8e-17.
 4. The normalised residual ``||Res||_F / (||Q|| + 2 ||A|| ||P|| + ||P Bs Bs^T P||)`` (a
    backward-error measure, invariant under scaling of ``Q`` and of ``A``), the closed-loop
    spectral abscissa and the smallest eigenvalue of ``P`` are checked; a :class:`RiccatiError`
-   is raised past the bounds instead of returning a wrong answer.
+   is raised past the bounds instead of returning a wrong answer.  The same checks are applied
+   to whichever method produced ``P0`` (``method="slycot"`` uses SLICOT's ``sb02md`` through
+   slycot when it is installed: it is not a dependency; the benchmark compares it).
 """
 
 from __future__ import annotations
@@ -36,6 +54,9 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 import scipy.linalg as sla
+from scipy.linalg import lapack
+
+from gncrepro.lq.lyapunov import SchurLyapunov
 
 __all__ = [
     "RiccatiError",
@@ -45,12 +66,20 @@ __all__ = [
     "kalman",
     "DEFAULT_RESIDUAL_TOL",
     "NEWTON_STEPS",
+    "METHODS",
+    "AXIS_TOL",
 ]
 
 #: Default bound on the normalised residual (see module docstring).
 DEFAULT_RESIDUAL_TOL = 1e-10
-#: Newton refinement steps after the Schur solve.
+#: Most Newton refinement steps after the initial solve.
 NEWTON_STEPS = 2
+#: An eigenvalue whose real part is below ``AXIS_TOL * ||H||_1`` (Hamiltonian) or
+#: ``AXIS_TOL * ||A - G P||_1`` (closed loop) counts as on the imaginary axis: it cannot be
+#: told from rounding (100 eps), so stability there is not certified.
+AXIS_TOL = 100 * np.finfo(float).eps
+#: Methods for the initial solution (see the module docstring).
+METHODS = ("schur", "scipy", "slycot")
 
 
 class RiccatiError(ArithmeticError):
@@ -72,6 +101,10 @@ class RiccatiInfo:
         Normalised residual of the Schur solution before the Newton step.
     newton_steps : int
         Number of Newton refinement steps kept (0 to ``NEWTON_STEPS``).
+    method : str
+        Which method produced the initial solution: ``"schur"`` (the Hamiltonian Schur path),
+        ``"scipy"`` (scipy's balanced QZ solver, asked for or as the fallback of a failed
+        Schur path), or ``"slycot"``.
     spectral_abscissa : float
         ``max Re eig(A - G P)``; must be < 0.
     min_eig_p : float
@@ -84,6 +117,7 @@ class RiccatiInfo:
     newton_steps: int
     spectral_abscissa: float
     min_eig_p: float
+    method: str = "schur"
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -108,20 +142,136 @@ def _as_matrix(name: str, M) -> np.ndarray:
     return arr
 
 
-def _residual(A, G, Q, P):
+def _residual_matrix(A, Bs, Q, P):
+    """``Res(P) = A^T P + P A + Q - P Bs Bs^T P`` and its normalised norms ``(r, r_over_p)``.
+
+    ``P G P`` is formed as ``(P Bs)(P Bs)^T`` (``O(n^2 m)``, not ``O(n^3)``).
+    """
     PA = P @ A
-    PGP = P @ G @ P
+    PB = P @ Bs
+    PGP = PB @ PB.T
     res = PA.T + PA + Q - PGP
     nres = np.linalg.norm(res)
     scale = np.linalg.norm(Q) + 2.0 * np.linalg.norm(A) * np.linalg.norm(P) + np.linalg.norm(PGP)
     normp = np.linalg.norm(P)
-    return (
-        nres / scale if scale > 0 else nres,
-        nres / normp if normp > 0 else np.inf,
-    )
+    return res, (nres / scale if scale > 0 else nres), (nres / normp if normp > 0 else np.inf)
 
 
-def care(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, name: str = "lqr"):
+class _InitialSolveFailed(ArithmeticError):
+    """The initial solve of one method did not produce a candidate ``P0``."""
+
+
+def _symplectic_scaling(A, G, Q) -> np.ndarray:
+    """Powers of two ``d`` (n,) such that ``diag(d, 1/d) H diag(1/d, d)`` is better balanced.
+
+    ``H = [[A, -G], [-Q, -A^T]]``.  LAPACK's balancing of ``|H|`` (diagonal removed, no
+    permutation) gives scalings ``s`` (2n,); the symplectic one keeps ``d_i = 2^round((log2
+    s_{n+i} - log2 s_i) / 2)`` (Benner 2001) so the balanced matrix is Hamiltonian again.
+    """
+    n = A.shape[0]
+    M = np.block([[np.abs(A), np.abs(G)], [np.abs(Q), np.abs(A.T)]])
+    np.fill_diagonal(M, 0.0)
+    _, (sca, _) = sla.matrix_balance(M, permute=False, separate=True)
+    return 2.0 ** np.round((np.log2(sca[n:]) - np.log2(sca[:n])) / 2.0)
+
+
+def _initial_schur(A, G, Q) -> np.ndarray:
+    """``P0`` from one ordered real Schur decomposition of the balanced Hamiltonian."""
+    n = A.shape[0]
+    d = _symplectic_scaling(A, G, Q)
+    Ab = A * (d[:, None] / d[None, :])  # D A D^-1
+    H = np.block([[Ab, -(d[:, None] * G * d[None, :])], [-(Q / d[:, None] / d[None, :]), -Ab.T]])
+    h_norm = np.linalg.norm(H, 1)
+    T, Z, sdim = sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
+    # LAPACK's standardised real Schur form has equal diagonal entries in each 2x2 block, so
+    # the diagonal holds the real parts of the eigenvalues.
+    gap = np.abs(np.diag(T)).min()
+    if gap <= AXIS_TOL * h_norm:
+        raise _InitialSolveFailed(
+            f"the Hamiltonian has an eigenvalue within {gap:.1e} of the imaginary axis "
+            f"(||H|| = {h_norm:.1e}): the stable subspace is not separable"
+        )
+    if sdim != n:
+        raise _InitialSolveFailed(
+            f"the Hamiltonian has {sdim} eigenvalues with negative real part, not {n} "
+            "(eigenvalues on or within rounding of the imaginary axis)"
+        )
+    Z11, Z21 = Z[:n, :n], Z[n:, :n]
+    lu, piv = sla.lu_factor(Z11, check_finite=False)
+    rcond, _ = lapack.dgecon(lu, np.linalg.norm(Z11, 1), norm="1")
+    if not rcond > np.finfo(float).eps:
+        raise _InitialSolveFailed(f"the stable subspace is not a graph (rcond(Z11) = {rcond:.1e})")
+    # Z11^T Z21 = Z11^T P Z11 is symmetric for the exact subspace; a loose bound (Newton
+    # refinement repairs small errors) that still catches a wrongly separated subspace.
+    sym = Z11.T @ Z21
+    asym = np.linalg.norm(sym - sym.T, 1)
+    if asym > max(1e3 * np.finfo(float).eps, 1e-6 * np.linalg.norm(sym, 1)):
+        raise _InitialSolveFailed(
+            f"Z11^T Z21 is not symmetric (asymmetry {asym:.1e}): the subspace is unreliable"
+        )
+    X = sla.lu_solve((lu, piv), Z21.T, trans=1, check_finite=False).T  # X Z11 = Z21
+    return d[:, None] * (0.5 * (X + X.T)) * d[None, :]
+
+
+def _initial_scipy(A, Bs, Q) -> np.ndarray:
+    try:
+        return sla.solve_continuous_are(A, Bs, Q, np.eye(Bs.shape[1]), balanced=True)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise _InitialSolveFailed(str(exc)) from exc
+
+
+def _initial_slycot(A, G, Q) -> np.ndarray:
+    try:
+        from slycot import sb02md
+    except ImportError as exc:  # pragma: no cover - optional
+        raise ValueError("method='slycot' needs the optional package slycot") from exc
+    try:
+        X, *_ = sb02md(A.shape[0], A, G, Q, "C", scal="G")
+    except Exception as exc:  # slycot raises its own SlycotArithmeticError / ValueError
+        raise _InitialSolveFailed(f"slycot sb02md: {exc}") from exc
+    return X
+
+
+def _refine(A, Bs, Q, P0):
+    """``NEWTON_STEPS`` refinement steps; returns ``(P, steps, r0, r, r_p)``.
+
+    Step 1 is a Newton step about ``P0``; later steps reuse its closed-loop Schur form (a chord
+    step: the corrections after the first are at rounding level, so the difference between
+    ``A - G P0`` and ``A - G P1`` changes them by a relative ``O(||G dP1||)``).  A step is kept
+    only if it does not make the normalised residual worse by more than 10x (a residual at
+    rounding level does not certify the gain: for an undamped mode at ``rho = 1e10`` the gain
+    after one step is still 1.8e-12 off at residual 8e-17, after two 5e-22).
+    """
+    res, r0, r_p = _residual_matrix(A, Bs, Q, P0)
+    P, r, steps = P0, r0, 0
+    lyap = None
+    for _ in range(NEWTON_STEPS):
+        # (A - G P)^T dP + dP (A - G P) = -Res(P): the right-hand side is the (small) residual,
+        # so the Lyapunov solver's relative error lands on dP, not on P.
+        try:
+            lyap = lyap or SchurLyapunov((A - Bs @ (Bs.T @ P)).T)
+            P1 = P + lyap.solve(-res)
+        except (np.linalg.LinAlgError, ValueError):
+            break
+        if not np.all(np.isfinite(P1)):
+            break
+        res1, r1, r1_p = _residual_matrix(A, Bs, Q, P1)
+        if r1 > 10.0 * max(r, np.finfo(float).eps):
+            break
+        P, res, r, r_p, steps = P1, res1, r1, r1_p, steps + 1
+    return P, steps, r0, r, r_p
+
+
+def care(
+    A,
+    B,
+    Q,
+    R,
+    *,
+    residual_tol: float = DEFAULT_RESIDUAL_TOL,
+    name: str = "lqr",
+    method: str = "schur",
+):
     """Solve ``A^T P + P A + Q - P B R^-1 B^T P = 0`` for the stabilizing ``P``, with checks.
 
     Parameters
@@ -136,6 +286,9 @@ def care(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, name: str = 
         Bound on the normalised residual; larger raises :class:`RiccatiError`.
     name : str
         Used in error messages ("lqr" or "kalman").
+    method : {"schur", "scipy", "slycot"}
+        The initial solve (module docstring): ``"schur"`` (default) falls back to ``"scipy"``
+        when its solution cannot be formed or fails a check; the others are used alone.
 
     Returns
     -------
@@ -146,7 +299,17 @@ def care(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, name: str = 
     R_chol : ndarray, shape (m, m)
         Lower Cholesky factor ``G`` of ``R``.
     info : RiccatiInfo
+
+    Raises
+    ------
+    ValueError
+        For malformed arguments or an unknown ``method``.
+    RiccatiError
+        When no method gives a solution that passes the residual, stability and
+        definiteness checks.
     """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
     A = _as_matrix("A", A)
     n = A.shape[0]
     _check_square("A", A, n)
@@ -173,57 +336,58 @@ def care(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, name: str = 
         raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)") from exc
     Bs = sla.solve_triangular(Rc, B.T, lower=True).T  # B Rc^-T
     G = Bs @ Bs.T
-    try:
-        P0 = sla.solve_continuous_are(A, Bs, Q, np.eye(m), balanced=True)
-    except (np.linalg.LinAlgError, ValueError) as exc:
-        raise RiccatiError(
-            f"{name}: no stabilizing Riccati solution found ({exc}); check that the system is "
-            "stabilizable and that the weighted output detects every marginally stable mode"
-        ) from exc
-    P0 = 0.5 * (P0 + P0.T)
-    r_schur, _ = _residual(A, G, Q, P0)
-
-    # Newton (Kleinman) refinement in defect-correction form: solve
-    # (A - G P)^T dP + dP (A - G P) = -Res(P) and set P <- P + dP.  The right-hand side is the
-    # (small) residual, so the Lyapunov solver's relative error lands on dP, not on P.
-    P, steps = P0, 0
-    for _ in range(NEWTON_STEPS):
-        Acl = A - G @ P
-        if np.max(np.linalg.eigvals(Acl).real) >= 0:
-            break
-        PA = P @ A
-        resid = PA.T + PA + Q - P @ G @ P
+    initial = {
+        "schur": lambda: _initial_schur(A, G, Q),
+        "scipy": lambda: _initial_scipy(A, Bs, Q),
+        "slycot": lambda: _initial_slycot(A, G, Q),
+    }
+    failures = []
+    for meth in ("schur", "scipy") if method == "schur" else (method,):
         try:
-            dP = sla.solve_continuous_lyapunov(Acl.T, -resid)
-        except (np.linalg.LinAlgError, ValueError):
-            break
-        P1 = P + 0.5 * (dP + dP.T)
-        r1, _ = _residual(A, G, Q, P1)
-        if not np.all(np.isfinite(P1)) or r1 > 10.0 * max(r_schur, np.finfo(float).eps):
-            break
-        P, steps = P1, steps + 1
-    newton = steps
+            P0 = initial[meth]()
+        except _InitialSolveFailed as exc:
+            failures.append(f"{meth}: {exc}")
+            continue
+        P0 = 0.5 * (P0 + P0.T)
+        P, steps, r_init, res, res_p = _refine(A, Bs, Q, P0)
+        Acl = A - Bs @ (Bs.T @ P)
+        abscissa = float(np.max(np.linalg.eigvals(Acl).real)) if n else -np.inf
+        margin = AXIS_TOL * np.linalg.norm(Acl, 1)
+        min_eig = float(np.linalg.eigvalsh(P).min()) if n else 0.0
+        info = RiccatiInfo(
+            float(res), float(res_p), float(r_init), steps, abscissa, min_eig, method=meth
+        )
+        problem = _failed_check(name, info, P, residual_tol, margin)
+        if problem is None:
+            return P, Bs, Rc, info
+        failures.append(f"{meth}: {problem}")
+    if all("residual" in f or "positive semidefinite" in f for f in failures):
+        raise RiccatiError(failures[-1].split(": ", 1)[1])
+    raise RiccatiError(
+        f"{name}: no stabilizing Riccati solution found ({'; '.join(failures)}); check that the "
+        "system is stabilizable and that the weighted output detects every marginally stable mode"
+    )
 
-    res, res_p = _residual(A, G, Q, P)
-    abscissa = float(np.max(np.linalg.eigvals(A - G @ P).real))
-    min_eig = float(np.linalg.eigvalsh(P).min())
-    info = RiccatiInfo(float(res), float(res_p), float(r_schur), newton, abscissa, min_eig)
-    if not np.isfinite(res) or res > residual_tol:
-        raise RiccatiError(
-            f"{name}: Riccati residual {res:.2e} exceeds the bound {residual_tol:.1e} "
+
+def _failed_check(name, info, P, residual_tol, margin):
+    """The first failed check of a refined solution, as a message (``None`` if all pass)."""
+    if not np.isfinite(info.residual) or info.residual > residual_tol:
+        return (
+            f"{name}: Riccati residual {info.residual:.2e} exceeds the bound {residual_tol:.1e} "
             "(ill-conditioned problem; rescale the states or the weights)"
         )
-    if abscissa >= 0:
-        raise RiccatiError(
+    if info.spectral_abscissa >= -margin:
+        return (
             f"{name}: the solution is not stabilizing (max Re eig of the closed loop = "
-            f"{abscissa:.3e}); the problem is not stabilizable/detectable"
+            f"{info.spectral_abscissa:.3e}, not below -{margin:.1e}, the rounding level); the "
+            "problem is not stabilizable/detectable"
         )
-    if min_eig < -1e-10 * max(np.linalg.norm(P), np.finfo(float).tiny):
-        raise RiccatiError(f"{name}: solution is not positive semidefinite (min eig {min_eig:.3e})")
-    return P, Bs, Rc, info
+    if info.min_eig_p < -1e-10 * max(np.linalg.norm(P), np.finfo(float).tiny):
+        return f"{name}: solution is not positive semidefinite (min eig {info.min_eig_p:.3e})"
+    return None
 
 
-def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL):
+def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method: str = "schur"):
     """Infinite-horizon LQR gain, ``u = -K x``.
 
     Minimises ``int x^T Q x + u^T R u dt`` for ``xdot = A x + B u``.
@@ -238,6 +402,8 @@ def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL):
         Input weight, symmetric ``> 0`` (seed Eq. 4: ``rho I``).
     residual_tol : float, optional
         Bound on the normalised residual (default ``1e-10``).
+    method : {"schur", "scipy", "slycot"}, optional
+        The initial solve (see :func:`care`); every method gets the same refinement and checks.
 
     Returns
     -------
@@ -254,13 +420,13 @@ def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL):
     RiccatiError
         When the solution fails its residual, stability or definiteness check.
     """
-    P, Bs, Rc, info = care(A, B, Q, R, residual_tol=residual_tol, name="lqr")
+    P, Bs, Rc, info = care(A, B, Q, R, residual_tol=residual_tol, name="lqr", method=method)
     # K = R^-1 B^T P = Rc^-T (Bs^T P)
     K = sla.solve_triangular(Rc.T, Bs.T @ P, lower=False)
     return K, P, info
 
 
-def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL):
+def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method: str = "schur"):
     """Steady-state Kalman filter gain (the dual of :func:`lqr`).
 
     For ``xdot = A x + Bw w``, ``y = C x + v``, ``E{w w^T} = W``, ``E{v v^T} = V``.
@@ -274,6 +440,10 @@ def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL):
         Process-noise intensity, ``>= 0`` (seed Eq. 7: ``I``).
     V : array_like, shape (p, p) or scalar
         Sensor-noise intensity, ``> 0`` (seed Eq. 7: ``theta I``).
+    residual_tol : float, optional
+        Bound on the normalised residual (default ``1e-10``).
+    method : {"schur", "scipy", "slycot"}, optional
+        The initial solve (see :func:`care`).
 
     Returns
     -------
@@ -292,6 +462,8 @@ def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL):
     if W.shape != (Bw.shape[1], Bw.shape[1]):
         raise ValueError(f"W must have shape ({Bw.shape[1]}, {Bw.shape[1]}), got {W.shape}")
     Qf = Bw @ W @ Bw.T
-    S, Cs, Vc, info = care(A.T, C.T, 0.5 * (Qf + Qf.T), V, residual_tol=residual_tol, name="kalman")
+    S, Cs, Vc, info = care(
+        A.T, C.T, 0.5 * (Qf + Qf.T), V, residual_tol=residual_tol, name="kalman", method=method
+    )
     L = sla.solve_triangular(Vc.T, Cs.T @ S, lower=False).T
     return L, S, info
