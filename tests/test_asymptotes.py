@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
+from gncrepro.linsys import log_sweep
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import kalman, lqr, single_mode
 from gncrepro.models import modal_model
 from gncrepro.studies import asymptotes as st
-from gncrepro.studies.root_locus import log_sweep
 
 
 def _rel(a, b):

@@ -8,9 +8,10 @@ import pytest
 from gncrepro.figures.root_locus import plot_root_locus
 from gncrepro.figures.style import save_svg
 from gncrepro.io import read_json, to_jsonable, write_json
+from gncrepro.linsys import log_sweep
 from gncrepro.models import modal_model
 from gncrepro.report import build_report, sci
-from gncrepro.studies.root_locus import log_sweep, single_mode_root_locus
+from gncrepro.studies.root_locus import single_mode_root_locus
 
 
 @pytest.fixture(scope="module")

@@ -2,9 +2,9 @@
 
 from gncrepro.io import read_json, write_json
 from gncrepro.joblog import job_log
+from gncrepro.linsys import log_sweep
 from gncrepro.models.modal import model_from_dict
 from gncrepro.studies.riccati_check import riccati_check
-from gncrepro.studies.root_locus import log_sweep
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 with job_log(sm.log[0], f"riccati_check {sm.wildcards.plant}"):

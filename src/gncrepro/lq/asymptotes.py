@@ -25,6 +25,7 @@ __all__ = [
     "expensive_gain_damped",
     "expensive_gain_undamped",
     "expensive_gain_uniform",
+    "single_mode_asymptotic_gains",
     "crossover_parameter",
     "hankel_singular_values",
     "hankel_singular_values_asymptotic",
@@ -171,6 +172,36 @@ def expensive_gain_uniform(model: ModalModel, rho: float) -> np.ndarray:
         K[:, 2 * i + 1] = b * vel / nb2
         K[:, 2 * i] = b * cq2[i] / (2 * w**2 * rho)
     return K
+
+
+def single_mode_asymptotic_gains(omega, zeta, b, c_q, c_qd, rho):
+    """Eq. 11, Eq. 14 and the uniform gain of one mode, vectorised over ``rho`` (u = -K x).
+
+    Parameters
+    ----------
+    omega, zeta, b, c_q, c_qd : float
+        The mode (rad/s, damping ratio), its input coefficient and its performance-output
+        position / velocity coefficients.
+    rho : array_like, shape (nr,)
+
+    Returns
+    -------
+    k11, k14, ku : ndarray, shape (nr, 2)
+        ``[K_q, K_qdot]`` of Eq. 11 (MacMartin, undamped), Eq. 14 (``nan`` for ``zeta = 0``)
+        and :func:`expensive_gain_uniform` (written out for one mode).
+    """
+    w, z, cq, cd = omega, zeta, c_q, c_qd
+    s = cq**2 / w**2 + cd**2
+    rho = np.atleast_1d(np.asarray(rho, dtype=float))
+    beta = b**2 / rho
+    k11 = np.stack([np.zeros_like(rho), np.sign(b) * np.sqrt(s / rho)], axis=-1)
+    if z > 0:
+        k14 = np.stack([np.zeros_like(rho), b * s / (4 * z * w * rho)], axis=-1)
+    else:
+        k14 = np.full((rho.size, 2), np.nan)
+    vel = beta * s / (np.sqrt((2 * z * w) ** 2 + beta * s) + 2 * z * w) / b
+    ku = np.stack([b * cq**2 / (2 * w**2 * rho), vel], axis=-1)
+    return k11, k14, ku
 
 
 def hankel_singular_values(model: ModalModel) -> np.ndarray:

@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from gncrepro.linsys import fit_slope, log_sweep, no_rhp_zero, rel_error, siso_zeros
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import single_mode
 from gncrepro.lq.riccati import RiccatiError, kalman, lqr
 from gncrepro.models.modal import ModalModel
-from gncrepro.studies.root_locus import fit_slope
 
 __all__ = [
     "expensive_gain_sweep",
@@ -38,29 +38,9 @@ def _single(model: ModalModel):
     )
 
 
-def _asymptotic_gains(w, z, b, cq, cd, rho):
-    """Eq. 11, Eq. 14 and the uniform approximation for one mode, vectorised over rho.
-
-    Returns arrays of shape (len(rho), 2): [K_q, K_qdot] (u = -K x).
-    """
-    s = cq**2 / w**2 + cd**2
-    rho = np.asarray(rho, dtype=float)
-    beta = b**2 / rho
-    k11 = np.stack([np.zeros_like(rho), np.sign(b) * np.sqrt(s / rho)], axis=-1)
-    if z > 0:
-        k14 = np.stack([np.zeros_like(rho), b * s / (4 * z * w * rho)], axis=-1)
-    else:
-        k14 = np.full((rho.size, 2), np.nan)
-    vel = beta * s / (np.sqrt((2 * z * w) ** 2 + beta * s) + 2 * z * w) / b
-    ku = np.stack([b * cq**2 / (2 * w**2 * rho), vel], axis=-1)
-    return k11, k14, ku
-
-
 def _errors(K, Kref):
     """Gain-vector relative error and velocity-gain relative error, shape (len,)."""
-    vec = np.linalg.norm(K - Kref, axis=-1) / np.linalg.norm(Kref, axis=-1)
-    vel = np.abs(K[..., 1] - Kref[..., 1]) / np.abs(Kref[..., 1])
-    return vec, vel
+    return rel_error(K, Kref, axis=-1), rel_error(K[..., 1], Kref[..., 1], axis=())
 
 
 def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
@@ -102,7 +82,7 @@ def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
         s = cq**2 / w**2 + cd**2
         with np.errstate(divide="ignore"):
             out["kappa"][i] = abs(b) * np.sqrt(s) / (2 * z * w * np.sqrt(rhos))
-        k11, k14, ku = _asymptotic_gains(w, z, b, cq, cd, rhos)
+        k11, k14, ku = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
         out["err_eq11_vec"][i], out["err_eq11_vel"][i] = _errors(k11, K)
         out["err_uniform_vec"][i], out["err_uniform_vel"][i] = _errors(ku, K)
         if z > 0:
@@ -228,7 +208,7 @@ def damping_readings(models: list[ModalModel], rhos, zeta_grid, zeta_light: floa
                 K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
                 a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
                 zcl = a1 / (2 * np.sqrt(a0))
-                k11, k14, _ = _asymptotic_gains(w, z, b, cq, cd, rhos)
+                k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
                 e = _errors(k11 if z == 0 else k14, K)[0 if err == "vec" else 1]
                 hi = _range_below(zcl, e)
                 store.append({"plant": m.name, "lo": float(zcl[0]), "hi": hi})
@@ -249,7 +229,7 @@ def damping_readings(models: list[ModalModel], rhos, zeta_grid, zeta_light: floa
             e14 = np.zeros((rhos.size, zeta_grid.size))
             for j, z in enumerate(zeta_grid):
                 K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-                k11, k14, _ = _asymptotic_gains(w, z, b, cq, cd, rhos)
+                k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
                 e11[:, j] = _errors(k11, K)[0 if err == "vec" else 1]
                 e14[:, j] = _errors(k14, K)[0 if err == "vec" else 1] if z > 0 else np.inf
             # A: the widest damping range [0, hi] with Eq. 11 accurate, over rho
@@ -502,27 +482,6 @@ def cheap_control_study(model: ModalModel, rhos) -> dict:
     return out
 
 
-def siso_zeros(A, B, C):
-    """Finite zeros of ``C (sI - A)^-1 B`` for one input and one output (empty otherwise)."""
-    if B.shape[1] != 1 or C.shape[0] != 1:
-        return np.zeros(0, dtype=complex)
-    import warnings
-
-    from scipy.signal import BadCoefficients, ss2zpk
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", BadCoefficients)
-        z, _, _ = ss2zpk(A, B, C, np.zeros((1, 1)))
-    return np.asarray(z, dtype=complex)
-
-
-def no_rhp_zero(zeros) -> bool:
-    """No zero in the open right half-plane (relative tolerance for rounding; s = 0 allowed)."""
-    z = np.asarray(zeros, dtype=complex)
-    scale = max(1.0, float(np.max(np.abs(z)))) if z.size else 1.0
-    return bool(np.all(z.real <= 1e-9 * scale))
-
-
 def low_noise_study(model: ModalModel, thetas) -> dict:
     """Study 6: sqrt(theta) H vs +-Bw (Eq. 17) as theta -> 0, and the fitted rate of ||H||.
 
@@ -597,8 +556,6 @@ def low_noise_study(model: ModalModel, thetas) -> dict:
 
 
 def _sweep_grid(r: dict) -> np.ndarray:
-    from gncrepro.studies.root_locus import log_sweep
-
     return log_sweep(r["min"], r["max"], r["points_per_decade"])
 
 

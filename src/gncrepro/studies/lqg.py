@@ -8,11 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from gncrepro.linsys import fit_slope, no_rhp_zero, rel_error, siso_zeros
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import lqg
 from gncrepro.models.modal import ModalModel, modal_model
-from gncrepro.studies.asymptotes import no_rhp_zero, siso_zeros
-from gncrepro.studies.root_locus import fit_slope
 
 __all__ = ["mode_dense_grid", "bode_study", "selection_study", "loop_margins", "eq27_response"]
 
@@ -91,10 +90,6 @@ def _design(model, rho, theta, omega, g):
     return F, H, K18, K24, L
 
 
-def _rel(a, b):
-    return np.abs(a - b) / np.abs(b)
-
-
 def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     """Study 1, 2 and 4 for one plant.
 
@@ -133,11 +128,11 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             F_lqg = lqg.lqg_gains(model, d["rho"], d["theta"])[0]
             Ka25 = lqg.low_gain_asymptote(model, F_lqg, omega, form="eq25")
             out["low_eq25_err_db"] = 20 * np.log10(np.abs(Ka25) / np.abs(K18))
-            out["low_eq25_median_error"] = float(np.median(_rel(Ka25, K18)))
+            out["low_eq25_median_error"] = float(np.median(rel_error(Ka25, K18, axis=())))
             out["low_eq28_err_db"] = 20 * np.log10(np.abs(Ka28) / np.abs(K18))
         else:
             Ka = lqg.high_gain_asymptote(model, d["rho"], d["theta"], omega)
-        err = _rel(Ka, K18)
+        err = rel_error(Ka, K18, axis=())
         above = omega > wc if np.isfinite(wc) else np.zeros_like(omega, bool)
         below = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
         cl = lqg.closed_loop_performance(g, K18)
@@ -148,7 +143,7 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             "K": K18,
             "K_eq24": K24,
             "K_asym": Ka,
-            "identity_error": float(np.max(_rel(K24, K18))),
+            "identity_error": float(np.max(rel_error(K24, K18, axis=()))),
             "err_db": 20 * np.log10(np.abs(Ka) / np.abs(K18)),
             "phase_deg": np.degrees(np.angle(K18)),
             "phase_asym_deg": np.degrees(np.angle(Ka)),
@@ -184,18 +179,19 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     # Eq. 27 (dominant-mode form precursor) against Eq. 26, with the product's indices
     F14 = asy.expensive_gain_damped(model, low["rho"])
     k26 = lqg.low_gain_asymptote(model, F14, omega)
-    out["eq27_error"] = float(np.max(_rel(eq27_response(model, F14, omega), k26)))
+    out["eq27_error"] = float(np.max(rel_error(eq27_response(model, F14, omega), k26, axis=())))
     out["eq27_as_printed_error"] = float(
-        np.median(_rel(eq27_response(model, F14, omega, as_printed=True), k26))
+        np.median(rel_error(eq27_response(model, F14, omega, as_printed=True), k26, axis=()))
     )
     rng = np.random.default_rng(1)
     F = rng.normal(size=(1, model.n_states))
     H = rng.normal(size=(model.n_states, 1))
     out["identity_error_random_gains"] = float(
         np.max(
-            _rel(
+            rel_error(
                 lqg.siso_compensator_form(model, F, H, omega),
                 lqg.compensator_response(model, F, H, omega),
+                axis=(),
             )
         )
     )
@@ -207,12 +203,12 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
         Ka = lqg.low_gain_asymptote(model, asy.expensive_gain_damped(model, 1.0 / w), omega)
         wc = _crossover(omega, L)
         sel = omega > wc if np.isfinite(wc) else np.ones_like(omega, bool)
-        conv_low.append(float(np.median(_rel(Ka, K18)[sel])))
+        conv_low.append(float(np.median(rel_error(Ka, K18, axis=())[sel])))
         F, H, K18, _, L = _design(model, w, w, omega, g)
         Ka = lqg.high_gain_asymptote(model, w, w, omega)
         wc = _crossover(omega, L)
         sel = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
-        conv_high.append(float(np.median(_rel(Ka, K18)[sel])))
+        conv_high.append(float(np.median(rel_error(Ka, K18, axis=())[sel])))
     out["convergence"] = {
         "weight": sweep,
         "low_gain_error": conv_low,

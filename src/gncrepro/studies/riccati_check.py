@@ -14,15 +14,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from gncrepro.linsys import rel_error as _rel
 from gncrepro.lq import single_mode
 from gncrepro.lq.riccati import kalman, lqr
 from gncrepro.models.modal import ModalModel
 
 __all__ = ["riccati_check"]
-
-
-def _rel(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.linalg.norm(np.ravel(a) - np.ravel(b)) / np.linalg.norm(np.ravel(b)))
 
 
 def riccati_check(

@@ -22,17 +22,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from gncrepro.linsys import fit_slope
 from gncrepro.lq import single_mode
 from gncrepro.lq.riccati import lqr
 from gncrepro.models.modal import ModalModel
 
-__all__ = ["log_sweep", "match_poles", "single_mode_root_locus", "fit_slope"]
-
-
-def log_sweep(lo: float, hi: float, points_per_decade: int) -> np.ndarray:
-    """Logarithmic grid from ``lo`` to ``hi`` (both included), ``points_per_decade`` per decade."""
-    n = int(round(np.log10(hi / lo) * points_per_decade)) + 1
-    return np.logspace(np.log10(lo), np.log10(hi), max(n, 2))
+__all__ = ["match_poles", "single_mode_root_locus"]
 
 
 def match_poles(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, float]:
@@ -40,11 +35,6 @@ def match_poles(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, float]:
     d_same = max(abs(p[0] - q[0]), abs(p[1] - q[1]))
     d_swap = max(abs(p[1] - q[0]), abs(p[0] - q[1]))
     return (p, d_same) if d_same <= d_swap else (p[::-1], d_swap)
-
-
-def fit_slope(x: np.ndarray, y: np.ndarray) -> float:
-    """Least-squares slope of ``log10 y`` against ``log10 x``."""
-    return float(np.polyfit(np.log10(x), np.log10(y), 1)[0])
 
 
 def _mode_parameters(model: ModalModel) -> dict[str, float]:
