@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
+from gncrepro.lq.lyapunov import SchurLyapunov
 from gncrepro.models.modal import ModalModel
 
 __all__ = [
@@ -25,6 +26,9 @@ __all__ = [
     "expensive_gain_damped",
     "expensive_gain_undamped",
     "expensive_gain_uniform",
+    "expensive_weight",
+    "modal_gain_error",
+    "pair_hankel_values",
     "single_mode_asymptotic_gains",
     "crossover_parameter",
     "hankel_singular_values",
@@ -41,13 +45,17 @@ def mode_energy(model: ModalModel) -> np.ndarray:
 
 
 def observability_gramian(A, C) -> np.ndarray:
-    """``P1`` of seed Eq. 12: ``A^T P1 + P1 A + C^T C = 0`` (A stable), shape (n, n)."""
+    """``P1`` of seed Eq. 12: ``A^T P1 + P1 A + C^T C = 0`` (A stable), shape (n, n).
+
+    Solved by :func:`gncrepro.lq.lyapunov.solve_lyapunov` (Bartels-Stewart with a recursive
+    triangular stage: 400 states in tens of milliseconds for a modal ``A``).
+    """
     A = np.asarray(A, dtype=float)
     C = np.atleast_2d(np.asarray(C, dtype=float))
-    if np.max(np.linalg.eigvals(A).real) >= 0:
+    lyap = SchurLyapunov(A.T)
+    if np.max(lyap.eigenvalues_real_part) >= 0:
         raise ValueError("A must be asymptotically stable (every mode damped) for a gramian")
-    P = sla.solve_continuous_lyapunov(A.T, -C.T @ C)
-    return 0.5 * (P + P.T)
+    return lyap.solve(-C.T @ C)
 
 
 def controllability_gramian(A, B) -> np.ndarray:
@@ -90,9 +98,14 @@ def expensive_gain_damped(model: ModalModel, rho: float) -> np.ndarray:
     """Seed Eq. 14 as ``K`` (u = -K x): velocity feedback only, shape (inputs, states).
 
     ``K_qdot_i = b_u_i s_i / (4 zeta_i omega_i rho)``, ``K_q_i = 0``; i.e. ``K = B^T P1 / rho``
-    with ``P1`` of Eq. 13.  The seed's printed ``F_qdot_i`` is ``-K_qdot_i``.
+    with ``P1`` of Eq. 13 (evaluated entry by entry: ``O(modes x inputs)`` work, no matrix).
+    The seed's printed ``F_qdot_i`` is ``-K_qdot_i``.
     """
-    return model.Bu.T @ gramian_block_diagonal(model) / rho
+    if np.any(model.zeta <= 0):
+        raise ValueError("Eq. 14 needs every mode damped (zeta > 0)")
+    K = np.zeros((model.b_u.shape[1], model.n_states))
+    K[:, 1::2] = model.b_u.T * (mode_energy(model) / (4 * model.zeta * model.omega * rho))
+    return K
 
 
 def expensive_gain_undamped(model: ModalModel, rho: float) -> np.ndarray:
@@ -125,6 +138,50 @@ def expensive_gain_undamped(model: ModalModel, rho: float) -> np.ndarray:
             continue
         K += np.sqrt(max(np.real(v.conj() @ Q @ v), 0.0)) * np.outer(wB.conj() / nb, w.conj())
     return np.real(K) / np.sqrt(rho)
+
+
+def expensive_weight(model: ModalModel, kappa: float) -> float:
+    """The ``rho`` at which the largest crossover parameter of the modes equals ``kappa``.
+
+    ``rho = max_i (|b_i| sqrt(s_i) / (2 zeta_i omega_i kappa))^2`` (see
+    :func:`crossover_parameter`): every mode then has ``kappa_i <= kappa``, the regime of Eq. 14
+    for ``kappa << 1`` (isolated-mode error ``kappa_i^2 / 4``).
+    """
+    if not kappa > 0:
+        raise ValueError(f"kappa must be > 0, got {kappa!r}")
+    return float(np.max(crossover_parameter(model, 1.0)) ** 2 / kappa**2)
+
+
+def modal_gain_error(K, K_ref, states: str = "velocity") -> np.ndarray:
+    """Per-mode relative error of a gain's velocity (or position) columns, shape (modes,).
+
+    ``||K[:, j] - K_ref[:, j]|| / ||K_ref[:, j]||`` with ``j = 2 i + 1`` (velocity of mode ``i``)
+    or ``j = 2 i`` (position).  ``K`` and ``K_ref`` of shape (inputs, 2 modes) (an LQR gain) or
+    their transposes' shape (2 modes, sensors) (a Kalman gain: rows instead of columns).
+    """
+    K = np.atleast_2d(np.asarray(K, dtype=float))
+    K_ref = np.atleast_2d(np.asarray(K_ref, dtype=float))
+    if K.shape != K_ref.shape:
+        raise ValueError(f"K and K_ref must have the same shape, got {K.shape}, {K_ref.shape}")
+    first = {"velocity": 1, "position": 0}[states]
+    if K.shape[0] > K.shape[1]:  # a Kalman gain (states, sensors)
+        K, K_ref = K.T, K_ref.T
+    d = np.linalg.norm(K[:, first::2] - K_ref[:, first::2], axis=0)
+    return d / np.linalg.norm(K_ref[:, first::2], axis=0)
+
+
+def pair_hankel_values(exact, eq15) -> np.ndarray:
+    """The mean of the two exact Hankel singular values paired with each mode, shape (modes,).
+
+    A lightly damped mode contributes two nearly equal values; ranked pairs of the descending
+    ``exact`` (2 modes,) are matched to the modes in the order of their Eq. 15 values (modes,).
+    """
+    exact = np.sort(np.asarray(exact, dtype=float))[::-1]
+    eq15 = np.asarray(eq15, dtype=float)
+    pair_mean = np.zeros(eq15.size)
+    for k, i in enumerate(np.argsort(eq15)[::-1]):
+        pair_mean[i] = 0.5 * (exact[2 * k] + exact[2 * k + 1])
+    return pair_mean
 
 
 def crossover_parameter(model: ModalModel, rho) -> np.ndarray:

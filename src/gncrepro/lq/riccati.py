@@ -18,18 +18,20 @@ How a solve is made trustworthy
 1. The input weight is scaled out: with ``R = G G^T`` (Cholesky), ``Bs = B G^-T`` and the
    problem is solved with ``R = I`` (for ``R = rho I`` this is ``B / sqrt(rho)``).
 2. An initial solution ``P0`` from the stable invariant subspace of the Hamiltonian
-   ``H = [[A, -Bs Bs^T], [-Q, -A^T]]`` (Laub's Schur method): ``H`` is first balanced by a
+   ``H = [[A, -Bs Bs^T], [-Q, -A^T]]`` (Laub's Schur method).  ``H`` is first balanced by a
    symplectic diagonal similarity ``diag(D, D^-1)`` (Benner's recipe: the diagonal of a
    balancing of ``|H|``, made symplectic by taking the geometric mean of each state's two
-   scalings, rounded to powers of two so that it is exact), then one ordered real Schur
-   decomposition ``H = Z T Z^T`` with the ``n`` stable eigenvalues first gives
-   ``P0 = D (Z21 Z11^-1) D``.  This is the floor of the dense method: its cost is that of one
-   ordered Schur decomposition of a ``2n x 2n`` matrix (scipy's ``solve_continuous_are`` works
-   on the ``(2n + m)`` extended pencil with QZ, which was measured 3-6x slower at 200-400
-   states and less accurate on stiff structural models).  When the Schur path cannot separate
-   the stable subspace (``Z11`` singular, too few stable eigenvalues, ``Z11^T Z21`` not
-   symmetric) or its refined solution fails a check below, scipy's balanced QZ solver
-   (``method="scipy"``) is tried instead and ``info.method`` says so.
+   scalings, rounded to powers of two so that it is exact); one ordered real Schur
+   decomposition ``H = Z T Z^T`` with the ``n`` stable eigenvalues first then gives
+   ``P0 = D (Z21 Z11^-1) D``.  The refinement (step 3) stays in the balanced coordinates,
+   where the closed loop's Schur form is far less non-normal.  This is the floor of the
+   dense method: its cost is that of one ordered Schur decomposition of a ``2n x 2n``
+   matrix.  scipy's ``solve_continuous_are`` works on the ``(2n + m)`` extended pencil with
+   QZ, measured 3-6x slower at 200-400 states and less accurate on stiff structural models.
+   When the Schur path cannot separate the stable subspace (``Z11`` singular, too few stable
+   eigenvalues, ``Z11^T Z21`` not symmetric) or its refined solution fails a check below,
+   scipy's balanced QZ solver (``method="scipy"``) is tried instead and ``info.method`` says
+   so.
 3. Two refinement steps in defect-correction form: solve
    ``(A - G P)^T dP + dP (A - G P) = -Res(P)`` (Bartels-Stewart on the real Schur form of
    the closed loop, :mod:`gncrepro.lq.lyapunov`) and set ``P <- P + dP``.  The first is a
@@ -43,7 +45,10 @@ How a solve is made trustworthy
 4. The normalised residual ``||Res||_F / (||Q|| + 2 ||A|| ||P|| + ||P Bs Bs^T P||)`` (a
    backward-error measure, invariant under scaling of ``Q`` and of ``A``), the closed-loop
    spectral abscissa and the smallest eigenvalue of ``P`` are checked; a :class:`RiccatiError`
-   is raised past the bounds instead of returning a wrong answer.  The same checks are applied
+   is raised past the bounds instead of returning a wrong answer.  So is a solution whose
+   last refinement step (the a-posteriori error estimate ``info.correction``) exceeds
+   ``correction_tol``: a small residual alone does not certify ``P`` when the closed loop is
+   nearly marginal.  The same checks are applied
    to whichever method produced ``P0`` (``method="slycot"`` uses SLICOT's ``sb02md`` through
    slycot when it is installed: it is not a dependency; the benchmark compares it).
 """
@@ -65,19 +70,25 @@ __all__ = [
     "lqr",
     "kalman",
     "DEFAULT_RESIDUAL_TOL",
+    "DEFAULT_CORRECTION_TOL",
     "NEWTON_STEPS",
     "METHODS",
     "AXIS_TOL",
+    "check_solution",
 ]
 
 #: Default bound on the normalised residual (see module docstring).
 DEFAULT_RESIDUAL_TOL = 1e-10
+#: Default bound on ``info.correction``, the a-posteriori estimate of the solution's relative
+#: error: past it the problem is too ill-conditioned for six correct digits (closed-loop poles
+#: within rounding distance of the imaginary axis) and the solve is refused with the estimate.
+DEFAULT_CORRECTION_TOL = 1e-6
 #: Most Newton refinement steps after the initial solve.
 NEWTON_STEPS = 2
 #: An eigenvalue whose real part is below ``AXIS_TOL * ||H||_1`` (Hamiltonian) or
 #: ``AXIS_TOL * ||A - G P||_1`` (closed loop) counts as on the imaginary axis: it cannot be
-#: told from rounding (100 eps), so stability there is not certified.
-AXIS_TOL = 100 * np.finfo(float).eps
+#: told from rounding (10 eps), so stability there is not certified.
+AXIS_TOL = 10 * np.finfo(float).eps
 #: Methods for the initial solution (see the module docstring).
 METHODS = ("schur", "scipy", "slycot")
 
@@ -104,7 +115,13 @@ class RiccatiInfo:
     method : str
         Which method produced the initial solution: ``"schur"`` (the Hamiltonian Schur path),
         ``"scipy"`` (scipy's balanced QZ solver, asked for or as the fallback of a failed
-        Schur path), or ``"slycot"``.
+        Schur path), ``"slycot"``, or ``"given"`` (:func:`check_solution`).
+    correction : float
+        ``||dP||_F / ||P||_F`` of the last refinement step (in the balanced coordinates of
+        the solve): an a-posteriori estimate of the relative error of the solution before that
+        step (Newton's correction is the error to
+        first order), so the returned ``P`` is at least this accurate.  ``nan`` if no step was
+        kept.
     spectral_abscissa : float
         ``max Re eig(A - G P)``; must be < 0.
     min_eig_p : float
@@ -118,6 +135,7 @@ class RiccatiInfo:
     spectral_abscissa: float
     min_eig_p: float
     method: str = "schur"
+    correction: float = float("nan")
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -175,12 +193,16 @@ def _symplectic_scaling(A, G, Q) -> np.ndarray:
     return 2.0 ** np.round((np.log2(sca[n:]) - np.log2(sca[:n])) / 2.0)
 
 
+def _balanced(A, Bs, Q, d):
+    """The problem in the coordinates ``x_b = D x``: ``(D A D^-1, D Bs, D^-1 Q D^-1)``, whose
+    solution is ``P_b = D^-1 P D^-1`` (``d`` is the diagonal of ``D``, shape (n,))."""
+    return A * (d[:, None] / d[None, :]), d[:, None] * Bs, Q / d[:, None] / d[None, :]
+
+
 def _initial_schur(A, G, Q) -> np.ndarray:
-    """``P0`` from one ordered real Schur decomposition of the balanced Hamiltonian."""
+    """``P0`` from one ordered real Schur decomposition of the Hamiltonian (already balanced)."""
     n = A.shape[0]
-    d = _symplectic_scaling(A, G, Q)
-    Ab = A * (d[:, None] / d[None, :])  # D A D^-1
-    H = np.block([[Ab, -(d[:, None] * G * d[None, :])], [-(Q / d[:, None] / d[None, :]), -Ab.T]])
+    H = np.block([[A, -G], [-Q, -A.T]])
     h_norm = np.linalg.norm(H, 1)
     T, Z, sdim = sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
     # LAPACK's standardised real Schur form has equal diagonal entries in each 2x2 block, so
@@ -210,7 +232,7 @@ def _initial_schur(A, G, Q) -> np.ndarray:
             f"Z11^T Z21 is not symmetric (asymmetry {asym:.1e}): the subspace is unreliable"
         )
     X = sla.lu_solve((lu, piv), Z21.T, trans=1, check_finite=False).T  # X Z11 = Z21
-    return d[:, None] * (0.5 * (X + X.T)) * d[None, :]
+    return 0.5 * (X + X.T)
 
 
 def _initial_scipy(A, Bs, Q) -> np.ndarray:
@@ -232,8 +254,8 @@ def _initial_slycot(A, G, Q) -> np.ndarray:
     return X
 
 
-def _refine(A, Bs, Q, P0):
-    """``NEWTON_STEPS`` refinement steps; returns ``(P, steps, r0, r, r_p)``.
+def _refine(A, Bs, Q, P0, max_steps: int = NEWTON_STEPS):
+    """``max_steps`` refinement steps; returns ``(P, steps, r0, r, r_p, correction)``.
 
     Step 1 is a Newton step about ``P0``; later steps reuse its closed-loop Schur form (a chord
     step: the corrections after the first are at rounding level, so the difference between
@@ -243,23 +265,55 @@ def _refine(A, Bs, Q, P0):
     after one step is still 1.8e-12 off at residual 8e-17, after two 5e-22).
     """
     res, r0, r_p = _residual_matrix(A, Bs, Q, P0)
-    P, r, steps = P0, r0, 0
+    P, r, steps, correction = P0, r0, 0, float("nan")
     lyap = None
-    for _ in range(NEWTON_STEPS):
+    for _ in range(max_steps):
         # (A - G P)^T dP + dP (A - G P) = -Res(P): the right-hand side is the (small) residual,
         # so the Lyapunov solver's relative error lands on dP, not on P.
         try:
             lyap = lyap or SchurLyapunov((A - Bs @ (Bs.T @ P)).T)
-            P1 = P + lyap.solve(-res)
+            dP = lyap.solve(-res)
         except (np.linalg.LinAlgError, ValueError):
             break
+        P1 = P + dP
         if not np.all(np.isfinite(P1)):
             break
         res1, r1, r1_p = _residual_matrix(A, Bs, Q, P1)
         if r1 > 10.0 * max(r, np.finfo(float).eps):
             break
         P, res, r, r_p, steps = P1, res1, r1, r1_p, steps + 1
-    return P, steps, r0, r, r_p
+        correction = float(np.linalg.norm(dP) / max(np.linalg.norm(P), np.finfo(float).tiny))
+    return P, steps, r0, r, r_p, correction
+
+
+def _validated(A, B, Q, R):
+    """Checked float arrays ``(A, Bs, Q, Rc)``: ``Bs = B Rc^-T`` with ``R = Rc Rc^T``."""
+    A = _as_matrix("A", A)
+    n = A.shape[0]
+    _check_square("A", A, n)
+    B = _as_matrix("B", B)
+    if B.shape[0] != n:
+        raise ValueError(f"B must have {n} rows (the number of states), got shape {B.shape}")
+    m = B.shape[1]
+    Q = _as_matrix("Q", Q)
+    _check_square("Q", Q, n)
+    R = _as_matrix("R", R)
+    _check_square("R", R, m)
+    if not np.allclose(Q, Q.T, rtol=1e-12, atol=1e-14 * max(1.0, np.abs(Q).max())):
+        raise ValueError("Q must be symmetric")
+    if not np.allclose(R, R.T, rtol=1e-12, atol=0.0):
+        raise ValueError("R must be symmetric")
+    Q = 0.5 * (Q + Q.T)
+    R = 0.5 * (R + R.T)
+    qmin = np.linalg.eigvalsh(Q).min() if n else 0.0
+    if qmin < -1e-12 * max(1.0, np.abs(Q).max()):
+        raise ValueError(f"Q must be positive semidefinite, smallest eigenvalue {qmin:.3e}")
+    try:
+        Rc = np.linalg.cholesky(R)
+    except np.linalg.LinAlgError as exc:
+        raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)") from exc
+    Bs = sla.solve_triangular(Rc, B.T, lower=True).T  # B Rc^-T
+    return A, Bs, Q, Rc
 
 
 def care(
@@ -269,6 +323,7 @@ def care(
     R,
     *,
     residual_tol: float = DEFAULT_RESIDUAL_TOL,
+    correction_tol: float = DEFAULT_CORRECTION_TOL,
     name: str = "lqr",
     method: str = "schur",
 ):
@@ -284,6 +339,8 @@ def care(
         Symmetric, ``> 0``.
     residual_tol : float
         Bound on the normalised residual; larger raises :class:`RiccatiError`.
+    correction_tol : float
+        Bound on ``info.correction`` (the estimated relative error of ``P``); larger raises.
     name : str
         Used in error messages ("lqr" or "kalman").
     method : {"schur", "scipy", "slycot"}
@@ -310,67 +367,122 @@ def care(
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
-    A = _as_matrix("A", A)
-    n = A.shape[0]
-    _check_square("A", A, n)
-    B = _as_matrix("B", B)
-    if B.shape[0] != n:
-        raise ValueError(f"B must have {n} rows (the number of states), got shape {B.shape}")
-    m = B.shape[1]
-    Q = _as_matrix("Q", Q)
-    _check_square("Q", Q, n)
-    R = _as_matrix("R", R)
-    _check_square("R", R, m)
-    if not np.allclose(Q, Q.T, rtol=1e-12, atol=1e-14 * max(1.0, np.abs(Q).max())):
-        raise ValueError("Q must be symmetric")
-    if not np.allclose(R, R.T, rtol=1e-12, atol=0.0):
-        raise ValueError("R must be symmetric")
-    Q = 0.5 * (Q + Q.T)
-    R = 0.5 * (R + R.T)
-    qmin = np.linalg.eigvalsh(Q).min() if n else 0.0
-    if qmin < -1e-12 * max(1.0, np.abs(Q).max()):
-        raise ValueError(f"Q must be positive semidefinite, smallest eigenvalue {qmin:.3e}")
-    try:
-        Rc = np.linalg.cholesky(R)
-    except np.linalg.LinAlgError as exc:
-        raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)") from exc
-    Bs = sla.solve_triangular(Rc, B.T, lower=True).T  # B Rc^-T
+    A, Bs, Q, Rc = _validated(A, B, Q, R)
     G = Bs @ Bs.T
+    # Everything from the initial solve to the refinement happens in balanced coordinates
+    # (for a modal model about (omega q, qdot)): the closed loop's Schur form there is far less
+    # non-normal (a 200-mode beam's Kalman filter: ||T|| 7.6e9 unbalanced), which the Lyapunov
+    # steps need.  The checks are made on the caller's problem.
+    d = _symplectic_scaling(A, G, Q)
+    dd = d[:, None] * d[None, :]
+    Ab, Bsb, Qb = _balanced(A, Bs, Q, d)
     initial = {
-        "schur": lambda: _initial_schur(A, G, Q),
-        "scipy": lambda: _initial_scipy(A, Bs, Q),
-        "slycot": lambda: _initial_slycot(A, G, Q),
+        "schur": lambda: _initial_schur(Ab, Bsb @ Bsb.T, Qb),
+        "scipy": lambda: _initial_scipy(A, Bs, Q) / dd,
+        "slycot": lambda: _initial_slycot(A, G, Q) / dd,
     }
     failures = []
     for meth in ("schur", "scipy") if method == "schur" else (method,):
         try:
-            P0 = initial[meth]()
+            P0b = initial[meth]()
         except _InitialSolveFailed as exc:
             failures.append(f"{meth}: {exc}")
             continue
-        P0 = 0.5 * (P0 + P0.T)
-        P, steps, r_init, res, res_p = _refine(A, Bs, Q, P0)
-        Acl = A - Bs @ (Bs.T @ P)
-        abscissa = float(np.max(np.linalg.eigvals(Acl).real)) if n else -np.inf
-        margin = AXIS_TOL * np.linalg.norm(Acl, 1)
-        min_eig = float(np.linalg.eigvalsh(P).min()) if n else 0.0
-        info = RiccatiInfo(
-            float(res), float(res_p), float(r_init), steps, abscissa, min_eig, method=meth
-        )
-        problem = _failed_check(name, info, P, residual_tol, margin)
+        P0b = 0.5 * (P0b + P0b.T)
+        Pb, steps, _, _, _, corr = _refine(Ab, Bsb, Qb, P0b)
+        P = Pb * dd
+        _, r_init, _ = _residual_matrix(A, Bs, Q, P0b * dd)
+        _, res, res_p = _residual_matrix(A, Bs, Q, P)
+        info, margin = _info(A, Bs, P, res, res_p, r_init, steps, meth, corr)
+        problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
         if problem is None:
             return P, Bs, Rc, info
         failures.append(f"{meth}: {problem}")
-    if all("residual" in f or "positive semidefinite" in f for f in failures):
-        raise RiccatiError(failures[-1].split(": ", 1)[1])
+    checks = [f.split(": ", 1)[1] for f in failures if f.split(": ", 1)[1].startswith(name)]
+    if len(checks) == len(failures):  # every method solved, its solution failed a check
+        raise RiccatiError(checks[-1])
     raise RiccatiError(
-        f"{name}: no stabilizing Riccati solution found ({'; '.join(failures)}); check that the "
-        "system is stabilizable and that the weighted output detects every marginally stable mode"
+        f"{name}: no verified Riccati solution ({'; '.join(failures)}); check that the system "
+        "is stabilizable and that the weighted output detects every marginally stable mode"
     )
 
 
-def _failed_check(name, info, P, residual_tol, margin):
+def _info(A, Bs, P, res, res_p, r_init, steps, method, correction):
+    n = A.shape[0]
+    Acl = A - Bs @ (Bs.T @ P)
+    abscissa = float(np.max(np.linalg.eigvals(Acl).real)) if n else -np.inf
+    margin = AXIS_TOL * np.linalg.norm(Acl, 1)
+    min_eig = float(np.linalg.eigvalsh(P).min()) if n else 0.0
+    info = RiccatiInfo(
+        float(res), float(res_p), float(r_init), steps, abscissa, min_eig, method, correction
+    )
+    return info, margin
+
+
+def check_solution(
+    A,
+    B,
+    Q,
+    R,
+    P,
+    *,
+    residual_tol: float = DEFAULT_RESIDUAL_TOL,
+    correction_tol: float = DEFAULT_CORRECTION_TOL,
+    name: str = "lqr",
+) -> RiccatiInfo:
+    """Verify a stabilizing solution ``P`` of ``A^T P + P A + Q - P B R^-1 B^T P = 0`` from
+    anywhere (another library, a file), with the checks :func:`care` applies to its own.
+
+    The normalised residual alone does not certify ``P`` (a solution 20 % off in the gain was
+    seen with a residual of 1e-9 on a 50-mode beam); one Newton step from ``P`` estimates its
+    error to first order, and that estimate is bounded too.  ``P`` itself is not changed.
+
+    Parameters
+    ----------
+    A, B, Q, R : array_like
+        As :func:`care` (``R`` of shape (m, m) or scalar).
+    P : array_like, shape (n, n)
+        The solution to check.
+    residual_tol : float
+        Bound on the normalised residual.
+    correction_tol : float
+        Bound on ``||dP|| / ||P||`` of one Newton step from ``P`` (``info.correction``).
+    name : str
+        Used in error messages.
+
+    Returns
+    -------
+    RiccatiInfo
+        With ``method = "given"``; ``residual`` and ``residual_schur`` are ``P``'s own.
+
+    Raises
+    ------
+    RiccatiError
+        When ``P`` fails a check (the message names it).
+    """
+    A, Bs, Q, _ = _validated(A, B, Q, R)
+    P = _as_matrix("P", P)
+    _check_square("P", P, A.shape[0])
+    P = 0.5 * (P + P.T)
+    _, r, r_p = _residual_matrix(A, Bs, Q, P)
+    d = _symplectic_scaling(A, Bs @ Bs.T, Q)
+    *_, corr = _refine(*_balanced(A, Bs, Q, d), P / d[:, None] / d[None, :], max_steps=1)
+    info, margin = _info(A, Bs, P, r, r_p, r, 0, "given", corr)
+    problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
+    if problem is not None:
+        raise RiccatiError(problem)
+    return info
+
+
+def _failed_check(name, info, P, residual_tol, margin, correction_tol):
     """The first failed check of a refined solution, as a message (``None`` if all pass)."""
+    if not info.correction <= correction_tol:  # nan: no Newton step could be taken
+        return (
+            f"{name}: a Newton step from the solution changes it by {info.correction:.1e} "
+            f"relative (bound {correction_tol:.1e}): it is accurate to no more than that "
+            "(ill-conditioned: closed-loop poles within rounding of the imaginary axis, "
+            f"max Re {info.spectral_abscissa:.1e})"
+        )
     if not np.isfinite(info.residual) or info.residual > residual_tol:
         return (
             f"{name}: Riccati residual {info.residual:.2e} exceeds the bound {residual_tol:.1e} "
@@ -387,7 +499,16 @@ def _failed_check(name, info, P, residual_tol, margin):
     return None
 
 
-def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method: str = "schur"):
+def lqr(
+    A,
+    B,
+    Q,
+    R,
+    *,
+    residual_tol: float = DEFAULT_RESIDUAL_TOL,
+    correction_tol: float = DEFAULT_CORRECTION_TOL,
+    method: str = "schur",
+):
     """Infinite-horizon LQR gain, ``u = -K x``.
 
     Minimises ``int x^T Q x + u^T R u dt`` for ``xdot = A x + B u``.
@@ -402,6 +523,8 @@ def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method: str =
         Input weight, symmetric ``> 0`` (seed Eq. 4: ``rho I``).
     residual_tol : float, optional
         Bound on the normalised residual (default ``1e-10``).
+    correction_tol : float, optional
+        Bound on the estimated relative error of ``P`` (default ``1e-6``, see :func:`care`).
     method : {"schur", "scipy", "slycot"}, optional
         The initial solve (see :func:`care`); every method gets the same refinement and checks.
 
@@ -420,13 +543,32 @@ def lqr(A, B, Q, R, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method: str =
     RiccatiError
         When the solution fails its residual, stability or definiteness check.
     """
-    P, Bs, Rc, info = care(A, B, Q, R, residual_tol=residual_tol, name="lqr", method=method)
+    P, Bs, Rc, info = care(
+        A,
+        B,
+        Q,
+        R,
+        residual_tol=residual_tol,
+        correction_tol=correction_tol,
+        name="lqr",
+        method=method,
+    )
     # K = R^-1 B^T P = Rc^-T (Bs^T P)
     K = sla.solve_triangular(Rc.T, Bs.T @ P, lower=False)
     return K, P, info
 
 
-def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method: str = "schur"):
+def kalman(
+    A,
+    Bw,
+    C,
+    W,
+    V,
+    *,
+    residual_tol: float = DEFAULT_RESIDUAL_TOL,
+    correction_tol: float = DEFAULT_CORRECTION_TOL,
+    method: str = "schur",
+):
     """Steady-state Kalman filter gain (the dual of :func:`lqr`).
 
     For ``xdot = A x + Bw w``, ``y = C x + v``, ``E{w w^T} = W``, ``E{v v^T} = V``.
@@ -442,6 +584,8 @@ def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method
         Sensor-noise intensity, ``> 0`` (seed Eq. 7: ``theta I``).
     residual_tol : float, optional
         Bound on the normalised residual (default ``1e-10``).
+    correction_tol : float, optional
+        Bound on the estimated relative error of ``S`` (default ``1e-6``, see :func:`care`).
     method : {"schur", "scipy", "slycot"}, optional
         The initial solve (see :func:`care`).
 
@@ -463,7 +607,14 @@ def kalman(A, Bw, C, W, V, *, residual_tol: float = DEFAULT_RESIDUAL_TOL, method
         raise ValueError(f"W must have shape ({Bw.shape[1]}, {Bw.shape[1]}), got {W.shape}")
     Qf = Bw @ W @ Bw.T
     S, Cs, Vc, info = care(
-        A.T, C.T, 0.5 * (Qf + Qf.T), V, residual_tol=residual_tol, name="kalman", method=method
+        A.T,
+        C.T,
+        0.5 * (Qf + Qf.T),
+        V,
+        residual_tol=residual_tol,
+        correction_tol=correction_tol,
+        name="kalman",
+        method=method,
     )
     L = sla.solve_triangular(Vc.T, Cs.T @ S, lower=False).T
     return L, S, info

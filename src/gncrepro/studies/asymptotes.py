@@ -369,10 +369,8 @@ def hankel_study(model: ModalModel, rhos, factor: float = 2.0) -> dict:
     eq15 = asy.hankel_singular_values_asymptotic(model)
     # pair the exact values (two per lightly damped mode) with the modes by sorted order
     order15 = np.argsort(eq15)[::-1]
-    pair_mean = np.zeros(model.n_modes)
-    for k, i in enumerate(order15):
-        pair_mean[i] = 0.5 * (exact[2 * k] + exact[2 * k + 1])
-    rel = np.abs(eq15 - pair_mean) / pair_mean
+    pair_mean = asy.pair_hankel_values(exact, eq15)
+    rel = rel_error(eq15, pair_mean, axis=())
     rhos = np.sort(np.asarray(rhos, dtype=float))[::-1]
     Q = model.Cz.T @ model.Cz
     ol = np.array(

@@ -80,7 +80,9 @@ def riccati_check(
             kal_err[i, j] = _rel(L, single_mode.kalman_gain(w, z, bw, yq, yd, wt))
             residual[i, j] = max(info.residual, kinfo.residual)
             if compare_python_control:
-                Kc, _, _ = control.lqr(m.A, m.Bu, Q, np.array([[wt]]))
+                # method="scipy": what control.lqr does without slycot (the pipeline's
+                # environment), and the same whether or not slycot is installed.
+                Kc, _, _ = control.lqr(m.A, m.Bu, Q, np.array([[wt]]), method="scipy")
                 pc_err[i, j] = _rel(np.asarray(Kc), single_mode.lqr_gain(w, z, b, cq, cd, wt))
     summary = {
         "max_gain_error": float(gain_err.max()),
