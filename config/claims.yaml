@@ -538,6 +538,100 @@
   tolerance: 1.0e-3
   reason: "Fitted over the bottom two decades; the noncollocated plant (g_yw zero at +4.4, nonminimum phase) is excluded here and shown in the report."
 
+
+# --- Campbell & Crawley at scale: structure families with 10-200 modes -----------------------
+- id: scale-eq14-spaced
+  paper: campbell-crawley
+  equation: "Eqs. 13-14"
+  statement: "\"Assuming the system is lightly damped, and the modal spacing is large, P1 becomes block diagonal\""
+  kind: paper
+  reading: "on the widely spaced family (pinned-pinned beam, mode i is 1/(zeta i) half-power bandwidths from its neighbours, down to 0.998 at 200 modes; 10 to 200 modes) Eq. 14's whole expensive-control gain, compared in energy coordinates (omega q, qdot), stays within 5% of the exact LQR gain at every size."
+  result:
+    files: [results/tables/scale/beam.json]
+    key: summary.eq14.max_error
+  range: [0.0, 0.05]
+  reason: "Largest over the sizes of ||K14 - K|| / ||K|| in energy coordinates at the weight whose largest crossover parameter is kappa = 0.1 (isolated-mode error kappa^2/4 = 0.25%)."
+- id: scale-eq14-dense
+  paper: campbell-crawley
+  equation: "Eqs. 13-14"
+  statement: "The premise of Eq. 13 (large modal spacing) at scale: on the modally dense family Eq. 14 stops being usable."
+  kind: paper
+  reading: "on the dense family (simply supported plate, side ratio 1.1, nearly repeated pairs) the whole-gain error of Eq. 14 at the largest size exceeds 5%: the block-diagonal gramian fails where modes overlap."
+  result:
+    files: [results/tables/scale/plate.json]
+    key: summary.eq14.error_at_largest
+  range: [0.05, null]
+  reason: "Same measure as scale-eq14-spaced; the size where it first exceeds 5% and the closest spacing there are in the table (summary.eq14.unusable_from_modes, min_spacing_where_unusable)."
+- id: scale-eq15-spaced
+  paper: campbell-crawley
+  equation: "Eq. 15"
+  statement: "\"sigma_i^2 ... is the Hankel singular value for the ith mode\" (Eq. 15), on a widely spaced structure with 10-200 modes."
+  kind: paper
+  reading: "the vector of Eq. 15 values, sorted, against every second exact Hankel singular value (one per lightly damped mode): within 5% at every size of the beam."
+  result:
+    files: [results/tables/scale/beam.json]
+    key: summary.eq15.max_error
+  range: [0.0, 0.05]
+  reason: "Exact values from the gramians (Bartels-Stewart with the recursive triangular stage) of (A, Bu, Cz)."
+- id: scale-eq15-dense
+  paper: campbell-crawley
+  equation: "Eq. 15"
+  statement: "Eq. 15 mode by mode where modes overlap (spacing below one half-power bandwidth)."
+  kind: paper
+  reading: "for the overlapping modes of both families the median per-mode error of Eq. 15 exceeds 5%: nearly repeated modes share their Hankel singular values (one actuator excites a combination), so the per-mode formula fails there."
+  result:
+    files: [results/tables/scale/plate.json]
+    key: summary.eq15.median_mode_error_dense
+  range: [0.05, null]
+  reason: "Median over the plate's modes with spacing < 1 half-power bandwidth, all sizes; the beam's few such modes (at 200 modes) are in its table."
+- id: scale-eq17
+  paper: campbell-crawley
+  equation: "Eq. 17"
+  statement: "\"H -> theta^-1/2 Bw W\" (low-noise Kalman gain), on both families, 10-200 modes."
+  kind: paper
+  reading: "Eq. 17 assumes no modal spacing: at theta = 1e-8 its whole gain (energy coordinates) is within 5% of the exact Kalman gain on the beam and on the plate at every size."
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.eq17.max_error
+    reduce: max
+  range: [0.0, 0.05]
+  reason: "Collocated rate sensor and disturbance: Cy Bw > 0 and g_yw minimum phase, Eq. 17's conditions."
+- id: scale-schur-vs-qz
+  paper: campbell-crawley
+  equation: "Eq. 6"
+  statement: "The exact LQR gain of a 50-mode structure from the Hamiltonian Schur path equals the one from scipy's QZ solver (both refined)."
+  kind: independent
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.schur_vs_qz_gain_difference
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Two independent initial solves of the same ARE; after Newton refinement both are accurate to the problem's conditioning (measured 3e-16 and 1.3e-15); 1e-10 would catch a wrongly separated subspace or a failed refinement."
+- id: scale-residual
+  paper: campbell-crawley
+  equation: "Eq. 6"
+  statement: "Normalised residual of every exact LQR solve of the scale study (up to 400 states)."
+  kind: closed-form
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.max_lqr_residual
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-13
+  reason: "The exact residual is 0; a backward-stable solve leaves O(eps); 1e-13 (450 eps) is far below the solver's own failure bound (1e-10)."
+- id: scale-kalman-residual
+  paper: campbell-crawley
+  equation: "Eq. 7"
+  statement: "Normalised residual of every exact low-noise Kalman solve of the scale study (up to 400 states, theta = 1e-8)."
+  kind: closed-form
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.max_kalman_residual
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-13
+  reason: "As scale-residual; the low noise makes the quadratic term ~1/theta larger, the residual is still normalised by it."
 # --- Campbell & Crawley Section IV: the LQG compensator ------------------------------------
 - id: lqg-eq24-identity
   paper: campbell-crawley

@@ -169,6 +169,40 @@ asymptotes:
   low_noise_plants: [single_mode_mixed, two_mode_collocated, two_mode_noncollocated]
   theta: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 5}
 
+# Campbell & Crawley at scale: the Section III asymptotes on structure families with many
+# modes (gncrepro.models.structures).  Positions are fractions of the side (beam length 1;
+# plate sides 1 and `aspect`), chosen off every nodal line of the first 200 modes.  The
+# expensive weight is the rho whose largest crossover parameter is `kappa` (Eq. 14's regime);
+# `theta` is the low-noise sensor intensity (Eq. 17).  The default sweep fits the 45 s cold
+# build; config/cluster.yaml extends it (400 modes) for a cluster.
+scale:
+  modes: [10, 25, 50, 100, 200]
+  kappa: 0.1
+  theta: 1.0e-8
+  check_modes: 50
+  families:
+    beam:
+      description: "Pinned-pinned beam, omega_i = i^2: widely spaced modes (spacing 2i over a half-power bandwidth 2 zeta i^2)."
+      kind: beam
+      zeta: 0.005
+      actuators: [0.3137]
+      disturbances: [0.4519]
+      sensors: [0.4519]
+      sensor: rate
+      performance: [0.3137]
+      performance_output: rate
+    plate:
+      description: "Simply supported plate with side ratio 1.1: nearly repeated pairs (j, k), (k, j), modally dense at scale."
+      kind: plate
+      aspect: 1.1
+      zeta: 0.005
+      actuators: [[0.3137, 0.4519]]
+      disturbances: [[0.6180, 0.2361]]
+      sensors: [[0.6180, 0.2361]]
+      sensor: rate
+      performance: [[0.3137, 0.4519]]
+      performance_output: rate
+
 # Campbell & Crawley Section IV: the LQG compensator and its asymptotes (Eqs. 18-30).
 lqg:
   bode_plants: [two_mode_collocated_rate, two_mode_noncollocated_rate, three_mode_dense_rate]

@@ -10,10 +10,12 @@ sections:
       block modal form (Eq. 1; states ordered [q<sub>1</sub>, q&#x307;<sub>1</sub>, q<sub>2</sub>, ...]).
       LQR weights follow Eq. 4 (R<sub>xx</sub> = C<sub>z</sub><sup>T</sup>C<sub>z</sub>, R<sub>uu</sub> = &rho;),
       Kalman covariances Eq. 7 (E{ww<sup>T</sup>} = I, E{vv<sup>T</sup>} = &theta;).</p>
-      <p>Every Riccati solve scales the input weight out (B/&radic;&rho;, R = I), solves with scipy's
-      balanced Hamiltonian-Schur method, refines with two Newton steps in defect-correction form, and
-      checks its normalised residual, closed-loop stability and P &ge; 0, raising an error instead
-      of returning a wrong answer. Against the cancellation-free closed form of the single-mode ARE
+      <p>Every Riccati solve scales the input weight out (B/&radic;&rho;, R = I), balances the Hamiltonian
+      by a symplectic diagonal similarity, takes its stable invariant subspace from one ordered real Schur
+      decomposition (scipy's QZ solver is the fallback), refines with a Newton and a chord step in
+      defect-correction form, and checks its normalised residual, closed-loop stability, P &ge; 0 and the
+      size of the last correction (an a-posteriori estimate of the error), raising an error instead of
+      returning a wrong answer. Against the cancellation-free closed form of the single-mode ARE
       the largest relative gain error over &rho;, &theta; in [10<sup>-10</sup>, 10<sup>10</sup>] and
       damping 0&ndash;10% is {{ value('riccati-lqr-gain-closed-form') | sci }}
       (Kalman: {{ value('riccati-kalman-gain-closed-form') | sci }}); the largest residual is
@@ -26,7 +28,7 @@ sections:
           Schur solution is not.</b> Relative error of the LQR gain of one mode against the
           closed form, gncrepro's <code>lqr</code> (solid, largest
           {{ value('riccati-lqr-gain-closed-form') | sci }}) and <code>control.lqr</code> (dashed,
-          the call a user would make; without slycot it is scipy's Schur solve, unrefined; largest error
+          the call a user would make, with its scipy method, the default without slycot: scipy's solve, unrefined; largest error
           {{ [result('results/tables/riccati_check/single_mode_position.json', 'summary.max_python_control_gain_error'),
               result('results/tables/riccati_check/single_mode_velocity.json', 'summary.max_python_control_gain_error'),
               result('results/tables/riccati_check/single_mode_mixed.json', 'summary.max_python_control_gain_error')] | max | sci }}),
@@ -319,6 +321,80 @@ sections:
           g<sub>zu</sub>g<sub>yw</sub> against the closed-loop H2 norm an LQG design achieves at &rho; = &theta; = 10<sup>-2</sup>
           (relative to open loop). Spearman rank correlation {{ value('lqg-selection-insight') | sci }}.
         code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
+  - id: campbell-crawley-scale
+    title: "Campbell & Crawley at scale: structures with tens to hundreds of modes"
+    paper: campbell-crawley
+    claim_prefix: "scale-"
+    intro: |
+      {% set beam = 'results/tables/scale/beam.json' %}{% set plate = 'results/tables/scale/plate.json' %}
+      <p>The asymptotes are meant for large, lightly damped structures, where an exact design needs a Riccati
+      equation of twice the number of modes. Two families from <code>gncrepro.models.structures</code>, each with
+      {{ result(beam, 'summary.n_modes') | join(', ') }} modes and 0.5% damping: a pinned-pinned beam
+      (&omega;<sub>i</sub> = i<sup>2</sup>: mode i is 1/(&zeta;i) half-power bandwidths from its neighbours,
+      widely spaced except near the top of the largest model, where the closest is
+      {{ result(beam, 'summary.min_spacing') | last | sci }}) and a
+      simply supported plate with side ratio 1.1 (nearly repeated pairs: the closest spacing falls to
+      {{ result(plate, 'summary.min_spacing') | last | sci }}). One point force actuator, a rate performance
+      output at it, a rate sensor with the disturbance at it (Eq. 17's conditions). The expensive weight puts the
+      largest crossover parameter at &kappa; = {{ result(beam, 'kappa') }}; the filter's noise is &theta; =
+      {{ result(beam, 'theta') | sci }}. Gains are compared in energy coordinates (&omega;q, q&#x307;), where no mode
+      dominates a norm only because its displacement is small.</p>
+      <p><b>Findings.</b> On the beam Eq. 14's gain stays within
+      {{ (100 * value('scale-eq14-spaced')) | round(2) }}% of the exact LQR gain up to
+      {{ result(beam, 'summary.n_modes') | last }} modes; on the plate its error grows with the number of modes,
+      passes 5% at {{ result(plate, 'summary.eq14.unusable_from_modes') }} modes (closest spacing
+      {{ result(plate, 'summary.eq14.min_spacing_where_unusable') | sci }} half-power bandwidths) and reaches
+      {{ (100 * value('scale-eq14-dense')) | round(1) }}% at {{ result(plate, 'summary.n_modes') | last }}: the
+      premise "the modal spacing is large" is what fails. Mode by mode, a weakly controlled mode's exact gain is
+      dominated by its coupling to strong modes even when it is widely spaced (the small markers in the first
+      figure); those gains are small, so they barely move the whole gain. Eq. 15 tracks the exact Hankel singular
+      values to {{ (100 * value('scale-eq15-spaced')) | round(2) }}% on the beam, but overlapping modes share their
+      values (median per-mode error {{ value('scale-eq15-dense') | sci }} for the plate's modes closer than one
+      bandwidth). Eq. 17 assumes nothing about spacing and holds on both families
+      (whole-gain error at most {{ (100 * value('scale-eq17')) | round(2) }}%), its error growing only as the
+      highest modes approach the filter's bandwidth.</p>
+      <p><b>The exact solve at the floor.</b> Every exact LQR and Kalman design here is one ordered Schur
+      decomposition of the balanced Hamiltonian plus two refinement steps (module docstring of
+      <code>gncrepro.lq.riccati</code>); it agrees with scipy's QZ solver to {{ value('scale-schur-vs-qz') | sci }}
+      at {{ result(beam, 'summary.check_modes') }} modes, every residual is at most
+      {{ [value('scale-residual'), value('scale-kalman-residual')] | max | sci }}. The cost of a design, measured
+      in this build: at {{ result(beam, 'summary.n_modes') | last }} modes an exact LQR design took
+      {{ result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last | sci }} s
+      (beam; growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.lqr_exponent') | round(2) }}</sup>
+      over 25-{{ result(beam, 'summary.n_modes') | last }} modes, below the dense O(n<sup>3</sup>) because the
+      smaller sizes are not yet compute-bound) and Eq. 14
+      {{ result('results/timings/scale/beam.json', 'points') | map(attribute='eq14') | list | last | sci }} s
+      (growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.eq14_exponent') | round(2) }}</sup>: its
+      O(n) arithmetic is hidden under the fixed cost of a numpy call at these sizes). Timings vary from build to
+      build; they are kept apart from the tables (<code>results/timings/</code>).</p>
+    figures:
+      - id: scale_asymptotes
+        alt: "per-mode asymptote error against the modal spacing, beam and plate, three panels"
+        caption: |
+          <b>Eq. 14 and Eq. 15 fail mode by mode where the spacing falls to a few half-power bandwidths;
+          Eq. 17 does not depend on it.</b> Each point is one mode of the largest structure of each family
+          ({{ result('results/tables/scale/beam.json', 'summary.n_modes') | last }} modes): the relative error of its
+          Eq. 14 velocity gain (marker size: the mode's share of the exact velocity gain), of its Eq. 15 Hankel
+          singular value and of its Eq. 17 Kalman row, against its distance to the nearest mode in half-power
+          bandwidths 2&zeta;&omega; (grey: resonances overlap; dashed: 5%). The beam's Eq. 17 error grows with
+          frequency, not spacing: its highest modes (&omega; up to
+          {{ (result('results/tables/scale/beam.json', 'points') | last)['omega'] | last | sci }} rad/s) approach
+          the filter's bandwidth.
+        code: [workflow/scripts/scale_study.py, src/gncrepro/studies/scale.py,
+               src/gncrepro/models/structures.py, src/gncrepro/figures/scale.py]
+      - id: scale_design
+        alt: "whole-gain error of each asymptote and time per design against the number of modes"
+        caption: |
+          <b>On the widely spaced beam the asymptotes are design-grade at every size; on the dense plate Eq. 14
+          stops being usable at {{ result('results/tables/scale/plate.json', 'summary.eq14.unusable_from_modes') }}
+          modes, and an exact design costs {{ (result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last
+          / result('results/timings/scale/beam.json', 'points') | map(attribute='eq14') | list | last) | round(-3) | int }}
+          times the asymptotic one at {{ result('results/tables/scale/beam.json', 'summary.n_modes') | last }} modes.</b>
+          Left: whole-gain error (energy coordinates) of Eq. 14, the uniform gain, Eq. 15 and Eq. 17 against the
+          number of modes (beam blue, plate red). Right: seconds per design, exact Riccati solves (solid) and the
+          asymptotic formulae (dashed), with the exponents fitted over 25 modes and up (timings of this build).
+        code: [workflow/scripts/scale_study.py, src/gncrepro/studies/scale.py, src/gncrepro/lq/riccati.py,
+               src/gncrepro/figures/scale.py]
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether

@@ -131,3 +131,32 @@ def test_config_hash_is_canonical(cfg):
     assert config_hash(a) == config_hash(b)
     a["root_locus"]["zeta"] = [0.0]
     assert config_hash(a) != config_hash(b)
+
+
+@pytest.mark.parametrize(
+    "edit, needle",
+    [
+        (
+            lambda c: c["scale"]["families"]["beam"].update(actuators=[0.31]),
+            "scale.families.beam.actuators[0] = 0.31 lies on a nodal line of mode 100",
+        ),
+        (
+            lambda c: c["scale"]["families"]["plate"].update(sensors=[[0.618, 1.5]]),
+            "scale.families.plate.sensors[0] = [0.618, 1.5]: y must lie strictly inside (0, 1.1)",
+        ),
+        (
+            lambda c: c["scale"]["families"]["plate"].update(actuators=[0.3]),
+            "scale.families.plate.actuators[0] = 0.3: must be a point [x, y]",
+        ),
+        (
+            lambda c: c["scale"]["families"]["plate"].pop("aspect"),
+            "scale.families.plate: missing required key 'aspect'",
+        ),
+        (lambda c: c["scale"].update(modes=[10, 50, 25]), "scale.modes = [10, 50, 25]"),
+        (lambda c: c["scale"].update(check_modes=300), "scale.check_modes"),
+    ],
+)
+def test_scale_families_are_checked_before_any_job(cfg, edit, needle):
+    edit(cfg)
+    problems, _ = _problems(cfg)
+    assert any(needle in p for p in problems), problems

@@ -66,6 +66,7 @@ def project(root, tmp_path_factory):
         cfg["tether"]["orbits"] = 0.5
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
         cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
+        cfg["scale"].update(modes=[5, 10], check_modes=5)
 
     _edit_config(dst, small)
     return dst
@@ -81,6 +82,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
+    assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 2
     for rule in (
         "check",
         "report",

@@ -171,6 +171,50 @@ def _cross_checks(cfg: dict) -> list[str]:
     problems += _asymptote_checks(cfg, plants)
     problems += _lqg_checks(cfg, plants)
     problems += _tether_checks(cfg)
+    problems += _scale_checks(cfg)
+    return problems
+
+
+def _scale_checks(cfg: dict) -> list[str]:
+    """Families buildable at the largest size: kind-specific keys, positions inside the
+    structure and off every nodal line of the modes the study includes."""
+    sect = cfg.get("scale")
+    if not isinstance(sect, dict):
+        return []
+    problems: list[str] = []
+    modes = sect.get("modes", [])
+    if isinstance(modes, list) and any(b <= a for a, b in zip(modes, modes[1:], strict=False)):
+        problems.append(f"scale.modes = {modes}: must be strictly ascending")
+    cm = sect.get("check_modes")
+    if isinstance(modes, list) and modes and isinstance(cm, int) and cm > max(modes):
+        problems.append(f"scale.check_modes = {cm}: must be <= the largest of scale.modes")
+    n_max = max(modes) if isinstance(modes, list) and modes else 1
+    for name, spec in (sect.get("families") or {}).items():
+        where = f"scale.families.{name}"
+        kind = spec.get("kind")
+        dim = 2 if kind == "plate" else 1
+        if kind == "plate" and "aspect" not in spec:
+            problems.append(f"{where}: missing required key 'aspect' (a plate's side ratio b/a)")
+            continue
+        if kind == "beam" and "aspect" in spec:
+            problems.append(f"{where}.aspect: only a plate has a side ratio (kind: plate)")
+            continue
+        bad_dim = [
+            f"{where}.{key}[{i}] = {p!r}: must be "
+            + ("a number x in (0, 1)" if dim == 1 else "a point [x, y]")
+            for key in ("actuators", "disturbances", "sensors", "performance")
+            for i, p in enumerate(spec.get(key) or [])
+            if isinstance(p, list) != (dim == 2)
+        ]
+        if bad_dim:
+            problems += bad_dim
+            continue
+        from gncrepro.models.structures import structure_from_dict  # numpy: only when needed
+
+        try:
+            structure_from_dict(spec, n_max, name=name)
+        except ValueError as exc:
+            problems.append(f"{where}.{exc} (checked at {n_max} modes, the largest of scale.modes)")
     return problems
 
 

@@ -12,6 +12,7 @@ FIGURES = {
         for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
     },
     **{f"lqg_{f}": f"results/figures/lqg_{f}.svg" for f in LQG_FIGURES},
+    **{f"scale_{f}": f"results/figures/scale_{f}.svg" for f in SC_FIGURES},
     "tether_runs": "results/figures/tether_runs.svg",
     "tether_feedback": "results/figures/tether_feedback.svg",
     "tether_sensitivity": "results/figures/tether_sensitivity.svg",
@@ -47,6 +48,7 @@ rule report:
         models=expand("results/models/{plant}.json", plant=PLANTS),
         figures=list(FIGURES.values()),
         tables=claim_inputs(load_claims(CLAIMS_FILE)),
+        timings=expand("results/timings/scale/{family}.json", family=SC_FAMILIES),
         code=code("build_report.py"),
     output:
         "report/index.html",

@@ -54,6 +54,53 @@ $defs:
       type: number
       minimum: 0
       exclusiveMaximum: 1
+  structure:
+    description: a structure family (gncrepro.models.structures)
+    type: object
+    additionalProperties: false
+    required: [kind, zeta, actuators, sensors]
+    properties:
+      description: {type: string}
+      kind:
+        description: the family
+        enum: [beam, plate]
+      aspect:
+        description: the plate's side ratio b/a, a number > 0 (plate only)
+        type: number
+        exclusiveMinimum: 0
+      zeta:
+        description: uniform modal damping ratio, a number with 0 < zeta < 1
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+      omega_1:
+        description: fundamental frequency in rad/s, a number > 0
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+      actuators: {$ref: "#/$defs/points"}
+      disturbances: {$ref: "#/$defs/points"}
+      sensors: {$ref: "#/$defs/points"}
+      performance: {$ref: "#/$defs/points"}
+      sensor:
+        description: what the sensors measure
+        enum: [rate, position]
+        default: rate
+      performance_output:
+        description: what the performance outputs measure
+        enum: [rate, position]
+        default: rate
+  points:
+    description: >
+      point positions: numbers x in (0, 1) for a beam, pairs [x, y] with 0 < x < 1 and
+      0 < y < aspect for a plate
+    type: array
+    minItems: 1
+    items:
+      oneOf:
+        - {type: number}
+        - {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+      description: a position x, or a point [x, y]
   manoeuvre:
     description: a change of tether length
     type: object
@@ -249,6 +296,42 @@ properties:
       theta:
         $ref: "#/$defs/weight_range"
         default: {min: 1.0e-10, max: 1.0e-2, points_per_decade: 5}
+  scale:
+    description: Campbell & Crawley at scale (structure families with many modes)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      modes:
+        description: numbers of modes, ascending integers from 1 to 2000
+        type: array
+        minItems: 2
+        items: {type: integer, minimum: 1, maximum: 2000}
+        default: [10, 25, 50, 100, 200]
+      kappa:
+        description: largest crossover parameter of the expensive weight, a number in (0, 1]
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+      theta:
+        description: low-noise sensor intensity, a number in [1e-12, 1e-2]
+        type: number
+        minimum: 1.0e-12
+        maximum: 1.0e-2
+        default: 1.0e-8
+      check_modes:
+        description: size of the Schur-vs-QZ cross-check, an integer from 1 to 200
+        type: integer
+        minimum: 1
+        maximum: 200
+        default: 50
+      families:
+        description: family name -> structure
+        type: object
+        minProperties: 1
+        additionalProperties: {$ref: "#/$defs/structure"}
+        default: {}
   lqg:
     description: Campbell & Crawley Section IV studies (the LQG compensator and its asymptotes)
     type: object

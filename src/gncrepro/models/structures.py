@@ -112,18 +112,21 @@ def _check_points(name: str, points, dim: int, extent) -> np.ndarray:
     return arr
 
 
-def _check_nodal(name: str, shapes: np.ndarray, labels: list[str], what: str) -> None:
-    """Refuse a point on a nodal line of an included mode (shapes (modes, points))."""
-    peak = np.abs(shapes).max(axis=1, initial=0.0)
-    rel = np.abs(shapes) / np.where(peak > 0, peak, 1.0)[:, None]
-    bad = np.argwhere(rel <= NODAL_TOL)
+def _check_nodal(name: str, located, labels: list[str], what: str, peak: float):
+    """Refuse a point on a nodal line of an included mode.
+
+    ``located = (shapes, points)``: shapes (modes, points) at the points; ``peak`` is every mode
+    shape's largest amplitude over the structure.
+    """
+    shapes, points = located
+    bad = np.argwhere(np.abs(shapes) <= NODAL_TOL * peak)
     if bad.size:
         mode, p = (int(v) for v in bad[0])
         raise ValueError(
-            f"{name}[{p}] lies on a nodal line of mode {labels[mode]} (|phi| = "
-            f"{abs(shapes[mode, p]):.1e}): {what}; move it off the nodal lines of the first "
-            f"{shapes.shape[0]} modes (a rational position p/q is nodal for every mode that is a "
-            "multiple of q)"
+            f"{name}[{p}] = {points[p].tolist()} lies on a nodal line of mode "
+            f"{labels[mode]} (|phi| = {abs(shapes[mode, p]):.1e}): {what}; move it off the "
+            f"nodal lines of the first {shapes.shape[0]} modes (a rational position p/q is "
+            "nodal for every mode that is a multiple of q)"
         )
 
 
@@ -138,6 +141,7 @@ def _assemble(
     omega,
     zeta,
     shape_at,
+    peak,
     labels,
     actuators,
     sensors,
@@ -153,14 +157,15 @@ def _assemble(
         zeta_arr = np.full(n, float(zeta_arr))
     if zeta_arr.shape != (n,) or not np.all(np.isfinite(zeta_arr)) or np.any(zeta_arr < 0):
         raise ValueError(f"zeta must be a damping ratio >= 0 (one, or one per mode), got {zeta!r}")
-    phi_u = shape_at("actuators", actuators)
-    _check_nodal("actuators", phi_u, labels, "the actuator cannot move that mode")
-    phi_w = phi_u if disturbances is None else shape_at("disturbances", disturbances)
-    _check_nodal("disturbances", phi_w, labels, "the disturbance cannot excite that mode")
-    phi_y = shape_at("sensors", sensors)
-    _check_nodal("sensors", phi_y, labels, "the sensor cannot see that mode")
-    phi_z = phi_y if performance is None else shape_at("performance", performance)
-    _check_nodal("performance", phi_z, labels, "the performance output cannot see that mode")
+    loc_u = shape_at("actuators", actuators)
+    _check_nodal("actuators", loc_u, labels, "the actuator cannot move that mode", peak)
+    loc_w = loc_u if disturbances is None else shape_at("disturbances", disturbances)
+    _check_nodal("disturbances", loc_w, labels, "the disturbance cannot excite that mode", peak)
+    loc_y = shape_at("sensors", sensors)
+    _check_nodal("sensors", loc_y, labels, "the sensor cannot see that mode", peak)
+    loc_z = loc_y if performance is None else shape_at("performance", performance)
+    _check_nodal("performance", loc_z, labels, "the performance output cannot see that mode", peak)
+    phi_u, phi_w, phi_y, phi_z = loc_u[0], loc_w[0], loc_y[0], loc_z[0]
     c_yq, c_yqd = _outputs(phi_y, sensor, "sensor")
     c_zq, c_zqd = _outputs(phi_z, performance_output, "performance_output")
     return modal_model(
@@ -233,12 +238,14 @@ def pinned_beam(
     labels = [str(i + 1) for i in range(n)]
 
     def shape_at(arg, pts):
-        return beam_shapes(n, _check_points(arg, pts, 1, [(1.0, "x")]))
+        pts = _check_points(arg, pts, 1, [(1.0, "x")])
+        return beam_shapes(n, pts), pts
 
     return _assemble(
         omega,
         zeta,
         shape_at,
+        np.sqrt(2.0),
         labels,
         actuators,
         sensors,
@@ -298,12 +305,14 @@ def plate(
     labels = [f"({j}, {k})" for j, k in jk]
 
     def shape_at(arg, pts):
-        return plate_shapes(jk, aspect, _check_points(arg, pts, 2, [(1.0, "x"), (aspect, "y")]))
+        pts = _check_points(arg, pts, 2, [(1.0, "x"), (aspect, "y")])
+        return plate_shapes(jk, aspect, pts), pts
 
     return _assemble(
         omega,
         zeta,
         shape_at,
+        2.0 / np.sqrt(aspect),
         labels,
         actuators,
         sensors,

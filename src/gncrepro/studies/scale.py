@@ -30,7 +30,7 @@ from gncrepro.lq.riccati import RiccatiError, kalman, lqr
 from gncrepro.models.modal import ModalModel
 from gncrepro.models.structures import structure_from_dict
 
-__all__ = ["USABLE", "RESOLVED", "scale_point", "scale_study", "usable_spacing"]
+__all__ = ["USABLE", "RESOLVED", "SPACED", "DENSE", "scale_point", "scale_study"]
 
 #: An asymptote is "usable" for a mode while its relative error is below this (the seed's 5 %).
 USABLE = 0.05
@@ -45,16 +45,25 @@ def _timed(fn):
     return out, time.perf_counter() - t0
 
 
-def _median_call(fn, budget: float = 0.02) -> float:
-    """Median seconds per call of a fast ``fn`` (repeats chosen to fill about ``budget`` s)."""
-    timer = Timer(fn)
-    number, _ = timer.autorange()
-    number = max(1, int(number * budget / 0.2))
-    return float(np.median(timer.repeat(repeat=5, number=number)) / number)
+def _median_call(fn, number: int = 50, repeat: int = 5) -> float:
+    """Median seconds per call of a fast ``fn`` (``repeat`` timings of ``number`` calls)."""
+    return float(np.median(Timer(fn).repeat(repeat=repeat, number=number)) / number)
+
+
+def _energy_scaling(model: ModalModel) -> np.ndarray:
+    """``d`` (states,) with ``x_e = d x`` in energy coordinates ``(omega q, qdot)``.
+
+    Gains are compared there: in ``(q, qdot)`` a high mode's position gain is large only
+    because its position is small (``K_q ~ omega K_qdot``), which would let the highest modes
+    dominate any norm.
+    """
+    d = np.ones(model.n_states)
+    d[0::2] = model.omega
+    return d
 
 
 def scale_point(model: ModalModel, kappa: float, theta: float) -> tuple[dict, dict]:
-    """Per-mode asymptote errors for one structure; returns ``(table, timing)``.
+    """Per-mode and whole-gain asymptote errors for one structure; returns ``(table, timing)``.
 
     Parameters
     ----------
@@ -70,20 +79,24 @@ def scale_point(model: ModalModel, kappa: float, theta: float) -> tuple[dict, di
     -------
     table : dict
         Per mode (arrays of shape (modes,)): ``omega``, ``spacing`` (in half-power bandwidths),
-        ``kappa`` (crossover parameter at the weight), ``err_eq14``, ``err_uniform`` (velocity
-        gains), ``err_eq15`` (Hankel singular values), ``err_eq17`` (Kalman velocity rows);
-        ``nan`` where the exact entry is not resolved (below ``RESOLVED`` of its norm).
-        Scalars: ``rho``, ``theta``, residuals of the exact solves.
+        ``kappa`` (crossover parameter at the weight), ``gain_share`` (the mode's exact
+        velocity gain over the largest), ``err_eq14``, ``err_uniform`` (velocity gains),
+        ``err_eq15`` (Hankel singular values), ``err_eq17`` (Kalman velocity rows), ``nan``
+        where the exact entry is not resolved (below ``RESOLVED`` of its norm).  Whole gains,
+        in energy coordinates: ``gain_error_eq14``, ``gain_error_uniform``,
+        ``velocity_gain_error_eq14``, ``hsv_error_eq15`` (the vector of paired values),
+        ``gain_error_eq17``.  Scalars: ``rho``, ``theta``, residuals of the exact solves.
     timing : dict
         Seconds: ``lqr``, ``kalman``, ``gramians`` (exact) and ``eq14``, ``eq17`` (asymptotic).
     """
+    d = _energy_scaling(model)
     rho = asy.expensive_weight(model, kappa)
     Q = model.Cz.T @ model.Cz
     (K, _, info), t_lqr = _timed(lambda: lqr(model.A, model.Bu, Q, rho))
     K14 = asy.expensive_gain_damped(model, rho)
     Ku = asy.expensive_gain_uniform(model, rho)
     vel = np.linalg.norm(K[:, 1::2], axis=0)
-    resolved_k = vel > RESOLVED * np.linalg.norm(K)
+    resolved_k = vel > RESOLVED * np.linalg.norm(K / d)
     err14 = np.where(resolved_k, asy.modal_gain_error(K14, K), np.nan)
     erru = np.where(resolved_k, asy.modal_gain_error(Ku, K), np.nan)
 
@@ -95,20 +108,19 @@ def scale_point(model: ModalModel, kappa: float, theta: float) -> tuple[dict, di
 
     W = np.eye(model.Bw.shape[1])
     V = theta * np.eye(model.Cy.shape[0])
+    kalman_refused = None
     try:
         (H, _, kinfo), t_kal = _timed(lambda: kalman(model.A, model.Bw, model.Cy, W, V))
-    except RiccatiError as exc:
+    except RiccatiError as exc:  # recorded, not hidden
         H, kinfo, t_kal, kalman_refused = None, None, None, str(exc)
-    else:
-        kalman_refused = None
+    lim = asy.kalman_low_noise_limit(model, theta)
     if H is not None:
-        lim = asy.kalman_low_noise_limit(model, theta)
         rows = np.linalg.norm(lim[1::2], axis=1)
-        err17 = np.where(
-            rows > RESOLVED * np.linalg.norm(lim), asy.modal_gain_error(H, lim), np.nan
-        )
+        resolved_l = rows > RESOLVED * np.linalg.norm(lim)
+        err17 = np.where(resolved_l, asy.modal_gain_error(H, lim), np.nan)
+        gain17 = rel_error(d[:, None] * H, d[:, None] * lim)
     else:
-        err17 = np.full(model.n_modes, np.nan)
+        err17, gain17 = np.full(model.n_modes, np.nan), None
 
     table = {
         "n_modes": model.n_modes,
@@ -117,11 +129,18 @@ def scale_point(model: ModalModel, kappa: float, theta: float) -> tuple[dict, di
         "omega": model.omega,
         "spacing": modal_spacing(model.omega, model.zeta),
         "kappa": asy.crossover_parameter(model, rho),
+        "gain_share": vel / vel.max(),
         "err_eq14": err14,
         "err_uniform": erru,
         "err_eq15": err15,
         "err_eq17": err17,
+        "gain_error_eq14": rel_error(K14 / d, K / d),
+        "gain_error_uniform": rel_error(Ku / d, K / d),
+        "velocity_gain_error_eq14": rel_error(K14[:, 1::2], K[:, 1::2]),
+        "hsv_error_eq15": rel_error(np.sort(eq15)[::-1], hsv[0::2]),
+        "gain_error_eq17": gain17,
         "lqr_residual": info.residual,
+        "lqr_correction": info.correction,
         "lqr_method": info.method,
         "kalman_residual": None if kinfo is None else kinfo.residual,
         "kalman_refused": kalman_refused,
@@ -137,55 +156,55 @@ def scale_point(model: ModalModel, kappa: float, theta: float) -> tuple[dict, di
     return table, timing
 
 
-def usable_spacing(spacing, err, threshold: float = USABLE) -> float | None:
-    """Smallest spacing (in half-power bandwidths) above which every mode's error is below
-    ``threshold``: the asymptote is usable for modes spaced at least this far apart.
-
-    ``None`` when no mode fails (usable everywhere the family reaches); ``inf`` when even the
-    widest-spaced mode fails.  Modes with ``nan`` error (unresolved) are ignored.
-    """
-    spacing = np.asarray(spacing, dtype=float)
-    err = np.asarray(err, dtype=float)
-    ok = np.isfinite(err) & np.isfinite(spacing)
-    bad = ok & (err >= threshold)
-    if not bad.any():
-        return None
-    return float(spacing[bad].max())
+_WHOLE = {
+    "eq14": "gain_error_eq14",
+    "uniform": "gain_error_uniform",
+    "eq15": "hsv_error_eq15",
+    "eq17": "gain_error_eq17",
+}
+#: Modes at least this far apart (in half-power bandwidths) count as widely spaced, closer
+#: than ``DENSE`` as overlapping.
+SPACED, DENSE = 10.0, 1.0
 
 
 def _summary(points: list[dict]) -> dict:
-    """Per asymptote, over all sizes: the largest error among widely and closely spaced modes,
-    the share of modes within ``USABLE``, and the spacing below which it stops being usable."""
+    """Per asymptote, over the sizes: the whole-gain error per size, the largest size where it
+    is below ``USABLE`` and the first where it is not (with the closest spacing there), and
+    the median per-mode error of widely spaced and of overlapping modes."""
     sp = np.concatenate([p["spacing"] for p in points])
-    out = {}
-    for key in ("err_eq14", "err_uniform", "err_eq15", "err_eq17"):
-        e = np.concatenate([np.asarray(p[key], dtype=float) for p in points])
+    sizes = [p["n_modes"] for p in points]
+    out = {"n_modes": sizes, "min_spacing": [float(np.min(p["spacing"])) for p in points]}
+    for name, whole in _WHOLE.items():
+        e = np.concatenate([np.asarray(p[f"err_{name}"], dtype=float) for p in points])
         ok = np.isfinite(e)
-        wide = ok & (sp >= 10.0)
-        dense = ok & (sp < 1.0)
-        name = key.removeprefix("err_")
+        per_size = [p[whole] for p in points]
+        good = [n for n, v in zip(sizes, per_size, strict=True) if v is not None and v < USABLE]
+        bad = [
+            (n, s)
+            for n, v, s in zip(sizes, per_size, out["min_spacing"], strict=True)
+            if v is None or v >= USABLE
+        ]
         out[name] = {
-            "max_error_spaced": float(e[wide].max()) if wide.any() else None,
-            "max_error_dense": float(e[dense].max()) if dense.any() else None,
-            "usable_fraction": float(np.mean(e[ok] < USABLE)) if ok.any() else None,
-            "usable_spacing": usable_spacing(sp, e),
-            "per_size_usable_fraction": [
-                float(np.mean(np.asarray(p[key])[np.isfinite(p[key])] < USABLE))
-                if np.isfinite(p[key]).any()
-                else None
-                for p in points
-            ],
-            "per_size_max_error": [
-                float(np.nanmax(p[key])) if np.isfinite(p[key]).any() else None for p in points
-            ],
+            "error_per_size": per_size,
+            "max_error": max((v for v in per_size if v is not None), default=None),
+            "error_at_largest": per_size[-1],
+            "usable_up_to_modes": max(good) if good else None,
+            "unusable_from_modes": bad[0][0] if bad else None,
+            "min_spacing_where_unusable": bad[0][1] if bad else None,
+            "median_mode_error_spaced": _median(e[ok & (sp >= SPACED)]),
+            "median_mode_error_dense": _median(e[ok & (sp < DENSE)]),
+            "usable_mode_fraction": float(np.mean(e[ok] < USABLE)) if ok.any() else None,
         }
-    out["n_modes"] = [p["n_modes"] for p in points]
-    out["min_spacing"] = [float(np.min(p["spacing"])) for p in points]
     out["max_lqr_residual"] = float(max(p["lqr_residual"] for p in points))
+    out["max_lqr_correction"] = float(max(p["lqr_correction"] for p in points))
     kres = [p["kalman_residual"] for p in points if p["kalman_residual"] is not None]
     out["max_kalman_residual"] = float(max(kres)) if kres else None
     out["kalman_refused"] = [p["n_modes"] for p in points if p["kalman_refused"]]
     return out
+
+
+def _median(x) -> float | None:
+    return float(np.median(x)) if np.size(x) else None
 
 
 def _growth(timings: list[dict]) -> dict:
