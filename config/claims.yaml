@@ -689,6 +689,17 @@
     key: summary.eq27_as_printed_error_min
   range: [0.01, null]
   reason: "Smallest over plants of the median relative difference."
+- id: lqg-eq30-closed-loop
+  paper: campbell-crawley
+  equation: "Eq. 30"
+  statement: "(g_zw)_CL = (g_zw + (g_zw g_yu - g_zu g_yw) K) / (1 + g_yu K): the SISO closed-loop disturbance-to-performance response, checked against the state-space closed loop of plant and LQG compensator on every Section IV plant, low- and high-gain designs, on the whole frequency grid."
+  kind: closed-form
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.eq30_error_over_rounding_max
+  reference: 0.0
+  tolerance: 10.0
+  reason: "An algebraic identity, so the only difference is rounding. The value is the largest relative difference divided by eps times its first-order rounding bound (cancellation in Eq. 30's sums times the condition of the plant and compensator resolvents, plus the closed-loop resolvent's condition; gncrepro.lq.lqg.eq30_rounding_bound); an identity that holds stays O(1) (measured 1.2), a wrong formula or sign is off by orders of magnitude more. The raw largest difference is summary.eq30_error_max (1.5e-8, where the high-gain loop cancels its numerator by a factor 3e3)."
 - id: lqg-high-gain-rate
   paper: campbell-crawley
   equation: "Eq. 29"

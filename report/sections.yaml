@@ -342,8 +342,9 @@ sections:
       <p><b>Findings.</b> On the beam Eq. 14's gain stays within
       {{ (100 * value('scale-eq14-spaced')) | round(2) }}% of the exact LQR gain up to
       {{ result(beam, 'summary.n_modes') | last }} modes; on the plate its error grows with the number of modes,
-      passes 5% at {{ result(plate, 'summary.eq14.unusable_from_modes') }} modes (closest spacing
-      {{ result(plate, 'summary.eq14.min_spacing_where_unusable') | sci }} half-power bandwidths) and reaches
+      {% if result(plate, 'summary.eq14.unusable_from_modes') is not none %}passes 5% at
+      {{ result(plate, 'summary.eq14.unusable_from_modes') }} modes (closest spacing
+      {{ result(plate, 'summary.eq14.min_spacing_where_unusable') | sci }} half-power bandwidths) and reaches{% else %}reaching{% endif %}
       {{ (100 * value('scale-eq14-dense')) | round(1) }}% at {{ result(plate, 'summary.n_modes') | last }}: the
       premise "the modal spacing is large" is what fails. Mode by mode, a weakly controlled mode's exact gain is
       dominated by its coupling to strong modes even when it is widely spaced (the small markers in the first
@@ -360,11 +361,12 @@ sections:
       {{ [value('scale-residual'), value('scale-kalman-residual')] | max | sci }}. The cost of a design, measured
       in this build: at {{ result(beam, 'summary.n_modes') | last }} modes an exact LQR design took
       {{ result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last | sci }} s
-      (beam; growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.lqr_exponent') | round(2) }}</sup>
-      over 25-{{ result(beam, 'summary.n_modes') | last }} modes, below the dense O(n<sup>3</sup>) because the
+      (beam; growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.lqr_exponent') | sci }}</sup>
+      from {{ result('results/timings/scale/beam.json', 'growth.fitted_from_modes') }} to
+      {{ result(beam, 'summary.n_modes') | last }} modes, below the dense O(n<sup>3</sup>) because the
       smaller sizes are not yet compute-bound) and Eq. 14
       {{ result('results/timings/scale/beam.json', 'points') | map(attribute='eq14') | list | last | sci }} s
-      (growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.eq14_exponent') | round(2) }}</sup>: its
+      (growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.eq14_exponent') | sci }}</sup>: its
       O(n) arithmetic is hidden under the fixed cost of a numpy call at these sizes). Timings vary from build to
       build; they are kept apart from the tables (<code>results/timings/</code>).</p>
     figures:
@@ -386,13 +388,15 @@ sections:
         alt: "whole-gain error of each asymptote and time per design against the number of modes"
         caption: |
           <b>On the widely spaced beam the asymptotes are design-grade at every size; on the dense plate Eq. 14
-          stops being usable at {{ result('results/tables/scale/plate.json', 'summary.eq14.unusable_from_modes') }}
-          modes, and an exact design costs {{ (result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last
+          {% if result('results/tables/scale/plate.json', 'summary.eq14.unusable_from_modes') is not none %}stops
+          being usable at {{ result('results/tables/scale/plate.json', 'summary.eq14.unusable_from_modes') }}
+          modes{% else %}stays usable here{% endif %}, and an exact design costs {{ (result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last
           / result('results/timings/scale/beam.json', 'points') | map(attribute='eq14') | list | last) | round(-3) | int }}
           times the asymptotic one at {{ result('results/tables/scale/beam.json', 'summary.n_modes') | last }} modes.</b>
           Left: whole-gain error (energy coordinates) of Eq. 14, the uniform gain, Eq. 15 and Eq. 17 against the
           number of modes (beam blue, plate red). Right: seconds per design, exact Riccati solves (solid) and the
-          asymptotic formulae (dashed), with the exponents fitted over 25 modes and up (timings of this build).
+          asymptotic formulae (dashed), with the exponents fitted from
+          {{ result('results/timings/scale/beam.json', 'growth.fitted_from_modes') }} modes up (timings of this build).
         code: [workflow/scripts/scale_study.py, src/gncrepro/studies/scale.py, src/gncrepro/lq/riccati.py,
                src/gncrepro/figures/scale.py]
   - id: tether

@@ -27,6 +27,9 @@ __all__ = [
     "low_gain_asymptote",
     "high_gain_asymptote",
     "closed_loop_performance",
+    "closed_loop_state_space",
+    "closed_loop_response",
+    "eq30_rounding_bound",
     "determinant",
 ]
 
@@ -152,6 +155,65 @@ def high_gain_asymptote(model: ModalModel, rho: float, theta: float, omega) -> n
 def determinant(g: dict) -> np.ndarray:
     """``g_zw g_yu - g_zu g_yw``: the determinant of the transfer matrix of seed Eq. 2."""
     return g["g_zw"] * g["g_yu"] - g["g_zu"] * g["g_yw"]
+
+
+def closed_loop_state_space(model: ModalModel, F, H):
+    """The LQG closed loop of plant and compensator (u = -K(s) y, seed Eq. 18) in state space.
+
+    States ``[x; x_hat]``; from the disturbance ``w`` (first column of ``Bw``) to the
+    performance ``z`` (first row of ``Cz``).
+
+    Returns
+    -------
+    Acl : ndarray, shape (2n, 2n)
+        ``[[A, -Bu F], [H Cy, A - Bu F - H Cy]]``.
+    Bcl : ndarray, shape (2n, 1)
+    Ccl : ndarray, shape (1, 2n)
+    """
+    n = model.n_states
+    Ak = model.A - model.Bu @ F - H @ model.Cy
+    Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
+    Bcl = np.vstack([model.Bw[:, :1], np.zeros((n, 1))])
+    Ccl = np.hstack([model.Cz[:1], np.zeros((1, n))])
+    return Acl, Bcl, Ccl
+
+
+def closed_loop_response(model: ModalModel, F, H, omega) -> np.ndarray:
+    """``Ccl (j w I - Acl)^-1 Bcl`` of :func:`closed_loop_state_space` on ``omega``, shape (nw,).
+
+    The independent check of Eq. 30 (:func:`closed_loop_performance`).
+    """
+    Acl, Bcl, Ccl = closed_loop_state_space(model, F, H)
+    return (Ccl[None] @ _resolvent_times(Acl, Bcl, omega))[:, 0, 0]
+
+
+def _resolvent_condition(A, omega) -> np.ndarray:
+    """2-norm condition number of ``j w I - A`` on the grid, shape (nw,)."""
+    n = A.shape[0]
+    S = 1j * np.asarray(omega, dtype=float)[:, None, None] * np.eye(n)[None] - A[None]
+    return np.linalg.cond(S)
+
+
+def eq30_rounding_bound(model: ModalModel, F, H, omega, g: dict, K) -> np.ndarray:
+    """First-order bound, in units of ``eps``, on the relative difference between Eq. 30 and
+    :func:`closed_loop_response` that rounding alone can cause, shape (nw,).
+
+    Eq. 30's numerator ``g_zw + det K`` and denominator ``1 + g_yu K`` lose
+    ``(|a| + |b|) / |a + b|`` digits to cancellation; its ingredients come from solves with
+    ``j w I - A`` (plant) and ``j w I - A_K`` (compensator), the state-space side from one with
+    ``j w I - A_cl``, each accurate to its condition number times ``eps``::
+
+        bound = cancel (1 + cond(jwI - A) + cond(jwI - A_K)) + cond(jwI - A_cl).
+    """
+    det = determinant(g)
+    num, den = g["g_zw"] + det * K, 1 + g["g_yu"] * K
+    cancel = (np.abs(g["g_zw"]) + np.abs(det * K)) / np.abs(num) + (
+        1 + np.abs(g["g_yu"] * K)
+    ) / np.abs(den)
+    Ak = model.A - model.Bu @ F - H @ model.Cy
+    Acl, _, _ = closed_loop_state_space(model, F, H)
+    cond = 1 + _resolvent_condition(model.A, omega) + _resolvent_condition(Ak, omega)
+    return cancel * cond + _resolvent_condition(Acl, omega)
 
 
 def closed_loop_performance(g: dict, K) -> np.ndarray:

@@ -136,6 +136,7 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
         above = omega > wc if np.isfinite(wc) else np.zeros_like(omega, bool)
         below = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
         cl = lqg.closed_loop_performance(g, K18)
+        cl_ss = lqg.closed_loop_response(model, F, H, omega)
         cl_asym = lqg.closed_loop_performance(g, Ka)
         out[key] = {
             "rho": d["rho"],
@@ -152,6 +153,15 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             "median_error_above_crossover": float(np.median(err[above])) if above.any() else None,
             "median_error_below_crossover": float(np.median(err[below])) if below.any() else None,
             "g_zw_cl": cl,
+            # Eq. 30 against the state-space closed loop of plant and compensator: the error,
+            # and the error over its first-order rounding bound (<= O(1) for an identity)
+            "eq30_error": float(np.max(rel_error(cl, cl_ss, axis=()))),
+            "eq30_error_over_rounding": float(
+                np.max(
+                    rel_error(cl, cl_ss, axis=())
+                    / (np.finfo(float).eps * lqg.eq30_rounding_bound(model, F, H, omega, g, K18))
+                )
+            ),
             "g_zw_cl_asym": cl_asym,
             "numerator": g["g_zw"] + out["determinant"] * K18,
             "return_difference": 1 + L,
@@ -380,6 +390,13 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
         "plants": per,
         "identity_error_max": max(t["identity_error_max"] for t in tabs.values()),
         "eq18_pole_mismatch_max": max(t["eq18_pole_mismatch"] for t in tabs.values()),
+        "eq30_error_max": max(
+            max(t["low"]["eq30_error"], t["high"]["eq30_error"]) for t in tabs.values()
+        ),
+        "eq30_error_over_rounding_max": max(
+            max(t["low"]["eq30_error_over_rounding"], t["high"]["eq30_error_over_rounding"])
+            for t in tabs.values()
+        ),
         "eq18_eq5_sign_spectral_abscissa_min": min(
             t["eq18_eq5_sign_spectral_abscissa"] for t in tabs.values()
         ),

@@ -212,8 +212,11 @@ def _growth(timings: list[dict]) -> dict:
     out = {}
     for key in ("lqr", "kalman", "eq14", "eq17"):
         y = np.array([t[key] if t[key] is not None else np.nan for t in timings])
-        ok = np.isfinite(y) & (n >= 25)
+        ok = np.isfinite(y) & (n >= 25)  # the smallest sizes are overhead, not arithmetic
+        if ok.sum() < 2:
+            ok = np.isfinite(y)
         out[f"{key}_exponent"] = fit_slope(n[ok], y[ok]) if ok.sum() >= 2 else None
+    out["fitted_from_modes"] = int(n[ok].min()) if ok.any() else None
     return out
 
 
