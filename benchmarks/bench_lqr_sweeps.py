@@ -4,7 +4,7 @@ Run:  OPENBLAS_NUM_THREADS=1 python benchmarks/bench_lqr_sweeps.py
 Writes benchmarks/results/lqr_sweeps.json: per size, median time per solve and solves per second
 for gncrepro.lqr, control.lqr and (n = 2) the vectorised single-mode closed form over a
 1000-point rho grid, plus the largest normalised residual of gncrepro's solves; and the
-measured wall time of the Section III sweeps (the asymptote_study jobs' benchmark files, if the
+measured wall time of the Section III sweeps (the Section III study jobs' benchmark files, if the
 pipeline has run).
 """
 
@@ -55,7 +55,7 @@ def main():
         rows.append(row)
         print(json.dumps(row))
     sweeps = []
-    bdir = ROOT / "results" / "benchmarks" / "asymptote_study"
+    bdir = ROOT / "results" / "benchmarks" / "study" / "asymptotes"
     for f in sorted(bdir.glob("*.tsv")):
         with open(f) as fh:
             rec = list(csv.DictReader(fh, delimiter="\t"))[-1]

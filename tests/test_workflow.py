@@ -75,12 +75,12 @@ def project(root, tmp_path_factory):
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
     assert jobs["model"] == 13
-    assert jobs["lqg_study"] == 2 and jobs["plot_lqg"] == 4
     assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
-    assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
+    # Sections III and IV: 6 + 2 studies, 6 + 4 figures (gncrepro.studies.registry)
+    assert jobs["study"] == 8 and jobs["plot_study"] == 10
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 2
     for rule in (
@@ -137,8 +137,8 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     # three_mode_dense feeds the multimode and Hankel studies of Section III
     assert _planned_jobs(project) == {
         "model": 1,
-        "asymptote_study": 2,
-        "plot_asymptotes": 2,
+        "study": 2,
+        "plot_study": 2,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -192,7 +192,7 @@ def test_module_edit_reruns_its_dependants(project):
         "plot_root_locus": 1,
         "plot_root_locus_rates": 1,
         "plot_riccati_check": 1,
-        "plot_asymptotes": 6,
+        "plot_study": 6,
         "report": 1,
         "all": 1,
     }

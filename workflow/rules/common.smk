@@ -1,7 +1,8 @@
 # Helpers shared by the rules.
 from gncrepro.claims import claim_inputs, load_claims
 from gncrepro.config import config_hash
-from gncrepro.depgraph import script_deps
+from gncrepro.depgraph import module_deps, script_deps
+from gncrepro.studies import registry
 from gncrepro.provenance import git_state
 
 PLANTS = sorted(config["plants"])
@@ -16,49 +17,27 @@ def code(script):
     return [path, *script_deps(path)]
 
 
-# Campbell & Crawley Section III: study -> (plant lists it reads, config keys it uses)
-AS = config["asymptotes"]
-AS_STUDIES = {
-    "expensive": (["single_mode_plants"], ["single_mode_plants", "zeta", "rho"]),
-    "readings": (["single_mode_plants"], ["single_mode_plants", "readings_rho",
-                                          "readings_zeta_max", "readings_zeta_points",
-                                          "zeta_light"]),
-    "multimode": (["multimode_plants"], ["multimode_plants", "multimode_rho"]),
-    "hankel": (["hankel_plants"], ["hankel_plants", "hankel_rho"]),
-    "cheap": (["cheap_plants"], ["cheap_plants", "cheap_rho"]),
-    "low_noise": (["low_noise_plants"], ["low_noise_plants", "theta"]),
-}
+# Campbell & Crawley Sections III and IV: the study registry (gncrepro.studies.registry).
+STUDY_AREAS = ("asymptotes", "lqg")
 
 
-def as_models(wc):
-    lists = AS_STUDIES[wc.study][0]
-    names = sorted({p for key in lists for p in AS[key]})
+def study_models(wc):
+    names = registry.plants(wc.area, wc.study, config[wc.area])
     return [f"results/models/{p}.json" for p in names]
 
 
-def as_cfg(wc):
-    return {k: AS[k] for k in AS_STUDIES[wc.study][1]}
+def study_cfg(wc):
+    return registry.params(wc.area, wc.study, config[wc.area])
 
 
-# Section IV figures -> the table each one reads
-LQG_FIGURES = {"bode": "bode", "convergence": "bode", "closed_loop": "bode",
-               "selection": "selection"}
+def study_code(wc):
+    """The study script, and the runner's module with everything it imports."""
+    runner = registry.studies(wc.area)[wc.study].runner.split(":")[0]
+    return sorted({*code("study.py"), *module_deps(runner)})
 
 
-LQG_KEYS = {
-    "bode": ["bode_plants", "omega", "low_gain", "high_gain", "convergence_weights"],
-    "selection": ["selection_plant", "selection", "omega"],
-}
-
-
-def lqg_cfg(wc):
-    return {k: config["lqg"][k] for k in LQG_KEYS[wc.study]}
-
-
-def lqg_models(wc):
-    cfg = config["lqg"]
-    names = cfg["bode_plants"] if wc.study == "bode" else [cfg["selection_plant"]]
-    return [f"results/models/{p}.json" for p in sorted(set(names))]
+def study_figure_code(wc):
+    return sorted({*code("plot_study.py"), *module_deps(f"gncrepro.figures.{wc.area}")})
 
 
 wildcard_constraints:

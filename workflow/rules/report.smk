@@ -8,10 +8,10 @@ FIGURES = {
     "pole_assignment_vs_place": "results/figures/pole_assignment_vs_place.svg",
     "pole_assignment_sweep": "results/figures/pole_assignment_sweep.svg",
     **{
-        f"asymptotes_{s}": f"results/figures/asymptotes_{s}.svg"
-        for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
+        f"{area}_{f}": f"results/figures/{area}_{f}.svg"
+        for area in STUDY_AREAS
+        for f in registry.figures(area)
     },
-    **{f"lqg_{f}": f"results/figures/lqg_{f}.svg" for f in LQG_FIGURES},
     **{f"scale_{f}": f"results/figures/scale_{f}.svg" for f in SC_FIGURES},
     "tether_runs": "results/figures/tether_runs.svg",
     "tether_feedback": "results/figures/tether_feedback.svg",

@@ -16,6 +16,12 @@ from gncrepro.lq.riccati import RiccatiError, kalman, lqr
 from gncrepro.models.modal import ModalModel
 
 __all__ = [
+    "run_expensive",
+    "run_readings",
+    "run_multimode",
+    "run_hankel",
+    "run_cheap",
+    "run_low_noise",
     "expensive_gain_sweep",
     "damping_readings",
     "multimode_study",
@@ -562,107 +568,81 @@ def _agg(tables: dict, key: str, fn=max):
     return float(fn(vals)) if vals else None
 
 
-def run_study(name: str, models: dict[str, ModalModel], cfg: dict) -> dict:
-    """Run one Section III study for the configured plants (the workflow's entry point).
+def _plants(models, names):
+    return {p: models[p] for p in names}
 
-    Parameters
-    ----------
-    name : {"expensive", "readings", "multimode", "hankel", "cheap", "low_noise"}
-    models : dict
-        Plant name -> model, for the plants the study lists.
-    cfg : dict
-        The config's ``asymptotes`` section.
 
-    Returns
-    -------
-    dict
-        ``plants`` (name -> table) and ``summary`` (maxima/minima over plants, read by the
-        claims ledger).
-    """
-    if name == "expensive":
-        rh = _sweep_grid(cfg["rho"])
-        tabs = {
-            p: expensive_gain_sweep(models[p], cfg["zeta"], rh) for p in cfg["single_mode_plants"]
-        }
-        keys = list(next(iter(tabs.values()))["summary"])
-        summ = {k: _agg({p: t["summary"] for p, t in tabs.items()}, k) for k in keys}
-        summ["crossover_kappa_min"] = _agg(
-            {p: t["summary"] for p, t in tabs.items()}, "crossover_kappa_mean", min
-        )
-        return {"plants": tabs, "summary": summ}
-    if name == "readings":
-        zg = np.linspace(0.0, cfg["readings_zeta_max"], cfg["readings_zeta_points"])
-        res = damping_readings(
-            [models[p] for p in cfg["single_mode_plants"]],
-            _sweep_grid(cfg["readings_rho"]),
-            zg,
-            cfg["zeta_light"],
-        )
-        return {"plants": {}, "readings": res, "summary": {}}
-    if name == "multimode":
-        rh = _sweep_grid(cfg["multimode_rho"])
-        tabs = {p: multimode_study(models[p], rh) for p in cfg["multimode_plants"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                p: {
-                    k: tabs[p][k]
-                    for k in (
-                        "max_offdiag_ratio",
-                        "max_diag_block_error",
-                        "eq14_velocity_error_at_rho_max",
-                    )
-                }
-                for p in tabs
-            },
-        }
-    if name == "hankel":
-        rh = _sweep_grid(cfg["hankel_rho"])
-        tabs = {p: hankel_study(models[p], rh) for p in cfg["hankel_plants"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                p: {
-                    "max_hsv_rel_error": tabs[p]["max_hsv_rel_error"],
-                    "order_agrees": tabs[p]["order_agrees"],
-                }
-                for p in tabs
-            },
-        }
-    if name == "cheap":
-        rh = _sweep_grid(cfg["cheap_rho"])
-        tabs = {p: cheap_control_study(models[p], rh) for p in cfg["cheap_plants"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                "max_slope_error": _agg(tabs, "max_slope_error"),
-                "max_eq16_error_at_rho_min_minimum_phase": _agg(
-                    {p: t for p, t in tabs.items() if not t["nonminimum_phase"]},
-                    "eq16_error_at_rho_min",
-                ),
-                "eq16_error_at_rho_min_nonminimum_phase": _agg(
-                    {p: t for p, t in tabs.items() if t["nonminimum_phase"]},
-                    "eq16_error_at_rho_min",
-                ),
-                "P_limit_error_at_rho_min": _agg(tabs, "P_limit_error_at_rho_min"),
-            },
-        }
-    if name == "low_noise":
-        th = _sweep_grid(cfg["theta"])
-        tabs = {p: low_noise_study(models[p], th) for p in cfg["low_noise_plants"]}
-        mp = {p: t for p, t in tabs.items() if t["minimum_phase"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                "max_slope_error_minimum_phase": _agg(mp, "slope_error"),
-                "nonminimum_phase_plants": sorted(p for p in tabs if p not in mp),
-                "max_eq17_error_at_theta_min": _agg(tabs, "eq17_error_at_theta_min"),
-                "relative_degree_one_plants": sorted(
-                    p for p, t in tabs.items() if t["relative_degree_one"]
-                ),
-            },
-        }
-    raise ValueError(
-        f"unknown study {name!r} (allowed: expensive, readings, multimode, "
-        "hankel, cheap, low_noise)"
+def run_expensive(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 1 for every single-mode plant; ``summary``: maxima over plants (the claims')."""
+    rh = _sweep_grid(cfg["rho"])
+    tabs = {
+        p: expensive_gain_sweep(m, cfg["zeta"], rh)
+        for p, m in _plants(models, cfg["single_mode_plants"]).items()
+    }
+    summaries = {p: t["summary"] for p, t in tabs.items()}
+    summ = {k: _agg(summaries, k) for k in next(iter(summaries.values()))}
+    summ["crossover_kappa_min"] = _agg(summaries, "crossover_kappa_mean", min)
+    return {"plants": tabs, "summary": summ}
+
+
+def run_readings(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 2 (the readings of the seed's damping statements)."""
+    zg = np.linspace(0.0, cfg["readings_zeta_max"], cfg["readings_zeta_points"])
+    res = damping_readings(
+        [models[p] for p in cfg["single_mode_plants"]],
+        _sweep_grid(cfg["readings_rho"]),
+        zg,
+        cfg["zeta_light"],
     )
+    return {"plants": {}, "readings": res, "summary": {}}
+
+
+def run_multimode(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 3 for every multi-mode plant."""
+    rh = _sweep_grid(cfg["multimode_rho"])
+    tabs = {p: multimode_study(m, rh) for p, m in _plants(models, cfg["multimode_plants"]).items()}
+    keys = ("max_offdiag_ratio", "max_diag_block_error", "eq14_velocity_error_at_rho_max")
+    return {"plants": tabs, "summary": {p: {k: t[k] for k in keys} for p, t in tabs.items()}}
+
+
+def run_hankel(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 4 for every Hankel plant."""
+    rh = _sweep_grid(cfg["hankel_rho"])
+    tabs = {p: hankel_study(m, rh) for p, m in _plants(models, cfg["hankel_plants"]).items()}
+    keys = ("max_hsv_rel_error", "order_agrees")
+    return {"plants": tabs, "summary": {p: {k: t[k] for k in keys} for p, t in tabs.items()}}
+
+
+def run_cheap(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 5 for every cheap-control plant."""
+    rh = _sweep_grid(cfg["cheap_rho"])
+    tabs = {p: cheap_control_study(m, rh) for p, m in _plants(models, cfg["cheap_plants"]).items()}
+    mp = {p: t for p, t in tabs.items() if not t["nonminimum_phase"]}
+    nmp = {p: t for p, t in tabs.items() if t["nonminimum_phase"]}
+    return {
+        "plants": tabs,
+        "summary": {
+            "max_slope_error": _agg(tabs, "max_slope_error"),
+            "max_eq16_error_at_rho_min_minimum_phase": _agg(mp, "eq16_error_at_rho_min"),
+            "eq16_error_at_rho_min_nonminimum_phase": _agg(nmp, "eq16_error_at_rho_min"),
+            "P_limit_error_at_rho_min": _agg(tabs, "P_limit_error_at_rho_min"),
+        },
+    }
+
+
+def run_low_noise(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 6 for every low-noise plant."""
+    th = _sweep_grid(cfg["theta"])
+    tabs = {p: low_noise_study(m, th) for p, m in _plants(models, cfg["low_noise_plants"]).items()}
+    mp = {p: t for p, t in tabs.items() if t["minimum_phase"]}
+    return {
+        "plants": tabs,
+        "summary": {
+            "max_slope_error_minimum_phase": _agg(mp, "slope_error"),
+            "nonminimum_phase_plants": sorted(p for p in tabs if p not in mp),
+            "max_eq17_error_at_theta_min": _agg(tabs, "eq17_error_at_theta_min"),
+            "relative_degree_one_plants": sorted(
+                p for p, t in tabs.items() if t["relative_degree_one"]
+            ),
+        },
+    }

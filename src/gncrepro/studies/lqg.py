@@ -416,8 +416,9 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
     return {"plants": tabs, "summary": summary}
 
 
-def run_selection(model: ModalModel, cfg: dict) -> dict:
+def run_selection(models: dict[str, ModalModel], cfg: dict) -> dict:
     """The actuator/sensor selection study for the configured candidate plant."""
+    model = models[cfg["selection_plant"]]
     om = cfg["omega"]
     grid = mode_dense_grid(model, om["min"], om["max"], om["points"], om["per_mode"])
     t = selection_study(model, grid, cfg["selection"]["rho"], cfg["selection"]["theta"])

@@ -1,15 +1,15 @@
-"""One Campbell & Crawley Section III study (which one: params.study)."""
+"""One Campbell & Crawley Section III/IV study (which: params.area, params.study)."""
 
 from pathlib import Path
 
 from gncrepro.io import read_json, write_json
 from gncrepro.joblog import job_log
 from gncrepro.models.modal import model_from_dict
-from gncrepro.studies.asymptotes import run_study
+from gncrepro.studies.registry import run_study
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
-with job_log(sm.log[0], f"asymptotes {sm.params.study}"):
+with job_log(sm.log[0], f"{sm.params.area} {sm.params.study}"):
     models = {Path(f).stem: model_from_dict(read_json(f)) for f in sm.input.models}
-    table = run_study(sm.params.study, models, dict(sm.params.cfg))
+    table = run_study(sm.params.area, sm.params.study, models, dict(sm.params.cfg))
     write_json(sm.output[0], table)
     print(table["summary"])
