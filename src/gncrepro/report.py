@@ -123,6 +123,36 @@ def build_report(
     str
         The complete, self-contained HTML document.
     """
+    env = _environment()
+    checks_doc = read_json(checks)
+    helpers = _template_helpers(checks_doc, root)
+    with open(sections) as fh:
+        sec_doc = yaml.safe_load(fh)
+    rendered = [
+        _render_section(env, sec, checks_doc["claims"], figures, helpers)
+        for sec in sec_doc["sections"]
+    ]
+    bench = read_benchmarks(benchmarks_dir)
+    summary = checks_doc["summary"]
+    page = env.from_string(Path(template).read_text())
+    return page.render(
+        title=title,
+        papers=[{"key": k, "name": PAPERS[k], **summary[k]} for k in PAPERS],
+        n_enforced=sum(c["enforced"] for c in checks_doc["claims"]),
+        n_failed=sum(c["enforced"] and not c["passed"] for c in checks_doc["claims"]),
+        n_paper_claims=sum(not c["enforced"] for c in checks_doc["claims"]),
+        build_seconds=sum(b["seconds"] for b in bench),
+        sections=rendered,
+        all_claims=checks_doc["claims"],
+        models=_model_rows([Path(m) for m in models]),
+        provenance=read_json(provenance),
+        rule_times=_rule_times(bench),
+        timestamp=timestamp,
+        **helpers,
+    )
+
+
+def _environment() -> jinja2.Environment:
     env = jinja2.Environment(
         autoescape=True,
         undefined=jinja2.StrictUndefined,
@@ -131,66 +161,64 @@ def build_report(
         lstrip_blocks=True,
     )
     env.filters["sci"] = sci
-    checks_doc = read_json(checks)
-    by_id = {c["id"]: c for c in checks_doc["claims"]}
+    return env
 
-    def value(cid: str):
-        if cid not in by_id:
-            raise KeyError(f"report text refers to unknown claim {cid!r}")
-        return by_id[cid]["value"]
+
+def _template_helpers(checks_doc: dict, root) -> dict:
+    """``value``, ``claim`` and ``result`` for the section texts and captions."""
+    by_id = {c["id"]: c for c in checks_doc["claims"]}
 
     def claim(cid: str):
         if cid not in by_id:
             raise KeyError(f"report text refers to unknown claim {cid!r}")
         return by_id[cid]
 
+    def value(cid: str):
+        return claim(cid)["value"]
+
     def result(path: str, key: str):
         """A value from a result file (declared among the report rule's inputs)."""
         return lookup(read_json(Path(root) / path), key)
 
-    helpers = {"value": value, "claim": claim, "result": result}
+    return {"value": value, "claim": claim, "result": result}
 
-    def render_text(text: str) -> str:
-        # Section texts are tracked project files (trusted HTML); their numbers come from results.
-        return env.from_string(text).render(**helpers)
 
-    with open(sections) as fh:
-        sec_doc = yaml.safe_load(fh)
-    rendered_sections = []
-    for sec in sec_doc["sections"]:
-        figs = []
-        for fig in sec.get("figures", []):
-            fid = fig["id"]
-            if fid not in figures:
-                raise KeyError(f"section {sec['id']!r} shows figure {fid!r}, which was not built")
-            figs.append(
-                {
-                    "id": fid,
-                    "uri": _svg_data_uri(Path(figures[fid])),
-                    "caption": jinja2.utils.markupsafe.Markup(render_text(fig["caption"])),
-                    "alt": fig.get("alt", fid),
-                    "code": fig.get("code", []),
-                }
-            )
-        prefix = sec.get("claim_prefix", "")
-        claims = [
-            c
-            for c in checks_doc["claims"]
-            if c["paper"] == sec.get("paper") and c["id"].startswith(prefix)
-        ]
-        rendered_sections.append(
+def _render_section(env, sec: dict, claims: list[dict], figures: dict, helpers: dict) -> dict:
+    """One section: its intro and figure captions rendered (they are tracked, trusted HTML
+    whose numbers come from the results), its figures embedded, its claims selected."""
+
+    def render_text(text: str):
+        return jinja2.utils.markupsafe.Markup(env.from_string(text).render(**helpers))
+
+    figs = []
+    for fig in sec.get("figures", []):
+        fid = fig["id"]
+        if fid not in figures:
+            raise KeyError(f"section {sec['id']!r} shows figure {fid!r}, which was not built")
+        figs.append(
             {
-                "id": sec["id"],
-                "title": sec["title"],
-                "status": sec.get("status"),
-                "intro": jinja2.utils.markupsafe.Markup(render_text(sec.get("intro", ""))),
-                "figures": figs,
-                "claims": claims,
-                "show_models": sec.get("show_models", False),
+                "id": fid,
+                "uri": _svg_data_uri(Path(figures[fid])),
+                "caption": render_text(fig["caption"]),
+                "alt": fig.get("alt", fid),
+                "code": fig.get("code", []),
             }
         )
+    prefix = sec.get("claim_prefix", "")
+    mine = [c for c in claims if c["paper"] == sec.get("paper") and c["id"].startswith(prefix)]
+    return {
+        "id": sec["id"],
+        "title": sec["title"],
+        "status": sec.get("status"),
+        "intro": render_text(sec.get("intro", "")),
+        "figures": figs,
+        "claims": mine,
+        "show_models": sec.get("show_models", False),
+    }
 
-    bench = read_benchmarks(benchmarks_dir)
+
+def _rule_times(bench: list[dict]) -> list[dict]:
+    """Jobs, total and longest seconds per rule, from the ``benchmark:`` files."""
     by_rule: dict[str, dict] = {}
     for b in bench:
         r = by_rule.setdefault(
@@ -199,25 +227,4 @@ def build_report(
         r["jobs"] += 1
         r["seconds"] += b["seconds"]
         r["max_seconds"] = max(r["max_seconds"], b["seconds"])
-    build_seconds = sum(b["seconds"] for b in bench)
-
-    summary = checks_doc["summary"]
-    paper_rows = [{"key": k, "name": PAPERS[k], **summary[k]} for k in PAPERS]
-    n_enf = sum(c["enforced"] for c in checks_doc["claims"])
-    n_fail = sum(c["enforced"] and not c["passed"] for c in checks_doc["claims"])
-    page = env.from_string(Path(template).read_text())
-    return page.render(
-        title=title,
-        papers=paper_rows,
-        n_enforced=n_enf,
-        n_failed=n_fail,
-        n_paper_claims=sum(not c["enforced"] for c in checks_doc["claims"]),
-        build_seconds=build_seconds,
-        sections=rendered_sections,
-        all_claims=checks_doc["claims"],
-        models=_model_rows([Path(m) for m in models]),
-        provenance=read_json(provenance),
-        rule_times=sorted(by_rule.values(), key=lambda r: r["rule"]),
-        timestamp=timestamp,
-        **helpers,
-    )
+    return sorted(by_rule.values(), key=lambda r: r["rule"])

@@ -65,51 +65,14 @@ def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
     zetas = np.asarray(zetas, dtype=float)
     rhos = np.asarray(rhos, dtype=float)
     shape = (zetas.size, rhos.size)
-    out = {
-        k: np.full(shape, np.nan)
-        for k in (
-            "kappa",
-            "zeta_cl",
-            "err_eq11_vec",
-            "err_eq11_vel",
-            "err_eq14_vec",
-            "err_eq14_vel",
-            "err_uniform_vec",
-            "err_uniform_vel",
-        )
-    }
-    cross = []
-    pos_ratio = []
-    hsv_err = []
+    out = {k: np.full(shape, np.nan) for k in _SWEEP_KEYS}
+    cross, pos_ratio, hsv_err = [], [], []
     for i, z in enumerate(zetas):
-        K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-        a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
-        out["zeta_cl"][i] = a1 / (2 * np.sqrt(a0))
-        s = cq**2 / w**2 + cd**2
-        with np.errstate(divide="ignore"):
-            out["kappa"][i] = abs(b) * np.sqrt(s) / (2 * z * w * np.sqrt(rhos))
-        k11, k14, ku = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
-        out["err_eq11_vec"][i], out["err_eq11_vel"][i] = _errors(k11, K)
-        out["err_uniform_vec"][i], out["err_uniform_vel"][i] = _errors(ku, K)
-        if z > 0:
-            out["err_eq14_vec"][i], out["err_eq14_vel"][i] = _errors(k14, K)
-            d = np.log(out["err_eq11_vel"][i]) - np.log(out["err_eq14_vel"][i])
-            j = np.nonzero(np.diff(np.sign(d)))[0]
-            if j.size:  # interpolate the sign change in log(kappa)
-                lk = np.log(out["kappa"][i][j[0] : j[0] + 2])
-                dd = d[j[0] : j[0] + 2]
-                cross.append(float(np.exp(lk[0] - dd[0] * (lk[1] - lk[0]) / (dd[1] - dd[0]))))
-            else:
-                cross.append(None)
-        else:
-            cross.append(None)
+        K = _sweep_row(out, i, (w, z, b, cq, cd), rhos)
+        cross.append(_crossover_kappa(out, i) if z > 0 else None)
         pos_ratio.append(float(abs(K[-1, 0]) / (abs(K[-1, 1]) * w)))
         if z > 0:  # Hankel singular values: Lyapunov solves vs the closed-form gramians
-            mz = model.with_damping(z)
-            Wc = np.diag([b**2 / (4 * z * w**3), b**2 / (4 * z * w)])
-            Wo = asy.gramian_single_mode_exact(w, z, cq, cd)
-            cf = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Wc @ Wo))))[::-1]
-            hsv_err.append(float(np.max(np.abs(asy.hankel_singular_values(mz) - cf) / cf)))
+            hsv_err.append(_hsv_closed_form_error(model, w, z, b, cq, cd))
     out.update(
         {
             "plant": model.name,
@@ -122,41 +85,88 @@ def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
             ],
         }
     )
-    # Regime checks: where each asymptote must hold.
+    out["summary"] = _sweep_summary(out, (w, b, cq, cd), zetas, rhos, cross, pos_ratio, hsv_err)
+    return out
+
+
+_SWEEP_KEYS = (
+    "kappa",
+    "zeta_cl",
+    "err_eq11_vec",
+    "err_eq11_vel",
+    "err_eq14_vec",
+    "err_eq14_vel",
+    "err_uniform_vec",
+    "err_uniform_vel",
+)
+
+
+def _sweep_row(out: dict, i: int, mode: tuple, rhos) -> np.ndarray:
+    """Fill row ``i`` (one damping) of the sweep's arrays; return the exact gains (nr, 2)."""
+    w, z, b, cq, cd = mode
+    K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
+    a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
+    out["zeta_cl"][i] = a1 / (2 * np.sqrt(a0))
+    s = cq**2 / w**2 + cd**2
+    with np.errstate(divide="ignore"):
+        out["kappa"][i] = abs(b) * np.sqrt(s) / (2 * z * w * np.sqrt(rhos))
+    k11, k14, ku = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
+    out["err_eq11_vec"][i], out["err_eq11_vel"][i] = _errors(k11, K)
+    out["err_uniform_vec"][i], out["err_uniform_vel"][i] = _errors(ku, K)
+    if z > 0:
+        out["err_eq14_vec"][i], out["err_eq14_vel"][i] = _errors(k14, K)
+    return K
+
+
+def _crossover_kappa(out: dict, i: int) -> float | None:
+    """Where the Eq. 11 and Eq. 14 velocity-gain errors of row ``i`` are equal (interpolated
+    in log kappa), or ``None`` if they never cross."""
+    d = np.log(out["err_eq11_vel"][i]) - np.log(out["err_eq14_vel"][i])
+    j = np.nonzero(np.diff(np.sign(d)))[0]
+    if not j.size:
+        return None
+    lk = np.log(out["kappa"][i][j[0] : j[0] + 2])
+    dd = d[j[0] : j[0] + 2]
+    return float(np.exp(lk[0] - dd[0] * (lk[1] - lk[0]) / (dd[1] - dd[0])))
+
+
+def _hsv_closed_form_error(model: ModalModel, w, z, b, cq, cd) -> float:
+    mz = model.with_damping(z)
+    Wc = np.diag([b**2 / (4 * z * w**3), b**2 / (4 * z * w)])
+    Wo = asy.gramian_single_mode_exact(w, z, cq, cd)
+    cf = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Wc @ Wo))))[::-1]
+    return float(np.max(np.abs(asy.hankel_singular_values(mz) - cf) / cf))
+
+
+def _sweep_summary(out, mode, zetas, rhos, cross, pos_ratio, hsv_err) -> dict:
+    """Regime checks: where each asymptote must hold, and the crossover's spread."""
+    w, b, cq, cd = mode
+    shape = (zetas.size, rhos.size)
     kap = out["kappa"]
     exp_ok = (b**2 / rhos * (cq**2 / w**2 + cd**2) <= 1e-4 * w**2)[None, :] & np.ones(shape, bool)
     m14 = exp_ok & (kap <= 0.1) & (zetas[:, None] > 0)
     m11 = exp_ok & (zetas[:, None] == 0)
-    out["summary"] = {
-        "max_eq14_vel_error_kappa_le_0p1": float(
-            np.nanmax(np.where(m14, out["err_eq14_vel"], np.nan))
-        )
-        if m14.any()
-        else None,
-        "max_eq11_error_undamped_expensive": float(
-            np.nanmax(np.where(m11, out["err_eq11_vec"], np.nan))
-        )
-        if m11.any()
-        else None,
+    found = [c for c in cross if c is not None]
+    predicted = out["position_gain_ratio_predicted"]
+    return {
+        "max_eq14_vel_error_kappa_le_0p1": _masked_max(out["err_eq14_vel"], m14),
+        "max_eq11_error_undamped_expensive": _masked_max(out["err_eq11_vec"], m11),
         "max_uniform_error_expensive": float(
             np.nanmax(np.where(exp_ok, out["err_uniform_vec"], np.nan))
         ),
-        "crossover_kappa_spread": _spread([c for c in cross if c is not None]),
+        "crossover_kappa_spread": _spread(found),
         "max_hsv_closed_form_error": float(max(hsv_err)) if hsv_err else None,
-        "crossover_kappa_mean": float(np.mean([c for c in cross if c is not None]))
-        if any(c is not None for c in cross)
-        else None,
+        "crossover_kappa_mean": float(np.mean(found)) if found else None,
         "max_position_gain_ratio_error": float(
-            max(
-                abs(r - p) / p
-                for r, p in zip(pos_ratio, out["position_gain_ratio_predicted"], strict=True)
-                if p > 0
-            )
-            if any(p > 0 for p in out["position_gain_ratio_predicted"])
+            max(abs(r - p) / p for r, p in zip(pos_ratio, predicted, strict=True) if p > 0)
+            if any(p > 0 for p in predicted)
             else 0.0
         ),
     }
-    return out
+
+
+def _masked_max(values, mask) -> float | None:
+    return float(np.nanmax(np.where(mask, values, np.nan))) if mask.any() else None
 
 
 def _spread(vals):
@@ -206,86 +216,95 @@ def damping_readings(models: list[ModalModel], rhos, zeta_grid, zeta_light: floa
         "rho": rhos[::-1],
     }
     for err in ("vel", "vec"):
-        # --- closed-loop damping -----------------------------------------------------------
-        a_rng, b_rng = [], []
-        for m in models:
-            w, b, cq, cd = _single(m)
-            for z, store in ((0.0, a_rng), (zeta_light, b_rng)):
-                K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-                a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
-                zcl = a1 / (2 * np.sqrt(a0))
-                k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
-                e = _errors(k11 if z == 0 else k14, K)[0 if err == "vec" else 1]
-                hi = _range_below(zcl, e)
-                store.append({"plant": m.name, "lo": float(zcl[0]), "hi": hi})
-        res["A"][f"closed_loop_{err}"] = {
-            "ranges": a_rng,
-            "hi_min": _min_or_none([r["hi"] for r in a_rng]),
-        }
-        res["B"][f"closed_loop_{err}"] = {
-            "ranges": b_rng,
-            "hi_max": _max_or_none([r["hi"] for r in b_rng]),
-            "hi_min": _min_or_none([r["hi"] for r in b_rng]),
-        }
-        # --- open-loop damping at fixed rho ------------------------------------------------
-        a_best, b_best = [], []
-        for m in models:
-            w, b, cq, cd = _single(m)
-            e11 = np.zeros((rhos.size, zeta_grid.size))
-            e14 = np.zeros((rhos.size, zeta_grid.size))
-            for j, z in enumerate(zeta_grid):
-                K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-                k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
-                e11[:, j] = _errors(k11, K)[0 if err == "vec" else 1]
-                e14[:, j] = _errors(k14, K)[0 if err == "vec" else 1] if z > 0 else np.inf
-            # A: the widest damping range [0, hi] with Eq. 11 accurate, over rho
-            his = [_range_below(zeta_grid, e11[r]) for r in range(rhos.size)]
-            hi_a = _max_or_none(his)
-            a_best.append(
-                {
-                    "plant": m.name,
-                    "hi": hi_a,
-                    "rho": float(
-                        rhos[int(np.nanargmax([h if h is not None else -1 for h in his]))]
-                    ),
-                }
-            )
-            # B: at the rho where Eq. 14 first becomes accurate at zeta_light (scanning rho
-            # upward), the window of open-loop damping around zeta_light with error < 5%.
-            jl = int(np.argmin(np.abs(zeta_grid - zeta_light)))
-            ok = e14[::-1, jl] < THRESHOLD  # rho ascending
-            if ok.any():
-                r = rhos.size - 1 - int(np.argmax(ok))
-                good = e14[r] < THRESHOLD
-                lo_idx, hi_idx = jl, jl
-                while lo_idx > 0 and good[lo_idx - 1]:
-                    lo_idx -= 1
-                while hi_idx < zeta_grid.size - 1 and good[hi_idx + 1]:
-                    hi_idx += 1
-                b_best.append(
-                    {
-                        "plant": m.name,
-                        "rho": float(rhos[r]),
-                        "lo": float(zeta_grid[lo_idx]),
-                        "hi": float(zeta_grid[hi_idx]),
-                        "open_ended": bool(hi_idx == zeta_grid.size - 1),
-                    }
-                )
-            else:
-                b_best.append(
-                    {"plant": m.name, "rho": None, "lo": None, "hi": None, "open_ended": None}
-                )
-        res["A"][f"open_loop_{err}"] = {
-            "ranges": a_best,
-            "hi_min": _min_or_none([r["hi"] for r in a_best]),
-        }
-        res["B"][f"open_loop_{err}"] = {
-            "ranges": b_best,
-            "hi_max": _max_or_none([r["hi"] for r in b_best if not r["open_ended"]]),
-            "hi_min": _min_or_none([r["hi"] for r in b_best]),
-            "any_open_ended": any(bool(r["open_ended"]) for r in b_best),
-        }
+        a_cl, b_cl = _closed_loop_readings(models, rhos, zeta_light, err)
+        res["A"][f"closed_loop_{err}"] = a_cl
+        res["B"][f"closed_loop_{err}"] = b_cl
+        a_ol, b_ol = _open_loop_readings(models, rhos, zeta_grid, zeta_light, err)
+        res["A"][f"open_loop_{err}"] = a_ol
+        res["B"][f"open_loop_{err}"] = b_ol
     return res
+
+
+def _reading_error(err: str, K, Kref):
+    """The relative error of one reading: ``vec`` (gain vector) or ``vel`` (velocity gain)."""
+    return _errors(K, Kref)[0 if err == "vec" else 1]
+
+
+def _closed_loop_readings(models, rhos, zeta_light, err):
+    """Closed-loop damping as rho decreases, plant damping 0 (A) and ``zeta_light`` (B)."""
+    a_rng, b_rng = [], []
+    for m in models:
+        w, b, cq, cd = _single(m)
+        for z, store in ((0.0, a_rng), (zeta_light, b_rng)):
+            K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
+            a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
+            zcl = a1 / (2 * np.sqrt(a0))
+            k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
+            e = _reading_error(err, k11 if z == 0 else k14, K)
+            hi = _range_below(zcl, e)
+            store.append({"plant": m.name, "lo": float(zcl[0]), "hi": hi})
+    a = {"ranges": a_rng, "hi_min": _min_or_none([r["hi"] for r in a_rng])}
+    b = {
+        "ranges": b_rng,
+        "hi_max": _max_or_none([r["hi"] for r in b_rng]),
+        "hi_min": _min_or_none([r["hi"] for r in b_rng]),
+    }
+    return a, b
+
+
+def _open_loop_readings(models, rhos, zeta_grid, zeta_light, err):
+    """Open-loop (plant) damping varied at fixed rho: A's widest accurate range of Eq. 11 over
+    rho, B's window of Eq. 14 around ``zeta_light`` where it first becomes accurate."""
+    a_best, b_best = [], []
+    for m in models:
+        w, b, cq, cd = _single(m)
+        e11 = np.zeros((rhos.size, zeta_grid.size))
+        e14 = np.zeros((rhos.size, zeta_grid.size))
+        for j, z in enumerate(zeta_grid):
+            K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
+            k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
+            e11[:, j] = _reading_error(err, k11, K)
+            e14[:, j] = _reading_error(err, k14, K) if z > 0 else np.inf
+        # A: the widest damping range [0, hi] with Eq. 11 accurate, over rho
+        his = [_range_below(zeta_grid, e11[r]) for r in range(rhos.size)]
+        a_best.append(
+            {
+                "plant": m.name,
+                "hi": _max_or_none(his),
+                "rho": float(rhos[int(np.nanargmax([h if h is not None else -1 for h in his]))]),
+            }
+        )
+        b_best.append({"plant": m.name, **_eq14_window(e14, rhos, zeta_grid, zeta_light)})
+    a = {"ranges": a_best, "hi_min": _min_or_none([r["hi"] for r in a_best])}
+    b = {
+        "ranges": b_best,
+        "hi_max": _max_or_none([r["hi"] for r in b_best if not r["open_ended"]]),
+        "hi_min": _min_or_none([r["hi"] for r in b_best]),
+        "any_open_ended": any(bool(r["open_ended"]) for r in b_best),
+    }
+    return a, b
+
+
+def _eq14_window(e14, rhos, zeta_grid, zeta_light) -> dict:
+    """At the rho where Eq. 14 first becomes accurate at ``zeta_light`` (scanning rho upward),
+    the window of open-loop damping around ``zeta_light`` with error < 5%."""
+    jl = int(np.argmin(np.abs(zeta_grid - zeta_light)))
+    ok = e14[::-1, jl] < THRESHOLD  # rho ascending
+    if not ok.any():
+        return {"rho": None, "lo": None, "hi": None, "open_ended": None}
+    r = rhos.size - 1 - int(np.argmax(ok))
+    good = e14[r] < THRESHOLD
+    lo_idx, hi_idx = jl, jl
+    while lo_idx > 0 and good[lo_idx - 1]:
+        lo_idx -= 1
+    while hi_idx < zeta_grid.size - 1 and good[hi_idx + 1]:
+        hi_idx += 1
+    return {
+        "rho": float(rhos[r]),
+        "lo": float(zeta_grid[lo_idx]),
+        "hi": float(zeta_grid[hi_idx]),
+        "open_ended": bool(hi_idx == zeta_grid.size - 1),
+    }
 
 
 def _min_or_none(v):

@@ -116,63 +116,88 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     omega = np.asarray(omega, dtype=float)
     g = lqg.plant_responses(model, omega)
     out = {"plant": model.name, "omega": omega, "g": g, "determinant": lqg.determinant(g)}
-    # identity, on both designs and on random gains
     for key, d in (("low", low), ("high", high)):
-        F, H, K18, K24, L = _design(model, d["rho"], d["theta"], omega, g)
-        wc = _crossover(omega, L)
-        if key == "low":
-            F14 = asy.expensive_gain_damped(model, d["rho"])
-            Ka = lqg.low_gain_asymptote(model, F14, omega)
-            Ka28 = lqg.low_gain_asymptote(model, F14, omega, dominant_only=True)
-            out["low_eq28"] = Ka28
-            F_lqg = lqg.lqg_gains(model, d["rho"], d["theta"])[0]
-            Ka25 = lqg.low_gain_asymptote(model, F_lqg, omega, form="eq25")
-            out["low_eq25_err_db"] = 20 * np.log10(np.abs(Ka25) / np.abs(K18))
-            out["low_eq25_median_error"] = float(np.median(rel_error(Ka25, K18, axis=())))
-            out["low_eq28_err_db"] = 20 * np.log10(np.abs(Ka28) / np.abs(K18))
-        else:
-            Ka = lqg.high_gain_asymptote(model, d["rho"], d["theta"], omega)
-        err = rel_error(Ka, K18, axis=())
-        above = omega > wc if np.isfinite(wc) else np.zeros_like(omega, bool)
-        below = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
-        cl = lqg.closed_loop_performance(g, K18)
-        cl_ss = lqg.closed_loop_response(model, F, H, omega)
-        cl_asym = lqg.closed_loop_performance(g, Ka)
-        out[key] = {
-            "rho": d["rho"],
-            "theta": d["theta"],
-            "K": K18,
-            "K_eq24": K24,
-            "K_asym": Ka,
-            "identity_error": float(np.max(rel_error(K24, K18, axis=()))),
-            "err_db": 20 * np.log10(np.abs(Ka) / np.abs(K18)),
-            "phase_deg": np.degrees(np.angle(K18)),
-            "phase_asym_deg": np.degrees(np.angle(Ka)),
-            "phase_err_deg": np.degrees(np.angle(Ka / K18)),
-            "crossover": wc,
-            "median_error_above_crossover": float(np.median(err[above])) if above.any() else None,
-            "median_error_below_crossover": float(np.median(err[below])) if below.any() else None,
-            "g_zw_cl": cl,
-            # Eq. 30 against the state-space closed loop of plant and compensator: the error,
-            # and the error over its first-order rounding bound (<= O(1) for an identity)
-            "eq30_error": float(np.max(rel_error(cl, cl_ss, axis=()))),
-            "eq30_error_over_rounding": float(
-                np.max(
-                    rel_error(cl, cl_ss, axis=())
-                    / (np.finfo(float).eps * lqg.eq30_rounding_bound(model, F, H, omega, g, K18))
-                )
-            ),
-            "g_zw_cl_asym": cl_asym,
-            "numerator": g["g_zw"] + out["determinant"] * K18,
-            "return_difference": 1 + L,
-            "margins": loop_margins(omega, L),
-            # min |1 + L|: distance of the Nyquist curve from -1 (1 / peak sensitivity); LQR
-            # state feedback guarantees >= 1, an LQG loop does not.
-            "min_return_difference": float(np.min(np.abs(1 + L))),
-            "margins_asym": loop_margins(omega, g["g_yu"] * Ka),
-        }
-    # Eq. 18's sign: with F = K_lqr (u = -F x) the loop has the LQG poles; with Eq. 5's
-    # F = -K_lqr the compensator matrix sI - A + Bu F + H Cy is a different (here unstable) one.
+        out.update(_design_block(model, key, d, omega, g, out["determinant"]))
+    out.update(_eq18_sign_checks(model))
+    out.update(_eq27_checks(model, low["rho"], omega))
+    out["identity_error_random_gains"] = _identity_error_random_gains(model, omega)
+    out["convergence"] = _convergence(model, omega, g, sweep)
+    out["identity_error_max"] = float(
+        max(
+            out["low"]["identity_error"],
+            out["high"]["identity_error"],
+            out["identity_error_random_gains"],
+        )
+    )
+    return out
+
+
+def _design_block(model, key: str, d: dict, omega, g: dict, determinant) -> dict:
+    """One design (``key`` "low" or "high"): responses, asymptote errors, Eq. 30, margins.
+
+    Returns the entries to merge into the Bode study's table (``key`` and, for the low-gain
+    design, the Eq. 25 / Eq. 28 entries).
+    """
+    out = {}
+    F, H, K18, K24, L = _design(model, d["rho"], d["theta"], omega, g)
+    wc = _crossover(omega, L)
+    if key == "low":
+        F14 = asy.expensive_gain_damped(model, d["rho"])
+        Ka = lqg.low_gain_asymptote(model, F14, omega)
+        Ka28 = lqg.low_gain_asymptote(model, F14, omega, dominant_only=True)
+        out["low_eq28"] = Ka28
+        F_lqg = lqg.lqg_gains(model, d["rho"], d["theta"])[0]
+        Ka25 = lqg.low_gain_asymptote(model, F_lqg, omega, form="eq25")
+        out["low_eq25_err_db"] = 20 * np.log10(np.abs(Ka25) / np.abs(K18))
+        out["low_eq25_median_error"] = float(np.median(rel_error(Ka25, K18, axis=())))
+        out["low_eq28_err_db"] = 20 * np.log10(np.abs(Ka28) / np.abs(K18))
+    else:
+        Ka = lqg.high_gain_asymptote(model, d["rho"], d["theta"], omega)
+    err = rel_error(Ka, K18, axis=())
+    above = omega > wc if np.isfinite(wc) else np.zeros_like(omega, bool)
+    below = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
+    cl = lqg.closed_loop_performance(g, K18)
+    cl_ss = lqg.closed_loop_response(model, F, H, omega)
+    cl_asym = lqg.closed_loop_performance(g, Ka)
+    out[key] = {
+        "rho": d["rho"],
+        "theta": d["theta"],
+        "K": K18,
+        "K_eq24": K24,
+        "K_asym": Ka,
+        "identity_error": float(np.max(rel_error(K24, K18, axis=()))),
+        "err_db": 20 * np.log10(np.abs(Ka) / np.abs(K18)),
+        "phase_deg": np.degrees(np.angle(K18)),
+        "phase_asym_deg": np.degrees(np.angle(Ka)),
+        "phase_err_deg": np.degrees(np.angle(Ka / K18)),
+        "crossover": wc,
+        "median_error_above_crossover": float(np.median(err[above])) if above.any() else None,
+        "median_error_below_crossover": float(np.median(err[below])) if below.any() else None,
+        "g_zw_cl": cl,
+        # Eq. 30 against the state-space closed loop of plant and compensator: the error,
+        # and the error over its first-order rounding bound (<= O(1) for an identity)
+        "eq30_error": float(np.max(rel_error(cl, cl_ss, axis=()))),
+        "eq30_error_over_rounding": float(
+            np.max(
+                rel_error(cl, cl_ss, axis=())
+                / (np.finfo(float).eps * lqg.eq30_rounding_bound(model, F, H, omega, g, K18))
+            )
+        ),
+        "g_zw_cl_asym": cl_asym,
+        "numerator": g["g_zw"] + determinant * K18,
+        "return_difference": 1 + L,
+        "margins": loop_margins(omega, L),
+        # min |1 + L|: distance of the Nyquist curve from -1 (1 / peak sensitivity); LQR
+        # state feedback guarantees >= 1, an LQG loop does not.
+        "min_return_difference": float(np.min(np.abs(1 + L))),
+        "margins_asym": loop_margins(omega, g["g_yu"] * Ka),
+    }
+    return out
+
+
+def _eq18_sign_checks(model) -> dict:
+    """Eq. 18's sign: with F = K_lqr (u = -F x) the loop has the LQG poles; with Eq. 5's
+    F = -K_lqr the compensator matrix sI - A + Bu F + H Cy is a different (here unstable) one."""
     F, H = lqg.lqg_gains(model, 1.0, 1.0)
     Ak = model.A - model.Bu @ F - H @ model.Cy
     Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
@@ -180,23 +205,29 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
         [np.linalg.eigvals(model.A - model.Bu @ F), np.linalg.eigvals(model.A - H @ model.Cy)]
     )
     got = np.linalg.eigvals(Acl)
-    out["eq18_pole_mismatch"] = float(
-        max(np.min(np.abs(got - p)) for p in want) / np.max(np.abs(want))
-    )
-    out["eq18_eq5_sign_spectral_abscissa"] = float(
-        np.max(np.linalg.eigvals(model.A + model.Bu @ F - H @ model.Cy).real)
-    )
-    # Eq. 27 (dominant-mode form precursor) against Eq. 26, with the product's indices
-    F14 = asy.expensive_gain_damped(model, low["rho"])
+    mismatch = float(max(np.min(np.abs(got - p)) for p in want) / np.max(np.abs(want)))
+    abscissa = float(np.max(np.linalg.eigvals(model.A + model.Bu @ F - H @ model.Cy).real))
+    return {"eq18_pole_mismatch": mismatch, "eq18_eq5_sign_spectral_abscissa": abscissa}
+
+
+def _eq27_checks(model, rho_low: float, omega) -> dict:
+    """Eq. 27 against Eq. 26 with the product's indices (as derived, and as printed)."""
+    F14 = asy.expensive_gain_damped(model, rho_low)
     k26 = lqg.low_gain_asymptote(model, F14, omega)
-    out["eq27_error"] = float(np.max(rel_error(eq27_response(model, F14, omega), k26, axis=())))
-    out["eq27_as_printed_error"] = float(
-        np.median(rel_error(eq27_response(model, F14, omega, as_printed=True), k26, axis=()))
-    )
+    return {
+        "eq27_error": float(np.max(rel_error(eq27_response(model, F14, omega), k26, axis=()))),
+        "eq27_as_printed_error": float(
+            np.median(rel_error(eq27_response(model, F14, omega, as_printed=True), k26, axis=()))
+        ),
+    }
+
+
+def _identity_error_random_gains(model, omega) -> float:
+    """Eq. 24 = Eq. 18 for arbitrary (not LQG) gains: the identity is algebraic."""
     rng = np.random.default_rng(1)
     F = rng.normal(size=(1, model.n_states))
     H = rng.normal(size=(model.n_states, 1))
-    out["identity_error_random_gains"] = float(
+    return float(
         np.max(
             rel_error(
                 lqg.siso_compensator_form(model, F, H, omega),
@@ -205,7 +236,10 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             )
         )
     )
-    # convergence toward the limits
+
+
+def _convergence(model, omega, g: dict, sweep) -> dict:
+    """Median asymptote errors (after / before crossover) along the weight sweep, and rates."""
     sweep = np.asarray(sweep, dtype=float)
     conv_low, conv_high = [], []
     for w in sweep:
@@ -219,21 +253,13 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
         wc = _crossover(omega, L)
         sel = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
         conv_high.append(float(np.median(rel_error(Ka, K18, axis=())[sel])))
-    out["convergence"] = {
+    return {
         "weight": sweep,
         "low_gain_error": conv_low,
         "high_gain_error": conv_high,
         "low_gain_slope": fit_slope(sweep[-3:], np.array(conv_low[-3:])),
         "high_gain_slope": fit_slope(sweep[-3:], np.array(conv_high[-3:])),
     }
-    out["identity_error_max"] = float(
-        max(
-            out["low"]["identity_error"],
-            out["high"]["identity_error"],
-            out["identity_error_random_gains"],
-        )
-    )
-    return out
 
 
 def eq27_response(model: ModalModel, F, omega, as_printed: bool = False) -> np.ndarray:

@@ -51,6 +51,119 @@ def _mode_parameters(model: ModalModel) -> dict[str, float]:
     }
 
 
+def _sweep_poles(model: ModalModel, par: dict, zetas, rhos):
+    """Riccati-layer poles (matched to the closed form) over damping and weight."""
+    w, b, cq, cd = par["omega"], par["b"], par["c_q"], par["c_qd"]
+    Q = model.Cz.T @ model.Cz
+    nz, nr = zetas.size, rhos.size
+    poles = np.zeros((nz, nr, 2), dtype=complex)
+    poles_cf = np.zeros((nz, nr, 2), dtype=complex)
+    ol = np.zeros((nz, 2), dtype=complex)
+    max_err = 0.0
+    max_res = 0.0
+    for i, z in enumerate(zetas):
+        m = model.with_damping(z)
+        ol[i] = single_mode.closed_loop_poles(w, z, b, 0.0, 0.0, 1.0)  # beta = 0: open loop
+        for j, rho in enumerate(rhos):
+            K, _, info = lqr(m.A, m.Bu, Q, rho)
+            ev = np.linalg.eigvals(m.A - m.Bu @ K)
+            cf = single_mode.closed_loop_poles(w, z, b, cq, cd, rho)
+            ev, d = match_poles(ev, cf)
+            poles[i, j] = ev
+            poles_cf[i, j] = cf
+            max_err = max(max_err, d / np.max(np.abs(cf)))
+            max_res = max(max_res, info.residual)
+    return poles, poles_cf, ol, max_err, max_res
+
+
+def _output_zeros(b: float, cq: float, cd: float):
+    """Zeros of ``n(s) = b (c_q + c_qd s)`` and its leading coefficient (relative degree
+    ``2 - len(zeros)``)."""
+    if cd != 0:
+        return np.array([-cq / cd + 0j]), b * cd
+    if cq != 0:
+        return np.zeros(0, dtype=complex), b * cq
+    raise ValueError("performance output is zero: c_q = c_qd = 0")
+
+
+def _expensive_distance(par: dict, z: float, p0: complex, rhos) -> np.ndarray:
+    """Leading-order distance of the poles from the open-loop pole ``p0`` as rho grows."""
+    w, b, cq, cd = par["omega"], par["b"], par["c_q"], par["c_qd"]
+    beta = b**2 / rhos
+    if z == 0:
+        # a1 = sqrt(beta (c_q^2/w^2 + c_qd^2)) + O(beta): the poles leave the axis at -a1/2.
+        return np.sqrt(beta * (cq**2 / w**2 + cd**2)) / 2
+    # First order in beta: d(a0) = beta c_q^2 / (2 w^2), d(a1) = beta (c_q^2/w^2 +
+    # c_qd^2) / (4 z w) (the latter is b k_qdot of seed Eq. 14), and
+    # d(p) = -(p d(a1) + d(a0)) / (2 p + a1) at the open-loop pole p.
+    da0 = beta * cq**2 / (2 * w**2)
+    da1 = beta * (cq**2 / w**2 + cd**2) / (4 * z * w)
+    return np.abs((p0 * da1 + da0) / (2 * p0 + 2 * z * w))
+
+
+def _expensive_limit(z: float, rhos, dist_ol, exp_pred, decade: float) -> dict:
+    """The measured and predicted expensive-control rate in the top ``decade``."""
+    hi = rhos >= rhos[-1] / 10**decade
+    return {
+        "zeta": float(z),
+        "expensive_slope": fit_slope(rhos[hi], dist_ol[hi]),
+        "expensive_slope_predicted": -1.0 if z > 0 else -0.5,
+        "expensive_distance_ratio_at_rho_max": float(dist_ol[-1] / exp_pred[-1]),
+    }
+
+
+def _cheap_limit_finite_zero(par: dict, z: float, poles, z0: complex, rhos, decade: float):
+    """Relative degree one: the slow pole's approach to the mirrored zero ``z0`` and the fast
+    pole's angle, in the bottom ``decade``; returns ``(entries, distance, prediction)``."""
+    w, b, cq, cd = par["omega"], par["b"], par["c_q"], par["c_qd"]
+    nr = rhos.size
+    lo = rhos <= rhos[0] * 10**decade
+    beta = b**2 / rhos
+    slow = poles[np.arange(nr), np.abs(poles).argmin(axis=1)]
+    fast = poles[np.arange(nr), np.abs(poles).argmax(axis=1)]
+    dist = np.abs(slow - z0)
+    if z0.real == 0:
+        # n(s) n(-s) = -c_qd^2 s^2: the slow pole is w^2 / a1 = w^2 / (sqrt(beta) |c_qd|)
+        pred = w**2 / (np.sqrt(beta) * abs(cd))
+    else:
+        # s - z0 = -d(z0) d(-z0) / (beta n'(z0) n(-z0)), n(s) = c_q + c_qd s
+        def d(s):
+            return s**2 + 2 * z * w * s + w**2
+
+        pred = np.abs(d(z0) * d(-z0) / (beta * cd * (cq - cd * z0)))
+    entries = {
+        "cheap_finite_pole_at_rho_min": slow[0],
+        "cheap_finite_pole_limit": z0,
+        "cheap_finite_slope": fit_slope(rhos[lo], dist[lo]),
+        "cheap_finite_slope_predicted": 0.5 if z0.real == 0 else 1.0,
+        "cheap_finite_distance_ratio_at_rho_min": float(dist[0] / pred[0]),
+        "cheap_angle_deg_at_rho_min": float(np.degrees(np.angle(fast[0]))),
+        "cheap_angle_deg_predicted": 180.0,
+    }
+    return entries, dist, pred
+
+
+def _locus_summary(limits: list[dict], max_err: float, max_res: float) -> dict:
+    def worst(key, ref=None, pred_key=None):
+        vals = [abs(e[key] - (e[pred_key] if pred_key else ref)) for e in limits if key in e]
+        return float(max(vals)) if vals else None
+
+    return {
+        "max_pole_error": float(max_err),
+        "max_residual": float(max_res),
+        "max_expensive_slope_error": worst("expensive_slope", pred_key="expensive_slope_predicted"),
+        "max_expensive_ratio_error": worst("expensive_distance_ratio_at_rho_max", ref=1.0),
+        "max_cheap_finite_slope_error": worst(
+            "cheap_finite_slope", pred_key="cheap_finite_slope_predicted"
+        ),
+        "max_cheap_finite_ratio_error": worst("cheap_finite_distance_ratio_at_rho_min", ref=1.0),
+        "max_cheap_radius_ratio_error": worst("cheap_radius_ratio_at_rho_min", ref=1.0),
+        "max_cheap_angle_error_deg": worst(
+            "cheap_angle_deg_at_rho_min", pred_key="cheap_angle_deg_predicted"
+        ),
+    }
+
+
 def single_mode_root_locus(model: ModalModel, zetas, rhos, *, decade: float = 1.0) -> dict:
     """Closed-loop LQR poles of one mode for each damping ratio and control weight.
 
@@ -83,41 +196,11 @@ def single_mode_root_locus(model: ModalModel, zetas, rhos, *, decade: float = 1.
     rhos = np.asarray(rhos, dtype=float)
     if np.any(np.diff(rhos) <= 0):
         raise ValueError("rhos must be strictly increasing")
-    Q = model.Cz.T @ model.Cz
-    nz, nr = zetas.size, rhos.size
-    poles = np.zeros((nz, nr, 2), dtype=complex)
-    poles_cf = np.zeros((nz, nr, 2), dtype=complex)
-    ol = np.zeros((nz, 2), dtype=complex)
-    max_err = 0.0
-    max_res = 0.0
-    for i, z in enumerate(zetas):
-        m = model.with_damping(z)
-        ol[i] = single_mode.closed_loop_poles(w, z, b, 0.0, 0.0, 1.0)  # beta = 0: open loop
-        for j, rho in enumerate(rhos):
-            K, _, info = lqr(m.A, m.Bu, Q, rho)
-            ev = np.linalg.eigvals(m.A - m.Bu @ K)
-            cf = single_mode.closed_loop_poles(w, z, b, cq, cd, rho)
-            ev, d = match_poles(ev, cf)
-            poles[i, j] = ev
-            poles_cf[i, j] = cf
-            max_err = max(max_err, d / np.max(np.abs(cf)))
-            max_res = max(max_res, info.residual)
-
-    # Zeros of n(s) = b (c_q + c_qd s); relative degree r = 2 - deg n.
-    if cd != 0:
-        zeros = np.array([-cq / cd + 0j])
-        lead = b * cd
-    elif cq != 0:
-        zeros = np.zeros(0, dtype=complex)
-        lead = b * cq
-    else:
-        raise ValueError("performance output is zero: c_q = c_qd = 0")
+    poles, poles_cf, ol, max_err, max_res = _sweep_poles(model, par, zetas, rhos)
+    zeros, lead = _output_zeros(b, cq, cd)
     r = 2 - zeros.size
     mirrored = -np.abs(zeros.real) + 1j * zeros.imag
-
-    hi = rhos >= rhos[-1] / 10**decade
-    lo = rhos <= rhos[0] * 10**decade
-    beta = b**2 / rhos
+    nz, nr = zetas.size, rhos.size
     radius_pred = (lead**2 / rhos) ** (1.0 / (2 * r))
     dist_ol = np.zeros((nz, nr))
     exp_pred = np.zeros((nz, nr))
@@ -127,51 +210,14 @@ def single_mode_root_locus(model: ModalModel, zetas, rhos, *, decade: float = 1.
     limits = []
     for i, z in enumerate(zetas):
         dist_ol[i] = [match_poles(poles[i, j], ol[i])[1] for j in range(nr)]
-        if z == 0:
-            # a1 = sqrt(beta (c_q^2/w^2 + c_qd^2)) + O(beta): the poles leave the axis at -a1/2.
-            exp_pred[i] = np.sqrt(beta * (cq**2 / w**2 + cd**2)) / 2
-        else:
-            # First order in beta: d(a0) = beta c_q^2 / (2 w^2), d(a1) = beta (c_q^2/w^2 +
-            # c_qd^2) / (4 z w) (the latter is b k_qdot of seed Eq. 14), and
-            # d(p) = -(p d(a1) + d(a0)) / (2 p + a1) at the open-loop pole p.
-            p0 = ol[i, 0]
-            da0 = beta * cq**2 / (2 * w**2)
-            da1 = beta * (cq**2 / w**2 + cd**2) / (4 * z * w)
-            exp_pred[i] = np.abs((p0 * da1 + da0) / (2 * p0 + 2 * z * w))
+        exp_pred[i] = _expensive_distance(par, z, ol[i, 0], rhos)
         fast_radius[i] = np.abs(poles[i]).max(axis=1)
-        entry = {
-            "zeta": float(z),
-            "expensive_slope": fit_slope(rhos[hi], dist_ol[i, hi]),
-            "expensive_slope_predicted": -1.0 if z > 0 else -0.5,
-            "expensive_distance_ratio_at_rho_max": float(dist_ol[i, -1] / exp_pred[i, -1]),
-        }
+        entry = _expensive_limit(z, rhos, dist_ol[i], exp_pred[i], decade)
         if r == 1:
-            slow = poles[i, np.arange(nr), np.abs(poles[i]).argmin(axis=1)]
-            fast = poles[i, np.arange(nr), np.abs(poles[i]).argmax(axis=1)]
-            finite_dist[i] = np.abs(slow - mirrored[0])
-            z0 = mirrored[0]
-            if z0.real == 0:
-                # n(s) n(-s) = -c_qd^2 s^2: the slow pole is w^2 / a1 = w^2 / (sqrt(beta) |c_qd|)
-                finite_pred[i] = w**2 / (np.sqrt(beta) * abs(cd))
-            else:
-                # s - z0 = -d(z0) d(-z0) / (beta n'(z0) n(-z0)), n(s) = c_q + c_qd s
-                def d(s, z=z):
-                    return s**2 + 2 * z * w * s + w**2
-
-                finite_pred[i] = np.abs(d(z0) * d(-z0) / (beta * cd * (cq - cd * z0)))
-            entry.update(
-                {
-                    "cheap_finite_pole_at_rho_min": slow[0],
-                    "cheap_finite_pole_limit": z0,
-                    "cheap_finite_slope": fit_slope(rhos[lo], finite_dist[i, lo]),
-                    "cheap_finite_slope_predicted": 0.5 if z0.real == 0 else 1.0,
-                    "cheap_finite_distance_ratio_at_rho_min": float(
-                        finite_dist[i, 0] / finite_pred[i, 0]
-                    ),
-                    "cheap_angle_deg_at_rho_min": float(np.degrees(np.angle(fast[0]))),
-                    "cheap_angle_deg_predicted": 180.0,
-                }
+            extra, finite_dist[i], finite_pred[i] = _cheap_limit_finite_zero(
+                par, z, poles[i], mirrored[0], rhos, decade
             )
+            entry.update(extra)
         else:
             entry["cheap_angle_deg_at_rho_min"] = float(
                 np.degrees(np.max(np.abs(np.angle(poles[i, 0]))))
@@ -179,25 +225,7 @@ def single_mode_root_locus(model: ModalModel, zetas, rhos, *, decade: float = 1.
             entry["cheap_angle_deg_predicted"] = 135.0
         entry["cheap_radius_ratio_at_rho_min"] = float(fast_radius[i, 0] / radius_pred[0])
         limits.append(entry)
-
-    def worst(key, ref=None, pred_key=None):
-        vals = [abs(e[key] - (e[pred_key] if pred_key else ref)) for e in limits if key in e]
-        return float(max(vals)) if vals else None
-
-    summary = {
-        "max_pole_error": float(max_err),
-        "max_residual": float(max_res),
-        "max_expensive_slope_error": worst("expensive_slope", pred_key="expensive_slope_predicted"),
-        "max_expensive_ratio_error": worst("expensive_distance_ratio_at_rho_max", ref=1.0),
-        "max_cheap_finite_slope_error": worst(
-            "cheap_finite_slope", pred_key="cheap_finite_slope_predicted"
-        ),
-        "max_cheap_finite_ratio_error": worst("cheap_finite_distance_ratio_at_rho_min", ref=1.0),
-        "max_cheap_radius_ratio_error": worst("cheap_radius_ratio_at_rho_min", ref=1.0),
-        "max_cheap_angle_error_deg": worst(
-            "cheap_angle_deg_at_rho_min", pred_key="cheap_angle_deg_predicted"
-        ),
-    }
+    summary = _locus_summary(limits, max_err, max_res)
     return {
         "plant": model.name,
         "mode": par,
