@@ -744,17 +744,50 @@
     key: summary.plants.two_mode_collocated_rate.high_gain_min_return_difference
   range: [null, 0.5]
   reason: "min |1 + g_yu K| on the grid (to 1e4 rad/s, past every crossover); the low-gain designs stay near 1."
-- id: lqg-selection-insight
+- id: selection-today
   paper: campbell-crawley
   equation: "Sec. IV.B, Conclusions"
-  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator ... it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
+  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator of the closed-loop disturbance to performance transfer function. Because this type of control is quite nonrobust, it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
   kind: paper
-  reading: "over the nine actuator/sensor pairs of the beam, the determinant size (median of |g_zw g_yu - g_zu g_yw| / |g_zw| over the modal band omega_min/10 .. 10 omega_max) ranks the pairs like their achieved LQG performance (closed-loop H2, rho = theta = 1e-2): Spearman correlation >= 0.5."
+  reading: "the reading of earlier sessions, now on the beam's candidate grid: at the moderate design (first weight) the determinant size (median of |g_zw g_yu - g_zu g_yw| / |g_zw| over the modal band) ranks the pairs like their nominal closed-loop H2 (small determinant, better H2): Spearman correlation >= 0.5."
   result:
-    files: [results/tables/lqg/selection.json]
-    key: summary.spearman
+    files: [results/tables/selection/study.json]
+    key: summary.today_spearman
   range: [0.5, null]
-  reason: "Positive correlation means: small determinant, better (smaller) closed-loop H2."
+  reason: "Positive correlation means small determinant, better (smaller) H2; the bootstrap interval is in the table (summary.today_ci)."
+- id: selection-seed-reading
+  paper: campbell-crawley
+  equation: "Sec. IV.B, Conclusions"
+  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator of the closed-loop disturbance to performance transfer function. Because this type of control is quite nonrobust, it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
+  kind: paper
+  reading: "the reading the seed's words support: in the high-gain regime (last weight, cheap control and low noise) and under model uncertainty (modal frequencies +-delta), pairs with a larger determinant perform worse; the rank correlation between determinant size and robust score is positive with its whole 90% bootstrap interval above 0."
+  result:
+    files: [results/tables/selection/study.json]
+    key: summary.seed_reading_ci_low
+  range: [0.0, null]
+  reason: "The lower end of the percentile bootstrap interval over pairs; the correlation itself is summary.seed_reading_spearman. Robust score: destabilising perturbations plus the worst stable peak squashed into [0, 1)."
+- id: selection-pick
+  paper: campbell-crawley
+  equation: "Sec. IV.B, Conclusions"
+  statement: "\"This insight can be used to choose specific input(s) and output(s)\": the designer's question."
+  kind: paper
+  reading: "the pair with the smallest determinant lands within the best 10% of pairs by robust score in the high-gain regime (fewer than 10% of the pairs strictly better)."
+  result:
+    files: [results/tables/selection/study.json]
+    key: summary.seed_reading_smallest_better_fraction
+  range: [0.0, 0.1]
+  reason: "Fraction of pairs with a strictly better robust score than the smallest-determinant pair."
+- id: selection-eq29-regime
+  paper: campbell-crawley
+  equation: "Eq. 29"
+  statement: "The regime of the insight: the high-gain asymptote Eq. 29 describes the LQG compensator below crossover."
+  kind: paper
+  reading: "at the last (high-gain) weight, Eq. 29 matches the exact compensator within 5% (median relative error below crossover) for at least half of the candidate pairs."
+  result:
+    files: [results/tables/selection/study.json]
+    key: summary.eq29_holds_fraction_high_gain
+  range: [0.5, 1.0]
+  reason: "Eq. 29 needs g_zu and g_yw minimum phase (Sec. IV); on the beam only pairs with the sensor near the disturbance and the actuator near the performance point have both."
 
 # --- Kokubun, Anazawa & Fujii: tethered subsatellite (issue 5) ---------------------------
 - id: tether-stationkeeping-tension

@@ -116,16 +116,6 @@ plants:
     c_zqd: [1.0, 1.0, 1.0]
     c_yq: [0.0, 0.0, 0.0]
     c_yqd: [1.0, 0.8, 0.6]
-  beam_candidates:
-    description: "Four modes of a beam-like structure with mode shapes sin(i pi x) and frequencies 1, 2.2, 3.7, 5.1 (not a uniform beam's); three candidate force actuators and three candidate rate sensors at x = 0.1, 0.3, 0.45, disturbance at x = 0.7, rate performance at x = 0.55: the actuator/sensor selection study."
-    omega: [1.0, 2.2, 3.7, 5.1]
-    zeta: [0.01, 0.01, 0.01, 0.01]
-    b_u: [[0.309017, 0.809017, 0.987688], [0.587785, 0.951057, 0.309017], [0.809017, 0.309017, -0.891007], [0.951057, -0.587785, -0.587785]]
-    b_w: [0.809017, -0.951057, 0.309017, 0.587785]
-    c_zq: [0.0, 0.0, 0.0, 0.0]
-    c_zqd: [0.987688, -0.309017, -0.891007, 0.587785]
-    c_yq: [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]
-    c_yqd: [[0.309017, 0.587785, 0.809017, 0.951057], [0.809017, 0.951057, 0.309017, -0.587785], [0.987688, 0.309017, -0.891007, -0.587785]]
   three_mode_two_input:
     description: "Three widely spaced lightly damped modes (0.5%) driven by two actuators: the multi-input structural example of the pole-assignment study."
     omega: [1.0, 5.0, 25.0]
@@ -210,8 +200,22 @@ lqg:
   low_gain: {rho: 1.0e+6, theta: 1.0e-6}
   high_gain: {rho: 1.0e-6, theta: 1.0e-6}
   convergence_weights: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8]
-  selection_plant: beam_candidates
-  selection: {rho: 1.0e-2, theta: 1.0e-2}
+
+# Campbell & Crawley Section IV.B: the actuator/sensor selection insight, tested on a
+# pinned-pinned beam (gncrepro.models.structures) with a grid of candidate force actuators and
+# rate sensors (positions x in (0, 1); a candidate on a nodal point of a mode is reported and
+# left out), the disturbance and the rate performance point fixed.  Designs rho = theta = w
+# from moderate (first) to the high-gain regime (last); robustness against modal frequencies
+# perturbed by +-delta.  A denser grid for a cluster: count 20 (400 pairs, about 4x the time).
+selection:
+  beam: {n_modes: 10, zeta: 0.01, disturbance: 0.6913, performance: 0.4137}
+  actuators: {min: 0.05, max: 0.95, count: 11}
+  sensors: {min: 0.05, max: 0.95, count: 11}
+  weights: [1.0e-2, 1.0e-5, 1.0e-8]
+  delta: 0.02
+  omega: {min: 0.01, max: 1.0e+4, points: 300, per_mode: 40}
+  bootstrap: {samples: 1000, seed: 20261215}
+  best_fraction: 0.1
 
 # Kokubun, Anazawa & Fujii: real-time optimal feedback of a tethered subsatellite (Eqs. 1-3).
 # Dimensionless time (one orbit = 2 pi).  The seed gives no numbers: every value below is a

@@ -282,10 +282,6 @@ sections:
       <td class="num">{{ a.phase_margin_deg | sci if a.phase_margin_deg is not none else 'inf' }}</td></tr>
       {% endfor %}{% endfor %}
       </table>
-      <p>The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
-      closed-loop H2 with a Spearman correlation of only {{ value('lqg-selection-insight') | sci }} (band median;
-      {{ result('results/tables/lqg/selection.json', 'summary.spearman_at_modes') | sci }} with the determinant taken at the
-      natural frequencies).</p>
     figures:
       - id: lqg_bode
         alt: "Bode magnitude of the exact LQG compensator and its asymptotes with errors in dB"
@@ -312,14 +308,6 @@ sections:
           high-gain designs. Bottom (high-gain design): the numerator g<sub>zw</sub> + det&middot;K, the denominator
           1 + g<sub>yu</sub>K and the determinant. Where the determinant is small the reduction comes from the high loop
           gain; where it is large, from the subtraction in the numerator, the nonrobust mechanism the seed warns of.
-        code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
-      - id: lqg_selection
-        alt: "determinant size against achieved closed-loop H2 for nine actuator/sensor pairs"
-        caption: |
-          <b>Actuator/sensor selection by the determinant: a weak guide here.</b> Each point is an actuator/sensor pair
-          of the pinned beam (a: actuator, s: sensor): the size of the determinant g<sub>zw</sub>g<sub>yu</sub> &minus;
-          g<sub>zu</sub>g<sub>yw</sub> against the closed-loop H2 norm an LQG design achieves at &rho; = &theta; = 10<sup>-2</sup>
-          (relative to open loop). Spearman rank correlation {{ value('lqg-selection-insight') | sci }}.
         code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
   - id: campbell-crawley-scale
     title: "Campbell & Crawley at scale: structures with tens to hundreds of modes"
@@ -399,6 +387,90 @@ sections:
           {{ result('results/timings/scale/beam.json', 'growth.fitted_from_modes') }} modes up (timings of this build).
         code: [workflow/scripts/scale_study.py, src/gncrepro/studies/scale.py, src/gncrepro/lq/riccati.py,
                src/gncrepro/figures/scale.py]
+  - id: campbell-crawley-selection
+    title: "Campbell & Crawley, Section IV.B: the actuator/sensor selection insight, tested as argued"
+    paper: campbell-crawley
+    claim_prefix: "selection-"
+    intro: |
+      {% set t = 'results/tables/selection/study.json' %}{% set s = result(t, 'summary') %}
+      <p>The seed argues that where the determinant g<sub>zw</sub>g<sub>yu</sub> &minus; g<sub>zu</sub>g<sub>yw</sub>
+      is large, the high-gain asymptote achieves performance by a subtraction in the numerator of Eq. 30, which
+      is "quite nonrobust", so that the pair is unlikely to perform well. The argument rests on the cheap,
+      low-noise regime and on robustness, so both are tested: a pinned-pinned beam of
+      {{ result(t, 'beam.n_modes') }} modes ({{ (100 * result(t, 'beam.zeta')) | round(1) }}% damping), disturbance
+      at x = {{ result(t, 'beam.disturbance') }}, rate performance at x = {{ result(t, 'beam.performance') }},
+      {{ result(t, 'actuator_candidates') | length }} candidate force actuators and
+      {{ result(t, 'sensor_candidates') | length }} rate sensors from x = {{ result(t, 'actuator_candidates') | first | round(3) }}
+      to {{ result(t, 'actuator_candidates') | last | round(3) }};
+      {% for e in result(t, 'excluded') %}{{ e.reason }}{% if not loop.last %}; {% endif %}{% endfor %}{% if result(t, 'excluded') %}, so
+      those pairs are left out{% endif %}: {{ s.pairs }} pairs. For every pair, LQG designs with
+      &rho; = &theta; = {{ result(t, 'weights') | map('sci') | join(', ') }} (moderate to high gain); nominal
+      performance (closed-loop H2 and the peak of |g<sub>zw,CL</sub>|, each over the open loop); robust
+      performance with the nominal compensator on plants whose modal frequencies are off by
+      &plusmn;{{ (100 * result(t, 'delta')) | round(1) }}% (each mode alone up and down, all together up and
+      down), a loop that loses stability counting as a failure, ranked by a robust score (the number of
+      destabilising perturbations plus the worst stable peak ratio squashed into [0, 1)). All pairs and
+      frequencies are evaluated in batched array operations.</p>
+      {% set ids = ['selection-today', 'selection-seed-reading', 'selection-pick'] %}
+      {% set rep = namespace(n=0) %}{% for i in ids %}{% if claim(i).verdict != 'not reproduced' %}{% set rep.n = rep.n + 1 %}{% endif %}{% endfor %}
+      <p><b>Findings.</b> {% if rep.n == 0 %}The determinant does not pick good pairs on this beam under any
+      of the readings.{% else %}{{ rep.n }} of the {{ ids | length }} readings reproduce the insight.{% endif %}
+      Today's reading (moderate design, nominal H2): Spearman {{ s.today_spearman | sci }}
+      [{{ s.today_ci | map('sci') | join(', ') }}]{% if s.today_ci[1] < 0 %}, the opposite sign of the claim
+      (larger determinants go with better H2){% endif %}. The reading the seed's words support (high-gain
+      design, robust performance): {{ s.seed_reading_spearman | sci }}
+      [{{ s.seed_reading_ci | map('sci') | join(', ') }}]; the smallest-determinant pair is beaten by
+      {{ (100 * s.seed_reading_smallest_better_fraction) | round(0) | int }}% of the pairs. That pair puts the
+      actuator at x = {{ s.smallest_determinant_pair.actuator | round(3) }} and the sensor at
+      x = {{ s.smallest_determinant_pair.sensor | round(3) }}{% if (s.smallest_determinant_pair.actuator - result(t, 'beam.disturbance')) | abs < 0.1
+      and (s.smallest_determinant_pair.sensor - result(t, 'beam.performance')) | abs < 0.1 %}, next to the disturbance and the
+      performance point, where the determinant vanishes (g<sub>yu</sub> &asymp; g<sub>zu</sub> &asymp; g<sub>yw</sub>
+      &asymp; g<sub>zw</sub>): the case the seed says achieves performance "using very high gain"{% endif %};
+      {{ s.smallest_determinant_pair.unstable_perturbations }} of the {{ s.perturbations }} perturbations destabilise
+      it. The most robust pair (actuator at x = {{ s.best_robust_pair.actuator | round(3) }}, sensor at
+      x = {{ s.best_robust_pair.sensor | round(3) }}) loses stability under
+      {{ s.best_robust_pair.unstable_perturbations }} of them. The high-gain regime
+      itself is rare: Eq. 29 holds within 5% below crossover for only
+      {{ (100 * s.eq29_holds_fraction_high_gain) | round(0) | int }}% of the pairs at the last weight (it needs
+      g<sub>zu</sub> and g<sub>yw</sub> minimum phase: actuator near the performance point, sensor near the
+      disturbance){% if s.eq29_regime_spearman is not none %}, and among those {{ s.eq29_regime_pairs }}
+      pairs the correlation is {{ s.eq29_regime_spearman | sci }}{% else %} ({{ s.eq29_regime_pairs }} pairs:
+      too few to correlate){% endif %}.
+      Robustness to {{ (100 * result(t, 'delta')) | round(1) }}% frequency errors is lost by
+      {{ s.robust_failures_per_weight | join(', ') }} of the {{ s.pairs }} pairs at the successive weights{% if
+      s.robust_failures_per_weight[-1] > 0.9 * s.pairs %}: high gain is nonrobust for almost every pair, whatever
+      its determinant{% endif %}. Every reading, per weight:</p>
+      <table>
+      <tr><th>&rho; = &theta;</th><th>reading</th><th>determinant measure</th><th>performance</th><th>pairs</th>
+      <th>Spearman</th><th>90% interval</th><th>pairs beating the smallest-determinant pair</th><th>Eq. 29 holds</th></tr>
+      {% for v in result(t, 'verdicts') %}
+      <tr><td class="num">{{ v.weight | sci }}</td><td>{{ v.reading }}</td><td>{{ v.determinant_measure }}</td>
+      <td>{{ v.performance }}</td><td class="num">{{ v.pairs }}</td><td class="num">{{ v.spearman | sci }}</td>
+      <td class="num">{% if v.ci_low is not none %}[{{ v.ci_low | sci }}, {{ v.ci_high | sci }}]{% else %}n/a{% endif %}</td>
+      <td class="num">{% if v.smallest_determinant_better_fraction is not none %}{{ (100 * v.smallest_determinant_better_fraction) | round(0) | int }}%{% else %}n/a{% endif %}</td>
+      <td class="num">{{ (100 * v.eq29_holds_fraction) | round(0) | int }}%</td></tr>
+      {% endfor %}
+      </table>
+    figures:
+      - id: selection_scatter
+        alt: "determinant against nominal and robust performance for every pair, one column per design weight"
+        caption: |
+          <b>Larger determinants do not mean worse pairs here, nominally or robustly.</b> Each point is one
+          actuator/sensor pair: its determinant size (band median of |det| / |g<sub>zw</sub>|) against the
+          nominal closed-loop peak (top) and the robust score (bottom), one column per design weight
+          (&rho; = &theta;); red: pairs for which Eq. 29 holds within 5% below crossover. Titles: Spearman rank
+          correlation with its 90% bootstrap interval over the pairs.
+        code: [workflow/scripts/selection_study.py, src/gncrepro/studies/selection.py,
+               src/gncrepro/figures/selection.py]
+      - id: selection_map
+        alt: "robust score and determinant over the actuator and sensor positions with the best pairs marked"
+        caption: |
+          <b>The best pairs by robust performance and the smallest-determinant pair are different pairs.</b>
+          Left: the robust score of the high-gain design over actuator (horizontal) and sensor (vertical)
+          positions; right: the determinant size. Squares: the best 10% by robust score; star: the pair the
+          determinant would pick.
+        code: [workflow/scripts/selection_study.py, src/gncrepro/studies/selection.py,
+               src/gncrepro/figures/selection.py]
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether

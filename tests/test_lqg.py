@@ -109,20 +109,3 @@ def test_bode_study_findings(rate_plant):
     assert abs(t["convergence"]["high_gain_slope"] - 0.5) < 0.05  # sqrt(rho) rate
     # the high-gain LQG loop passes close to -1; the low-gain loop does not
     assert t["high"]["min_return_difference"] < 0.5 < t["low"]["min_return_difference"]
-
-
-def test_selection_study_shapes():
-    from gncrepro.studies import lqg as sl
-
-    m = modal_model(
-        [1.0, 2.2],
-        [0.01, 0.01],
-        [[1.0, 0.5], [0.3, -0.8]],
-        b_w=[0.7, 0.2],
-        c_zqd=[1.0, 0.4],
-        c_yqd=[[1.0, 0.3], [0.5, -0.8]],
-    )
-    r = sl.selection_study(m, np.logspace(-1, 1, 200), 1e-2, 1e-2)
-    assert len(r["pairs"]) == 4
-    assert all(0 < p["h2_ratio"] < 1 for p in r["pairs"])  # feedback reduces the H2 norm
-    assert -1 <= r["spearman"] <= 1

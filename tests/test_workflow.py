@@ -67,6 +67,13 @@ def project(root, tmp_path_factory):
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
         cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
         cfg["scale"].update(modes=[5, 10], check_modes=5)
+        cfg["selection"].update(
+            beam={"n_modes": 4, "zeta": 0.01, "disturbance": 0.6913, "performance": 0.4137},
+            actuators={"min": 0.1, "max": 0.9, "count": 4},
+            sensors={"min": 0.1, "max": 0.9, "count": 4},
+            weights=[1e-2, 1e-6],
+            bootstrap={"samples": 100, "seed": 1},
+        )
 
     _edit_config(dst, small)
     return dst
@@ -79,8 +86,9 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
-    # Sections III and IV: 6 + 2 studies, 6 + 4 figures (gncrepro.studies.registry)
-    assert jobs["study"] == 8 and jobs["plot_study"] == 10
+    # Sections III and IV: 6 + 1 studies, 6 + 3 figures (gncrepro.studies.registry)
+    assert jobs["study"] == 7 and jobs["plot_study"] == 9
+    assert jobs["selection_study"] == 1 and jobs["plot_selection"] == 2
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 2
     for rule in (

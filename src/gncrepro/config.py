@@ -172,6 +172,43 @@ def _cross_checks(cfg: dict) -> list[str]:
     problems += _lqg_checks(cfg, plants)
     problems += _tether_checks(cfg)
     problems += _scale_checks(cfg)
+    problems += _selection_checks(cfg)
+    return problems
+
+
+def _selection_checks(cfg: dict) -> list[str]:
+    """Grids and weights in order; the disturbance and performance points off nodal points."""
+    sect = cfg.get("selection")
+    if not isinstance(sect, dict):
+        return []
+    problems: list[str] = []
+    for key in ("actuators", "sensors"):
+        g = sect.get(key) or {}
+        if g.get("min", 0) >= g.get("max", 1):
+            problems.append(f"selection.{key}: min ({g['min']}) must be < max ({g['max']})")
+    w = sect.get("weights") or []
+    if any(b >= a for a, b in zip(w, w[1:], strict=False)):
+        problems.append(
+            f"selection.weights = {w}: must be strictly decreasing (moderate first, high gain last)"
+        )
+    om = sect.get("omega") or {}
+    if om.get("min", 0) >= om.get("max", 1):
+        problems.append(f"selection.omega: min ({om['min']}) must be < max ({om['max']})")
+    beam = sect.get("beam") or {}
+    if {"n_modes", "disturbance", "performance"} <= set(beam):
+        import numpy as np  # only when needed
+
+        from gncrepro.models.structures import NODAL_TOL, beam_shapes
+
+        for key, what in (("disturbance", "excite"), ("performance", "see")):
+            shapes = np.abs(beam_shapes(beam["n_modes"], [beam[key]])[:, 0])
+            nodal = np.nonzero(shapes <= NODAL_TOL * np.sqrt(2.0))[0]
+            if nodal.size:
+                problems.append(
+                    f"selection.beam.{key} = {beam[key]}: lies on a nodal point of mode "
+                    f"{nodal[0] + 1}, so the {key} cannot {what} that mode; move it off the "
+                    f"nodal points of the first {beam['n_modes']} modes"
+                )
     return problems
 
 
@@ -269,9 +306,6 @@ def _lqg_checks(cfg: dict, plants: dict) -> list[str]:
             problems.append(f"{where}: Section IV's SISO forms need one input and one sensor")
         if any(z <= 0 for z in p["zeta"]):
             problems.append(f"{where}: every mode must be damped (zeta > 0)")
-    sp = sect.get("selection_plant")
-    if sp is not None and sp not in plants:
-        problems.append(_unknown_plant(f"lqg.selection_plant = {sp!r}", plants))
     om = sect.get("omega")
     if isinstance(om, dict) and om.get("min", 0) >= om.get("max", 1):
         problems.append(f"lqg.omega: min ({om['min']}) must be < max ({om['max']})")

@@ -13,6 +13,7 @@ FIGURES = {
         for f in registry.figures(area)
     },
     **{f"scale_{f}": f"results/figures/scale_{f}.svg" for f in SC_FIGURES},
+    **{f"selection_{f}": f"results/figures/selection_{f}.svg" for f in SEL_FIGURES},
     "tether_runs": "results/figures/tether_runs.svg",
     "tether_feedback": "results/figures/tether_feedback.svg",
     "tether_sensitivity": "results/figures/tether_sensitivity.svg",

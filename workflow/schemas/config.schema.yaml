@@ -101,6 +101,15 @@ $defs:
         - {type: number}
         - {type: array, minItems: 2, maxItems: 2, items: {type: number}}
       description: a position x, or a point [x, y]
+  candidate_grid:
+    description: evenly spaced candidate positions from min to max (both included)
+    type: object
+    additionalProperties: false
+    default: {min: 0.05, max: 0.95, count: 11}
+    properties:
+      min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "first position, in (0, 1)"}
+      max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "last position, in (0, 1), > min"}
+      count: {type: integer, minimum: 2, maximum: 200, default: 11, description: "number of candidates, 2 to 200"}
   manoeuvre:
     description: a change of tether length
     type: object
@@ -363,13 +372,82 @@ properties:
         minItems: 3
         items: {type: number, exclusiveMinimum: 0, description: "a weight, a number > 0"}
         default: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8]
-      selection_plant:
-        description: the name of a plant under 'plants' with several candidate inputs and sensors
-        type: string
-        default: beam_candidates
-      selection:
-        $ref: "#/$defs/design"
-        default: {rho: 1.0e-2, theta: 1.0e-2}
+  selection:
+    description: Campbell & Crawley Section IV.B, the actuator/sensor selection insight
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      beam:
+        description: the pinned-pinned beam
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_modes:
+            description: modes of the beam, an integer from 2 to 40
+            type: integer
+            minimum: 2
+            maximum: 40
+            default: 10
+          zeta:
+            description: uniform modal damping, a number with 0 < zeta < 1
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            default: 0.01
+          disturbance:
+            description: position of the disturbance force, a number in (0, 1)
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            default: 0.6913
+          performance:
+            description: position of the rate performance output, a number in (0, 1)
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            default: 0.4137
+      actuators: {$ref: "#/$defs/candidate_grid"}
+      sensors: {$ref: "#/$defs/candidate_grid"}
+      weights:
+        description: >
+          design weights rho = theta, strictly decreasing (moderate first, the high-gain
+          regime last), each in [1e-10, 1]
+        type: array
+        minItems: 2
+        items: {type: number, minimum: 1.0e-10, maximum: 1.0}
+        default: [1.0e-2, 1.0e-5, 1.0e-8]
+      delta:
+        description: relative perturbation of the modal frequencies, a number in (0, 0.5)
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 0.5
+        default: 0.02
+      omega:
+        description: the frequency grid (log points plus points around every mode)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          min: {type: number, exclusiveMinimum: 0, default: 0.01, description: "lowest frequency, rad/s, > 0"}
+          max: {type: number, exclusiveMinimum: 0, default: 1.0e+4, description: "highest frequency, rad/s, > min"}
+          points: {type: integer, minimum: 10, maximum: 20000, default: 300, description: "log-spaced points, 10 to 20000"}
+          per_mode: {type: integer, minimum: 4, maximum: 2000, default: 40, description: "points around each mode, 4 to 2000"}
+      bootstrap:
+        description: the bootstrap of the rank correlations over pairs
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          samples: {type: integer, minimum: 100, maximum: 100000, default: 1000, description: "resamples, 100 to 100000"}
+          seed: {type: integer, minimum: 0, default: 20261215, description: "random seed, an integer >= 0"}
+      best_fraction:
+        description: the "best" share of pairs the smallest-determinant pick must land in, in (0, 1)
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.1
   tether:
     description: the tethered-subsatellite runs (dimensionless time; one orbit is 2 pi)
     type: object

@@ -170,30 +170,8 @@ def plot_closed_loop(table: dict):
     return fig
 
 
-def plot_selection(table: dict):
-    """Determinant size vs achieved closed-loop H2 for every actuator/sensor pair."""
-    apply_style()
-    fig, ax = plt.subplots(figsize=(5.2, 4.0), layout="constrained")
-    d = [p["determinant"] for p in table["pairs"]]
-    h = [p["h2_ratio"] for p in table["pairs"]]
-    ax.plot(d, h, "o", color="tab:blue")
-    for p in table["pairs"]:
-        ax.annotate(
-            f"a{p['actuator']}s{p['sensor']}",
-            (p["determinant"], p["h2_ratio"]),
-            fontsize=7,
-            xytext=(3, 3),
-            textcoords="offset points",
-        )
-    ax.set_xlabel("median |g_zw g_yu - g_zu g_yw| / |g_zw| (dimensionless)")
-    ax.set_ylabel("closed-loop H2(w -> z) / open-loop H2")
-    ax.set_title(f"{table['plant']}: Spearman rank correlation {table['spearman']:.2f}", fontsize=8)
-    return fig
-
-
 FIGURES = {
     "bode": plot_bode,
     "convergence": plot_convergence,
     "closed_loop": plot_closed_loop,
-    "selection": plot_selection,
 }

@@ -14,6 +14,7 @@ in a Python loop over frequencies.
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg as sla
 
 from gncrepro.lq.riccati import kalman, lqr
 from gncrepro.models.modal import ModalModel
@@ -27,6 +28,8 @@ __all__ = [
     "low_gain_asymptote",
     "high_gain_asymptote",
     "closed_loop_performance",
+    "siso_response",
+    "high_gain_asymptote_from_responses",
     "closed_loop_state_space",
     "closed_loop_response",
     "eq30_rounding_bound",
@@ -79,6 +82,43 @@ def plant_responses(model: ModalModel, omega) -> dict:
     zw, zu = (model.Cz[:1] @ X)[:, 0, 0], (model.Cz[:1] @ X)[:, 0, 1]
     yw, yu = (model.Cy[:1] @ X)[:, 0, 0], (model.Cy[:1] @ X)[:, 0, 1]
     return {"g_zw": zw, "g_zu": zu, "g_yw": yw, "g_yu": yu}
+
+
+def siso_response(A, b, c, omega) -> np.ndarray:
+    """``c (j w I - A)^-1 b`` on the grid by one complex Schur decomposition of ``A`` and a
+    back substitution vectorised over the frequencies, shape (nw,).
+
+    ``A = Z T Z^H`` (``T`` upper triangular): ``(jwI - T) y = Z^H b`` is solved row by row for
+    all ``w`` at once, ``O(n^3 + n^2 nw)`` instead of one ``O(n^3)`` solve per frequency.
+    Backward stable like the solves it replaces (a triangular solve with the same matrix).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+    b : array_like, shape (n,) or (n, 1)
+    c : array_like, shape (n,) or (1, n)
+    omega : array_like, shape (nw,)
+    """
+    T, Z = sla.schur(np.asarray(A, dtype=float), output="complex")
+    rhs = Z.conj().T @ np.ravel(b)
+    cz = np.ravel(c) @ Z
+    s = 1j * np.asarray(omega, dtype=float)
+    n = T.shape[0]
+    y = np.zeros((n, s.size), dtype=complex)
+    for k in range(n - 1, -1, -1):
+        y[k] = (rhs[k] + T[k, k + 1 :] @ y[k + 1 :]) / (s - T[k, k])
+    return cz @ y
+
+
+def high_gain_asymptote_from_responses(g: dict, czbu: float, cybw: float, rho, theta):
+    """Eq. 29 (:func:`high_gain_asymptote`) from given responses ``g`` (arrays (nw,)) and the
+    signs' sources ``Cz Bu`` and ``Cy Bw`` (both nonzero: relative degree one)."""
+    if czbu == 0 or cybw == 0:
+        raise ValueError("Eq. 29 needs Cz Bu != 0 and Cy Bw != 0 (relative degree one)")
+    det = g["g_zu"] * g["g_yw"] - g["g_yu"] * g["g_zw"]
+    return g["g_zw"] / (
+        np.sign(czbu) * np.sqrt(rho) * g["g_yw"] + np.sign(cybw) * np.sqrt(theta) * g["g_zu"] + det
+    )
 
 
 def compensator_response(model: ModalModel, F, H, omega) -> np.ndarray:
@@ -146,10 +186,7 @@ def high_gain_asymptote(model: ModalModel, rho: float, theta: float, omega) -> n
     if czbu == 0 or cybw == 0:
         raise ValueError("Eq. 29 needs Cz Bu != 0 and Cy Bw != 0 (relative degree one)")
     g = plant_responses(model, omega)
-    det = g["g_zu"] * g["g_yw"] - g["g_yu"] * g["g_zw"]
-    return g["g_zw"] / (
-        np.sign(czbu) * np.sqrt(rho) * g["g_yw"] + np.sign(cybw) * np.sqrt(theta) * g["g_zu"] + det
-    )
+    return high_gain_asymptote_from_responses(g, czbu, cybw, rho, theta)
 
 
 def determinant(g: dict) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Campbell & Crawley Section IV: LQG compensator, SISO form, asymptotes, Eq. 30, selection.
+"""Campbell & Crawley Section IV: LQG compensator, SISO form, asymptotes, Eq. 30.
 
 Numerics only (figures in :mod:`gncrepro.figures.lqg`).  Compensators are used as
 ``u = -K(s) y``; loop gain ``L = g_yu K``.
@@ -11,9 +11,9 @@ import numpy as np
 from gncrepro.linsys import fit_slope, no_rhp_zero, rel_error, siso_zeros
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import lqg
-from gncrepro.models.modal import ModalModel, modal_model
+from gncrepro.models.modal import ModalModel
 
-__all__ = ["mode_dense_grid", "bode_study", "selection_study", "loop_margins", "eq27_response"]
+__all__ = ["mode_dense_grid", "bode_study", "loop_margins", "eq27_response", "run_bode"]
 
 
 def mode_dense_grid(
@@ -288,93 +288,6 @@ def eq27_response(model: ModalModel, F, omega, as_printed: bool = False) -> np.n
     return num / nyw
 
 
-def _h2_closed_loop(model: ModalModel, rho, theta) -> float:
-    """H2 norm from w to z of the LQG closed loop (u = -K(s) y), by a Lyapunov solve."""
-    F, H = lqg.lqg_gains(model, rho, theta)
-    n = model.n_states
-    Ak = model.A - model.Bu @ F - H @ model.Cy
-    Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
-    Bcl = np.vstack([model.Bw, np.zeros_like(model.Bw)])
-    Ccl = np.hstack([model.Cz, np.zeros((model.Cz.shape[0], n))])
-    Wo = asy.observability_gramian(Acl, Ccl)
-    return float(np.sqrt(np.trace(Bcl.T @ Wo @ Bcl)))
-
-
-def selection_study(model: ModalModel, omega, rho: float, theta: float) -> dict:
-    """Study 3: rank actuator/sensor pairs by the determinant and by achieved LQG performance.
-
-    ``model`` carries every candidate: inputs = candidate actuators (columns of ``b_u``),
-    sensors = candidate sensors (rows of ``c_y*``); one disturbance and one performance.
-    The determinant's size relative to the disturbance path, ``|g_zw g_yu - g_zu g_yw| / |g_zw|``,
-    is measured two ways that do not depend on the Bode grid: its median over the modal band
-    ``[omega_min / 10, 10 omega_max]`` (2000 log-spaced points, plus ``omega`` restricted to the
-    band) and its mean at the natural frequencies.  Performance is the closed-loop H2 norm from
-    w to z at the same ``rho`` and ``theta`` (smaller is better), relative to the open loop.
-
-    Returns
-    -------
-    dict
-        ``pairs`` (list of dicts), the Spearman rank correlations between each determinant
-        measure and the closed-loop H2 (``spearman`` for the band median, ``spearman_at_modes``),
-        and ``insight_holds`` (positive: small determinant, better performance).
-    """
-    from scipy.stats import spearmanr
-
-    lo, hi = model.omega.min() / 10, model.omega.max() * 10
-    band = np.logspace(np.log10(lo), np.log10(hi), 2000)
-    om = np.asarray(omega, dtype=float)
-    band = np.unique(np.concatenate([band, om[(om >= lo) & (om <= hi)]]))
-    pairs = []
-    ol = None
-    for a in range(model.b_u.shape[1]):
-        for s in range(model.c_yq.shape[0]):
-            m = modal_model(
-                model.omega,
-                model.zeta,
-                model.b_u[:, a],
-                b_w=model.b_w[:, 0],
-                c_zq=model.c_zq[0],
-                c_zqd=model.c_zqd[0],
-                c_yq=model.c_yq[s],
-                c_yqd=model.c_yqd[s],
-                name=f"a{a + 1}s{s + 1}",
-            )
-            g = lqg.plant_responses(m, band)
-            rel = np.abs(lqg.determinant(g)) / np.abs(g["g_zw"])
-            gm = lqg.plant_responses(m, model.omega)
-            at_modes = np.mean(np.abs(lqg.determinant(gm)) / np.abs(gm["g_zw"]))
-            if ol is None:
-                ol = float(np.sqrt(np.trace(m.Bw.T @ asy.observability_gramian(m.A, m.Cz) @ m.Bw)))
-            h2 = _h2_closed_loop(m, rho, theta)
-            pairs.append(
-                {
-                    "actuator": a + 1,
-                    "sensor": s + 1,
-                    "determinant": float(np.median(rel)),
-                    "determinant_at_modes": float(at_modes),
-                    "h2_closed_loop": h2,
-                    "h2_ratio": h2 / ol,
-                }
-            )
-    h = [p["h2_ratio"] for p in pairs]
-
-    def rank_corr(key):
-        rs = spearmanr([p[key] for p in pairs], h)
-        return float(rs.statistic if hasattr(rs, "statistic") else rs[0])
-
-    corr = rank_corr("determinant")
-    return {
-        "plant": model.name,
-        "rho": rho,
-        "theta": theta,
-        "pairs": pairs,
-        "h2_open_loop": ol,
-        "spearman": corr,
-        "spearman_at_modes": rank_corr("determinant_at_modes"),
-        "insight_holds": bool(corr > 0),
-    }
-
-
 def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
     """The Bode, Eq. 30, robustness and convergence studies for every configured plant.
 
@@ -440,18 +353,3 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
         max(abs(p["high_gain_slope"] - 0.5) for p in mp) if mp else None
     )
     return {"plants": tabs, "summary": summary}
-
-
-def run_selection(models: dict[str, ModalModel], cfg: dict) -> dict:
-    """The actuator/sensor selection study for the configured candidate plant."""
-    model = models[cfg["selection_plant"]]
-    om = cfg["omega"]
-    grid = mode_dense_grid(model, om["min"], om["max"], om["points"], om["per_mode"])
-    t = selection_study(model, grid, cfg["selection"]["rho"], cfg["selection"]["theta"])
-    t["summary"] = {
-        "spearman": t["spearman"],
-        "spearman_at_modes": t["spearman_at_modes"],
-        "insight_holds": t["insight_holds"],
-        "pairs": len(t["pairs"]),
-    }
-    return t

@@ -81,10 +81,6 @@ STUDIES: tuple[StudySpec, ...] = (
         ("bode_plants", "omega", "low_gain", "high_gain", "convergence_weights"),
         ("bode", "convergence", "closed_loop"),
     ),
-    StudySpec(
-        "lqg", "selection", f"{_LQG}:run_selection", ("selection_plant",),
-        ("selection_plant", "selection", "omega"), ("selection",),
-    ),
 )  # fmt: skip
 
 

@@ -1,0 +1,7 @@
+# A larger sweep for a cluster (or a patient workstation): merged over config/config.yaml by
+#   snakemake --cores 2 --configfile config/config.yaml config/cluster.yaml
+# (Snakemake merges nested keys: only what is listed here changes).  The default sweep keeps
+# the cold build within 45 s on 2 cores; this one adds structures of 400 and 800 modes (800 and
+# 1600 states: about 4 s and 30 s per Riccati solve on one core).
+scale:
+  modes: [10, 25, 50, 100, 200, 400, 800]
