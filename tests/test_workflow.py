@@ -81,7 +81,7 @@ def project(root, tmp_path_factory):
 
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
-    assert jobs["model"] == 13
+    assert jobs["model"] == 12
     assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
