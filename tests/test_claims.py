@@ -83,13 +83,52 @@ def test_malformed_ledger_is_refused(tmp_path, bad, match):
         load_claims(path)
 
 
+def _project(tmp_path, entries, value):
+    """A project layout: config/claims.yaml, results/t.json, results/checks.json."""
+    (tmp_path / "config").mkdir(exist_ok=True)
+    (tmp_path / "results").mkdir(exist_ok=True)
+    for e in entries:
+        e["result"]["files"] = ["results/t.json"]
+    claims = tmp_path / "config" / "claims.yaml"
+    claims.write_text(yaml.safe_dump(entries))
+    table = tmp_path / "results" / "t.json"
+    table.write_text(json.dumps({"a": {"b": value}}))
+    checks = tmp_path / "results" / "checks.json"
+    write_checks(claims, checks, tmp_path)
+    return checks, table
+
+
 def test_cli_exit_status(tmp_path, capsys):
-    path = _write(tmp_path, [_entry()], 1.0)
-    out = tmp_path / "checks.json"
-    write_checks(path, out, tmp_path)
-    assert main([str(out)]) == 0
+    checks, _ = _project(tmp_path, [_entry()], 1.0)
+    assert main([str(checks)]) == 0
     assert "1 passed, 0 failed" in capsys.readouterr().out
-    path = _write(tmp_path, [_entry()], 3.0)
-    write_checks(path, out, tmp_path)
-    assert main([str(out)]) == 1
+    checks, _ = _project(tmp_path, [_entry()], 3.0)
+    assert main([str(checks)]) == 1
     assert main([str(tmp_path / "missing.json")]) == 2
+
+
+def test_cli_reevaluates_an_edited_table(tmp_path, capsys):
+    # checks.json recorded a pass; the table was edited afterwards: the check reads the table
+    checks, table = _project(tmp_path, [_entry()], 1.0)
+    table.write_text(json.dumps({"a": {"b": 3.0}}))
+    assert main([str(checks)]) == 1
+    out = capsys.readouterr().out
+    assert "0 passed, 1 failed" in out and "checks.json says 1.000e+00" in out
+
+
+def test_cli_fails_on_a_missing_result_file_even_for_paper_claims(tmp_path, capsys):
+    paper = _entry(id="p", kind="paper", range=[0.0, 2.0])
+    del paper["reference"], paper["tolerance"]
+    checks, table = _project(tmp_path, [paper], 1.0)
+    assert main([str(checks)]) == 0
+    table.unlink()
+    assert main([str(checks)]) == 1
+    assert "could not read their result file" in capsys.readouterr().out
+
+
+def test_cli_fails_on_a_stale_checks_file(tmp_path, capsys):
+    # a new value within tolerance passes the check but checks.json no longer describes it
+    checks, table = _project(tmp_path, [_entry()], 1.0)
+    table.write_text(json.dumps({"a": {"b": 1.05}}))
+    assert main([str(checks)]) == 1
+    assert "stale or edited" in capsys.readouterr().out

@@ -32,7 +32,7 @@ from typing import Any
 
 import yaml
 
-from gncrepro.io import lookup, read_json, write_json
+from gncrepro.io import lookup, read_json, to_jsonable, write_json
 
 __all__ = [
     "KINDS",
@@ -196,11 +196,19 @@ def _fmt(v: Any) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``gncrepro-check [checks.json]``: print the ledger; exit 1 if an enforced check failed."""
+    """``gncrepro-check [checks.json]``: re-evaluate the ledger from the result files.
+
+    Every claim is evaluated afresh from the files under the project root (the folder above
+    ``results/``), so an edited or stale table is judged by what it now holds, not by what
+    ``checks.json`` once recorded.  Exit status 1 when an enforced check fails, when any claim's
+    result file is missing or unreadable, or when ``checks.json`` disagrees with the fresh
+    evaluation (it is stale or was edited); 2 when ``checks.json`` itself is missing.
+    """
     ap = argparse.ArgumentParser(
         prog="gncrepro-check",
-        description="Fail when a closed-form, independent or regression value drifts past its "
-        "tolerance (paper claims are reported, not enforced).",
+        description="Re-evaluate the claims ledger from the result files; fail when a "
+        "closed-form, independent or regression value drifts past its tolerance, when a result "
+        "file is missing, or when checks.json is stale (paper claims are reported, not enforced).",
     )
     ap.add_argument(
         "checks",
@@ -208,14 +216,23 @@ def main(argv: list[str] | None = None) -> int:
         default="results/checks.json",
         help="checks file written by the 'check' rule (default: %(default)s)",
     )
+    ap.add_argument(
+        "--claims",
+        default=None,
+        help="the ledger (default: config/claims.yaml in the project root, the folder above "
+        "the checks file's results/ folder)",
+    )
     args = ap.parse_args(argv)
     path = Path(args.checks)
     if not path.is_file():
         print(f"gncrepro-check: {path} not found; run 'snakemake --cores 2' first", file=sys.stderr)
         return 2
-    doc = read_json(path)
-    failed = 0
-    for r in doc["claims"]:
+    root = path.resolve().parent.parent
+    claims_path = Path(args.claims) if args.claims else root / "config" / "claims.yaml"
+    fresh = evaluate_claims(load_claims(claims_path), root)
+    stored = {c["id"]: c for c in read_json(path)["claims"]}
+    failed = missing = stale = 0
+    for r in fresh:
         ref = (
             f"in {r['range']}"
             if "range" in r
@@ -226,11 +243,23 @@ def main(argv: list[str] | None = None) -> int:
         )
         if r.get("error"):
             line += f"  [{r['error']}]"
+            missing += 1
+        old = stored.get(r["id"])
+        if old is None or old.get("value") != to_jsonable(r["value"]):
+            line += f"  [checks.json says {_fmt(old.get('value')) if old else 'nothing'}]"
+            stale += 1
         print(line)
         failed += r["enforced"] and not r["passed"]
-    n_enf = sum(r["enforced"] for r in doc["claims"])
-    print(f"{n_enf - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    n_enf = sum(r["enforced"] for r in fresh)
+    print(f"{n_enf - failed} passed, {failed} failed (re-evaluated from the result files)")
+    if missing:
+        print(f"gncrepro-check: {missing} claim(s) could not read their result file")
+    if stale:
+        print(
+            f"gncrepro-check: {stale} claim(s) differ from {path} (stale or edited); rerun "
+            "'snakemake --cores 2'"
+        )
+    return 1 if failed or missing or stale else 0
 
 
 if __name__ == "__main__":
