@@ -8,9 +8,6 @@ from snakemake.utils import min_version
 min_version("8.20")
 
 
-configfile: "config/config.yaml"
-
-
 # The checkout's own library, for the Snakefile and every job; one BLAS thread per job
 # (jobs run in parallel instead; two threads were measured slower than one).
 SRC = str(Path(workflow.basedir) / "src")
@@ -21,12 +18,38 @@ os.environ.update(
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-from gncrepro.config import ConfigError, validate_config
+from snakemake.utils import update_config
 
+from gncrepro.config import (
+    ConfigError,
+    canonical_config,
+    load_yaml_strict,
+    typed_overrides,
+    validate_config,
+)
+
+_SOURCE = "config (config/config.yaml, --configfile files and --config overrides)"
 try:
-    validate_config(config, source="config (config/config.yaml and --config overrides)")
+    # Strictly first (a duplicate key is refused, a syntax error names its line), so that
+    # Snakemake's own, lenient parse below never sees a file we would not accept.
+    for _f in ["config/config.yaml", *workflow.config_settings.configfiles]:
+        load_yaml_strict(Path(workflow.basedir) / _f if not Path(_f).is_absolute() else _f)
 except ConfigError as err:
     sys.exit(f"gncrepro: {err}\nNothing was run; existing results are untouched.")
+
+
+configfile: "config/config.yaml"
+
+
+# Nested --config entries arrive with every scalar a string ('tether={N: 30}' gives "30"):
+# type them and merge them again over the files.
+update_config(config, typed_overrides(workflow.config_settings.overwrite_config or {}))
+try:
+    _valid = canonical_config(validate_config(config, source=_SOURCE))
+except ConfigError as err:
+    sys.exit(f"gncrepro: {err}\nNothing was run; existing results are untouched.")
+config.clear()
+config.update(_valid)  # canonical: key order and 1 vs 1.0 do not change any job's params
 
 
 include: "workflow/rules/common.smk"
@@ -46,3 +69,4 @@ rule all:
     input:
         "report/index.html",
         "results/checks.json",
+        TARGETS,

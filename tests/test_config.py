@@ -112,9 +112,10 @@ def test_bad_input_names_field_and_allowed_values(cfg, edit, field, allowed):
     bad = copy.deepcopy(cfg)
     edit(bad)
     problems, message = _problems(bad)
-    assert len(problems) == 1, problems
+    # the schema's problem comes first; a cross-field check may add its own (e.g. min < max)
     assert problems[0].startswith(field), problems[0]
     assert allowed in problems[0], problems[0]
+    assert all(p.startswith(field.rsplit(".", 1)[0]) for p in problems), problems
     assert "invalid config" in message
 
 
@@ -160,3 +161,63 @@ def test_scale_families_are_checked_before_any_job(cfg, edit, needle):
     edit(cfg)
     problems, _ = _problems(cfg)
     assert any(needle in p for p in problems), problems
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), -float("inf")])
+def test_non_finite_numbers_are_refused(cfg, value):
+    cfg["plants"]["single_mode_mixed"]["zeta"] = [value]
+    cfg["root_locus"]["rho"]["max"] = value
+    problems, _ = _problems(cfg)
+    assert any(p.startswith("plants.single_mode_mixed.zeta[0]") and "finite" in p for p in problems)
+    assert any(p.startswith("root_locus.rho.max") and "finite" in p for p in problems)
+
+
+def test_a_float_is_not_an_integer(cfg):
+    cfg["tether"]["N"] = 20.0
+    problems, _ = _problems(cfg)
+    assert any("tether.N = 20.0: must be an integer (write 20, not 20.0)" in p for p in problems)
+
+
+def test_schema_and_cross_field_problems_are_reported_together(cfg):
+    cfg["plants"]["single_mode_mixed"]["zeta"] = [-1.0]  # schema
+    cfg["scale"]["modes"] = [50, 10]  # cross-field
+    cfg["selection"]["weights"] = [1e-5, 1e-2]  # cross-field
+    problems, _ = _problems(cfg)
+    assert len(problems) == 3, problems
+
+
+def test_duplicate_key_and_syntax_error_name_the_line(tmp_path):
+    from gncrepro.config import load_yaml_strict
+
+    f = tmp_path / "c.yaml"
+    f.write_text("a: 1\nb:\n  x: 1\n  x: 2\n")
+    with pytest.raises(
+        ConfigError, match=r"c.yaml:4:3: .*duplicate key 'x' \(first given on line 3\)"
+    ):
+        load_yaml_strict(f)
+    f.write_text("a: [1, 2\nb: 3\n")
+    with pytest.raises(ConfigError, match=r"c.yaml:2:"):
+        load_yaml_strict(f)
+
+
+def test_nested_overrides_are_typed():
+    from gncrepro.config import typed_overrides
+
+    got = typed_overrides({"tether": {"N": "30", "dt": "1e-3", "backend": "numba"},
+                           "scale": {"modes": ["10", "20"]}, "x": {"flag": "true"}})  # fmt: skip
+    assert got == {"tether": {"N": 30, "dt": 1e-3, "backend": "numba"},
+                   "scale": {"modes": [10, 20]}, "x": {"flag": True}}  # fmt: skip
+
+
+def test_canonical_form_ignores_key_order_and_int_for_float(cfg):
+    from gncrepro.config import canonical_config
+
+    a = validate_config(copy.deepcopy(cfg))
+    b = copy.deepcopy(cfg)
+    b["scale"] = dict(reversed(list(b["scale"].items())))
+    b["plants"]["single_mode_mixed"]["omega"] = [1]  # 1 for 1.0: a number field
+    b = validate_config(b)
+    assert repr(canonical_config(a)) == repr(canonical_config(b))
+    assert canonical_config(b)["tether"]["N"] == 20 and isinstance(
+        canonical_config(b)["tether"]["N"], int
+    )

@@ -36,6 +36,14 @@ def _planned_jobs(cwd) -> dict[str, int]:
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
 
 
+def _planned_jobs_with(cwd, *args) -> dict[str, int]:
+    out = _snakemake(cwd, "-n", *args).stdout
+    if "Nothing to be done" in out:
+        return {}
+    table = out.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
 def _edit_config(cwd, edit):
     path = cwd / "config" / "config.yaml"
     cfg = yaml.safe_load(path.read_text())
@@ -224,6 +232,11 @@ def test_bad_config_stops_before_any_job_and_keeps_results(project):
         ),
         (lambda c: c["root_locus"]["plants"].append("nope"), "root_locus.plants[3]"),
         (lambda c: c["riccati_check"].update(zeta=["abc"]), "riccati_check.zeta[0]"),
+        (
+            lambda c: c["plants"]["single_mode_mixed"].update(zeta=[float("nan")]),
+            "plants.single_mode_mixed.zeta[0] = nan: must be a finite number",
+        ),
+        (lambda c: c["tether"].update(N=20.0), "tether.N = 20.0: must be an integer"),
     ]
     good = (project / "config" / "config.yaml").read_text()
     try:
@@ -239,6 +252,52 @@ def test_bad_config_stops_before_any_job_and_keeps_results(project):
         (project / "config" / "config.yaml").write_text(good)
     assert (report.read_bytes(), report.stat().st_mtime_ns) == before
     assert [t.stat().st_mtime_ns for t in tables] == stamps
+
+
+def test_duplicate_key_is_refused_with_its_line(project):
+    path = project / "config" / "config.yaml"
+    good = path.read_text()
+    try:
+        path.write_text(good.replace("scale:\n", "scale:\n  kappa: 0.2\n", 1))
+        proc = _snakemake(project, "-n", check=False)
+        msg = proc.stdout + proc.stderr
+        assert proc.returncode != 0 and "duplicate key 'kappa'" in msg, msg
+        assert "config/config.yaml:" in msg and "Nothing was run" in msg
+    finally:
+        path.write_text(good)
+
+
+def test_nested_override_and_a_no_value_edit(project):
+    _snakemake(project)  # up to date first (a no-op after the earlier tests)
+    # 'tether={N: ...}' arrives as strings: typed and accepted (only the tether jobs rerun)
+    override = "tether={fixed_final_time: {N: [10, 20, 30]}}"
+    jobs = _planned_jobs_with(project, "--config", override)
+    assert jobs.get("tether_fixed_final_time") == 1 and "model" not in jobs, (
+        jobs,
+        _snakemake(project, "-n", "--config", override).stdout[-3000:],
+    )
+    # key order and 1 for 1.0 change no value: nothing reruns
+    path = project / "config" / "config.yaml"
+    good = path.read_text()
+    try:
+        cfg = yaml.safe_load(good)
+        cfg["plants"]["single_mode_mixed"]["omega"] = [1]
+        cfg["scale"] = dict(reversed(list(cfg["scale"].items())))
+        path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+        assert _planned_jobs(project) == {}
+    finally:
+        path.write_text(good)
+
+
+def test_deleted_figure_and_table_are_rebuilt(project):
+    fig = project / "results" / "figures" / "lqg_bode.svg"
+    table = project / "results" / "tables" / "tether" / "physics.json"
+    fig.unlink()
+    table.unlink()
+    jobs = _planned_jobs(project)
+    assert jobs.get("plot_study") == 1 and jobs.get("tether_physics") == 1, jobs
+    _snakemake(project)
+    assert fig.is_file() and table.is_file()
 
 
 def test_lint_is_clean(project):

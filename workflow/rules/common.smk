@@ -6,6 +6,10 @@ from gncrepro.studies import registry
 from gncrepro.provenance import git_state
 
 PLANTS = sorted(config["plants"])
+# Every table, figure and model the pipeline makes: all of them are targets of rule all, so
+# that a deleted intermediate file is rebuilt (Snakemake does not rebuild a missing file whose
+# dependants are up to date unless it is a target).  Each rules file adds its own.
+TARGETS = [f"results/models/{p}.json" for p in PLANTS]
 CLAIMS_FILE = "config/claims.yaml"
 GIT = git_state(workflow.basedir)
 CONFIG_HASH = config_hash(config)

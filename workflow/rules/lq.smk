@@ -93,3 +93,7 @@ rule plot_root_locus_rates:
         "results/benchmarks/plot_root_locus_rates.tsv"
     script:
         "../scripts/plot_root_locus_rates.py"
+
+
+TARGETS += expand("results/tables/riccati_check/{plant}.json", plant=config["riccati_check"]["plants"])
+TARGETS += expand("results/tables/root_locus/{plant}.json", plant=config["root_locus"]["plants"])

@@ -87,3 +87,6 @@ rule plot_pole_sweep:
         "results/benchmarks/plot_pole_sweep.tsv"
     script:
         "../scripts/plot_pole_sweep.py"
+
+
+TARGETS += ["results/tables/pole_assignment/examples.json", "results/tables/pole_assignment/sweep.json"]

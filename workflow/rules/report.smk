@@ -66,3 +66,6 @@ rule report:
         "results/benchmarks/report.tsv"
     script:
         "../scripts/build_report.py"
+
+
+TARGETS += list(FIGURES.values())

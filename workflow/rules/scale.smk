@@ -53,3 +53,7 @@ rule plot_scale:
         "results/benchmarks/plot_scale/{figure}.tsv"
     script:
         "../scripts/plot_scale.py"
+
+
+TARGETS += expand("results/tables/scale/{family}.json", family=SC_FAMILIES)
+TARGETS += expand("results/timings/scale/{family}.json", family=SC_FAMILIES)

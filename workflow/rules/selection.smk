@@ -38,3 +38,6 @@ rule plot_selection:
         "results/benchmarks/plot_selection/{figure}.tsv"
     script:
         "../scripts/plot_selection.py"
+
+
+TARGETS += ["results/tables/selection/study.json"]

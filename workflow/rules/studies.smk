@@ -45,3 +45,6 @@ rule plot_study:
         "results/benchmarks/plot_study/{area}/{figure}.tsv"
     script:
         "../scripts/plot_study.py"
+
+
+TARGETS += [f"results/tables/{s.area}/{s.name}.json" for s in registry.STUDIES]

@@ -168,3 +168,14 @@ rule plot_tether_fixed_final_time:
         "results/benchmarks/plot_tether_fixed_final_time.tsv"
     script:
         "../scripts/plot_tether_fixed_final_time.py"
+
+
+TARGETS += expand(
+    "results/tables/tether/{case}_{formulation}.json",
+    case=("deployment", "retrieval"),
+    formulation=("deviation", "eq3"),
+)
+TARGETS += [
+    f"results/tables/tether/{t}.json"
+    for t in ("physics", "feedback", "sensitivity", "fixed_final_time")
+]
