@@ -47,11 +47,11 @@ def test_partial_range_gets_default_points(cfg):
             "plants.single_mode_mixed.zeta[0]",
             ">= 0",
         ),
-        (lambda c: c["root_locus"]["rho"].update(min=0.0), "root_locus.rho.min", "> 0"),
+        (lambda c: c["root_locus"]["rho"].update(min=0.0), "root_locus.rho.min", ">= 1e-12"),
         (
             lambda c: c["riccati_check"]["weight"].update(max=-1.0),
             "riccati_check.weight.max",
-            "> 0",
+            ">= 1e-12",
         ),
         (
             lambda c: c["plants"]["three_mode_dense"]["omega"].__setitem__(1, 0.0),

@@ -481,6 +481,10 @@ def validate_config(config: dict, schema: dict | None = None, *, source: str = "
     # cross-field checks run too: every problem is reported at once (a check that meets a
     # malformed value the schema already reported skips it)
     problems += _cross_checks(config)
+    if not problems:  # the budget needs well-formed values to estimate from
+        from gncrepro.budget import over_budget
+
+        problems += _guarded(lambda: over_budget(config))
     if problems:
         raise ConfigError(problems, source)
     return config

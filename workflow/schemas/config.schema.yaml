@@ -32,13 +32,17 @@ $defs:
     required: [min, max]
     properties:
       min:
-        description: smallest weight, a number > 0
+        description: >
+          smallest weight, a number from 1e-12 to 1e12 (the Riccati layer is verified against
+          closed forms over 1e-10..1e10; far outside, double precision cannot hold the problem)
         type: number
-        exclusiveMinimum: 0
+        minimum: 1.0e-12
+        maximum: 1.0e+12
       max:
-        description: largest weight, a number > 0 and > min
+        description: largest weight, a number from 1e-12 to 1e12, > min
         type: number
-        exclusiveMinimum: 0
+        minimum: 1.0e-12
+        maximum: 1.0e+12
       points_per_decade:
         description: sweep points per decade, an integer from 1 to 200
         type: integer
@@ -585,6 +589,24 @@ properties:
             minimum: 1
             maximum: 10
             default: 2
+  budget:
+    description: >
+      the work a job may take, estimated from the config before any job (gncrepro.budget);
+      raise it on purpose, e.g. --config 'budget={job_seconds: 7200}'
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      job_seconds:
+        description: estimated seconds per job on one core, a number > 0
+        type: number
+        exclusiveMinimum: 0
+        default: 120.0
+      job_memory_gb:
+        description: estimated memory per job in GB, a number > 0
+        type: number
+        exclusiveMinimum: 0
+        default: 2.0
   report:
     description: report options
     type: object
