@@ -125,3 +125,33 @@ def test_residual_bound_is_enforced():
     m = modal_model([1.0], [0.01], [1.0], c_zq=[1.0])
     with pytest.raises(RiccatiError, match="residual"):
         lqr(m.A, m.Bu, m.Cz.T @ m.Cz, 1.0, residual_tol=1e-30)
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: lqr(np.eye(2) + 1j, np.ones((2, 1)), np.eye(2), 1.0), "A must be real"),
+        (
+            lambda: lqr(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((0, 0)), 1.0),
+            "A must not be empty",
+        ),
+        (lambda: lqr(np.full((2, 2), np.nan), np.ones((2, 1)), np.eye(2), 1.0), "A must be finite"),
+        (lambda: kalman(-np.eye(2), np.eye(2), np.ones((1, 3)), 1.0, 1.0), "C must have 2 columns"),
+        (
+            lambda: kalman(-np.eye(2), np.eye(2), np.ones((1, 2)), [[1, 0.5], [0, 1]], 1.0),
+            "W must be symmetric",
+        ),
+        (
+            lambda: kalman(-np.eye(2), np.eye(2), np.ones((1, 2)), np.eye(2), 0.0),
+            "V must be positive definite",
+        ),
+    ],
+)
+def test_bad_inputs_are_named_in_the_callers_terms(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_uncontrollable_unstable_mode_is_a_riccati_error_not_linalg():
+    with pytest.raises(RiccatiError, match="no verified Riccati solution"):
+        lqr(np.diag([1.0, 2.0]), np.array([[1.0], [0.0]]), np.eye(2), 1.0)

@@ -147,6 +147,10 @@ def _check_square(name: str, M: np.ndarray, n: int) -> None:
 
 
 def _as_matrix(name: str, M) -> np.ndarray:
+    """``M`` as a non-empty, finite, real 2-D float array (a scalar as 1 x 1), or a
+    ``ValueError`` naming it."""
+    if np.iscomplexobj(M):
+        raise ValueError(f"{name} must be real, got a complex array")
     try:
         arr = np.array(M, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -155,9 +159,16 @@ def _as_matrix(name: str, M) -> np.ndarray:
         arr = arr.reshape(1, 1)
     if arr.ndim != 2:
         raise ValueError(f"{name} must be 2-D, got shape {arr.shape}")
+    if arr.size == 0:
+        raise ValueError(f"{name} must not be empty, got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite")
+        raise ValueError(f"{name} must be finite (it has NaN or infinite entries)")
     return arr
+
+
+def _check_symmetric(name: str, M: np.ndarray, rtol: float = 1e-12) -> None:
+    if not np.allclose(M, M.T, rtol=rtol, atol=1e-14 * max(1.0, np.abs(M).max())):
+        raise ValueError(f"{name} must be symmetric")
 
 
 def _residual_matrix(A, Bs, Q, P):
@@ -236,8 +247,12 @@ def _initial_schur(A, G, Q) -> np.ndarray:
 
 
 def _initial_scipy(A, Bs, Q) -> np.ndarray:
+    import warnings
+
     try:
-        return sla.solve_continuous_are(A, Bs, Q, np.eye(Bs.shape[1]), balanced=True)
+        with warnings.catch_warnings():  # a singular pencil is reported by the exception
+            warnings.simplefilter("ignore", sla.LinAlgWarning)
+            return sla.solve_continuous_are(A, Bs, Q, np.eye(Bs.shape[1]), balanced=True)
     except (np.linalg.LinAlgError, ValueError) as exc:
         raise _InitialSolveFailed(str(exc)) from exc
 
@@ -299,10 +314,8 @@ def _validated(A, B, Q, R):
     _check_square("Q", Q, n)
     R = _as_matrix("R", R)
     _check_square("R", R, m)
-    if not np.allclose(Q, Q.T, rtol=1e-12, atol=1e-14 * max(1.0, np.abs(Q).max())):
-        raise ValueError("Q must be symmetric")
-    if not np.allclose(R, R.T, rtol=1e-12, atol=0.0):
-        raise ValueError("R must be symmetric")
+    _check_symmetric("Q", Q)
+    _check_symmetric("R", R)
     Q = 0.5 * (Q + Q.T)
     R = 0.5 * (R + R.T)
     qmin = np.linalg.eigvalsh(Q).min() if n else 0.0
@@ -597,14 +610,29 @@ def kalman(
         Stabilizing solution of ``A S + S A^T + Bw W Bw^T - S C^T V^-1 C S = 0``.
     info : RiccatiInfo
     """
+    # the filter's own argument names in every message (the dual problem is solved below)
     A = _as_matrix("A", A)
+    n = A.shape[0]
+    _check_square("A", A, n)
     Bw = _as_matrix("Bw", Bw)
     C = _as_matrix("C", C)
     W = _as_matrix("W", W)
-    if Bw.shape[0] != A.shape[0]:
-        raise ValueError(f"Bw must have {A.shape[0]} rows, got shape {Bw.shape}")
+    V = _as_matrix("V", V)
+    if Bw.shape[0] != n:
+        raise ValueError(f"Bw must have {n} rows (the number of states), got shape {Bw.shape}")
+    if C.shape[1] != n:
+        raise ValueError(f"C must have {n} columns (the number of states), got shape {C.shape}")
     if W.shape != (Bw.shape[1], Bw.shape[1]):
         raise ValueError(f"W must have shape ({Bw.shape[1]}, {Bw.shape[1]}), got {W.shape}")
+    if V.shape != (C.shape[0], C.shape[0]):
+        raise ValueError(f"V must have shape ({C.shape[0]}, {C.shape[0]}), got {V.shape}")
+    _check_symmetric("W", W)
+    _check_symmetric("V", V)
+    wmin = np.linalg.eigvalsh(0.5 * (W + W.T)).min()
+    if wmin < -1e-12 * max(1.0, np.abs(W).max()):
+        raise ValueError(f"W must be positive semidefinite, smallest eigenvalue {wmin:.3e}")
+    if np.linalg.eigvalsh(0.5 * (V + V.T)).min() <= 0:
+        raise ValueError("V must be positive definite (e.g. theta > 0)")
     Qf = Bw @ W @ Bw.T
     S, Cs, Vc, info = care(
         A.T,
