@@ -230,7 +230,11 @@ def _initial_schur(A, G, Q) -> np.ndarray:
             "(eigenvalues on or within rounding of the imaginary axis)"
         )
     Z11, Z21 = Z[:n, :n], Z[n:, :n]
-    lu, piv = sla.lu_factor(Z11, check_finite=False)
+    import warnings
+
+    with warnings.catch_warnings():  # a singular Z11 is caught by the condition test below
+        warnings.simplefilter("ignore", sla.LinAlgWarning)
+        lu, piv = sla.lu_factor(Z11, check_finite=False)
     rcond, _ = lapack.dgecon(lu, np.linalg.norm(Z11, 1), norm="1")
     if not rcond > np.finfo(float).eps:
         raise _InitialSolveFailed(f"the stable subspace is not a graph (rcond(Z11) = {rcond:.1e})")
