@@ -14,7 +14,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 from importlib import import_module
 
-__all__ = ["StudySpec", "STUDIES", "studies", "run_study", "figures", "plants", "params"]
+__all__ = [
+    "StudySpec",
+    "StudyError",
+    "STUDIES",
+    "studies",
+    "run_study",
+    "figures",
+    "plants",
+    "params",
+]
 
 
 @dataclass(frozen=True)
@@ -119,7 +128,24 @@ def figures(area: str) -> dict[str, str]:
     return {f: s.name for s in studies(area).values() for f in s.figures}
 
 
+class StudyError(RuntimeError):
+    """A study failed on its configured values; the message names the config fields."""
+
+
 def run_study(area: str, name: str, models: dict, cfg: dict) -> dict:
-    """Run one study: import its runner and call it with ``(models, cfg)``."""
-    module, func = _spec(area, name).runner.split(":")
-    return getattr(import_module(module), func)(models, cfg)
+    """Run one study: import its runner and call it with ``(models, cfg)``.
+
+    Raises
+    ------
+    StudyError
+        When the runner fails on a value (``ValueError``, ``ArithmeticError`` such as a
+        refused Riccati solve), with the study's config fields and their values in the
+        message: the library's own argument names (``R``, ``V``) mean little in a job log.
+    """
+    spec = _spec(area, name)
+    module, func = spec.runner.split(":")
+    try:
+        return getattr(import_module(module), func)(models, cfg)
+    except (ValueError, ArithmeticError) as exc:
+        fields = ", ".join(f"{area}.{k} = {cfg.get(k)!r}" for k in spec.config_keys)
+        raise StudyError(f"{area} study {name!r} failed with {fields}: {exc}") from exc
