@@ -17,6 +17,9 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
+    "symbolic_dynamics",
+    "tether_ocp",
+    "FORMULATIONS",
     "dynamics",
     "jacobians",
     "equilibrium_tension",
@@ -27,6 +30,90 @@ __all__ = [
 
 #: One orbit in dimensionless time.
 ORBIT = 2.0 * np.pi
+
+#: Tension terms of the cost (:func:`tether_ocp`).
+FORMULATIONS = ("eq3", "deviation")
+
+
+def symbolic_dynamics():
+    """Eqs. 1-2 as sympy expressions: ``(x, u, f)`` with ``x = [Lambda, Theta, Lambda',
+    Theta']`` and ``u = [That]`` (lists of symbols) and ``f`` the list of ``dx/dtau``."""
+    import sympy as sp
+
+    lam, th, dlam, dth, T = sp.symbols("Lambda Theta dLambda dTheta That", real=True)
+    f = [
+        dlam,
+        dth,
+        lam * dth**2 + 2 * lam * dth + 3 * lam * sp.cos(th) ** 2 - T,  # Eq. 1
+        -2 * (dlam / lam) * (dth + 1) - 3 * sp.sin(th) * sp.cos(th),  # Eq. 2
+    ]
+    return [lam, th, dlam, dth], [T], f
+
+
+def tether_ocp(
+    target: float,
+    S_f,
+    Q,
+    R: float = 1.0,
+    formulation: str = "deviation",
+    T_max: float = 10.0,
+    bound: str = "fb",
+    r_v: float = 0.01,
+):
+    """The tether's optimal-control problem (seed Eq. 3 and its deviation form) as an
+    :class:`gncrepro.rhc.OCP`::
+
+        J = 1/2 (x_N - x_f)^T S_f (x_N - x_f)
+            + int 1/2 R (That - T_ref)^2 + 1/2 (x - x_f)^T Q (x - x_f) dtau,
+
+    ``x_f = [target, 0, 0, 0]``, ``0 <= That <= T_max``.  ``formulation``: ``"eq3"``,
+    ``T_ref = 0`` (Eq. 3 as printed: it penalises the ``3 Lambda`` that holds the tether at
+    rest, so under a receding horizon the tether settles short of the target); ``"deviation"``,
+    ``T_ref = 3 target`` (the tension's deviation from stationkeeping at the target).
+    ``bound``: ``"fb"`` (Fischer-Burmeister) or ``"dummy"`` (Ohtsuka's dummy input with the cost
+    ``-r_v v``), see :mod:`gncrepro.rhc.ocp`.  The weights, target, ``T_ref`` and ``T_max`` are
+    parameters: problems that differ only in them share one compiled module.
+
+    Raises
+    ------
+    ValueError
+        A non-positive target, ``R`` or ``T_max``, negative weights, wrong lengths, or an
+        unknown formulation (the bound treatment is checked by ``OCP.from_sympy``).
+    """
+    import sympy as sp
+
+    from gncrepro.rhc.ocp import OCP
+
+    S_f, Q = np.asarray(S_f, dtype=float), np.asarray(Q, dtype=float)
+    for name, v in (("S_f", S_f), ("Q", Q)):
+        if v.shape != (4,) or np.any(v < 0):
+            raise ValueError(f"{name} must be four numbers >= 0, got {v.tolist()}")
+    if not target > 0:
+        raise ValueError(f"target (the target length) must be > 0, got {target}")
+    if not (R > 0 and T_max > 0):
+        raise ValueError(f"R and T_max must be > 0, got R = {R}, T_max = {T_max}")
+    if formulation not in FORMULATIONS:
+        raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
+    x, u, f = symbolic_dynamics()
+    xf = sp.symbols("x_f0:4", real=True)
+    Sf = sp.symbols("S_f0:4", real=True)
+    Qs = sp.symbols("Q0:4", real=True)
+    Rs, Tref, Tmax = sp.symbols("R T_ref T_max", real=True)
+    e = [xi - xfi for xi, xfi in zip(x, xf, strict=True)]
+    l = Rs * (u[0] - Tref) ** 2 / 2 + sum(q * ei**2 for q, ei in zip(Qs, e, strict=True)) / 2  # noqa: E741
+    phi = sum(s * ei**2 for s, ei in zip(Sf, e, strict=True)) / 2
+    T_ref = 0.0 if formulation == "eq3" else equilibrium_tension(float(target))
+    params = {
+        **dict(zip(xf, [float(target), 0.0, 0.0, 0.0], strict=True)),
+        **dict(zip(Sf, S_f.tolist(), strict=True)),
+        **dict(zip(Qs, Q.tolist(), strict=True)),
+        Rs: float(R),
+        Tref: T_ref,
+        Tmax: float(T_max),
+    }
+    return OCP.from_sympy(
+        x, u, f, l, phi, u_bounds=[(0, Tmax)], bound=bound, params=params, dummy_weight=r_v
+    )
 
 
 def dynamics(x, u):

@@ -7,8 +7,8 @@
 * :func:`open_loop_optimum`: the optimum of the *same discretised* horizon problem that C/GMRES
   solves (continued in the horizon length from ``T = 0``, then Newton);
 * :func:`open_loop_optimum_bvp`: the continuous two-point boundary-value problem of the same
-  cost, solved independently by ``scipy.integrate.solve_bvp`` (unbounded tension, or the bound
-  as the problem treats it).
+  tether cost (:func:`gncrepro.models.tether.tether_ocp`), solved independently by
+  ``scipy.integrate.solve_bvp`` (unbounded tension, or the bound as the problem treats it).
 """
 
 from __future__ import annotations
@@ -19,7 +19,14 @@ from scipy.integrate import solve_bvp
 from gncrepro.lq.riccati import lqr
 from gncrepro.models.tether import dynamics, equilibrium_tension, jacobians, linearisation
 
-__all__ = ["lqr_tension_law", "length_rate_law", "open_loop_optimum", "open_loop_optimum_bvp"]
+__all__ = [
+    "lqr_tension_law",
+    "length_rate_law",
+    "open_loop_optimum",
+    "open_loop_optimum_bvp",
+    "optimal_tension",
+    "tether_weights",
+]
 
 
 def lqr_tension_law(length: float, q=(1.0, 1.0, 1.0, 1.0), r: float = 1.0):
@@ -50,7 +57,7 @@ def length_rate_law(length: float, kp: float = 6.0, kd: float = 4.0):
     return law
 
 
-def open_loop_optimum(solver, x0, T: float, U_guess, steps: int = 400) -> dict:
+def open_loop_optimum(solver, x0, T: float, w_guess, steps: int = 400) -> dict:
     """Optimal input sequence of the discretised horizon of length ``T`` at ``x0``, by the
     stabilized continuation in the horizon length from ``T = 0`` (an initial-value problem) and
     Newton polishing.  Sets ``solver.U`` to it (``solver.Udot`` to zero).
@@ -70,7 +77,7 @@ def open_loop_optimum(solver, x0, T: float, U_guess, steps: int = 400) -> dict:
     x0 = np.asarray(x0, float)
     try:
         with np.errstate(all="ignore"):
-            nf_cont = solver.continuation_in_horizon(x0, T, U_guess, steps=steps)
+            nf_cont = solver.continuation_in_horizon(x0, T, w_guess, steps=steps)
             U, nf = solver.newton(x0, T, solver.U, iters=40, tol=1e-10)
     except np.linalg.LinAlgError as exc:
         raise RuntimeError(f"the continuation in the horizon broke down ({exc})") from exc
@@ -84,6 +91,47 @@ def open_loop_optimum(solver, x0, T: float, U_guess, steps: int = 400) -> dict:
     return {"U": U, "norm_F": nf, "continuation_norm_F": nf_cont, "x": solver.predicted(U, x0, T)}
 
 
+def tether_weights(ocp) -> dict:
+    """The tether problem's parameters as arrays: ``x_f``, ``S_f``, ``Q`` (4,), ``R``,
+    ``T_ref``, ``T_max``, ``r_v`` (from :func:`gncrepro.models.tether.tether_ocp`)."""
+    p = ocp.params
+    return {
+        "x_f": np.array([p[f"x_f{i}"] for i in range(4)]),
+        "S_f": np.array([p[f"S_f{i}"] for i in range(4)]),
+        "Q": np.array([p[f"Q{i}"] for i in range(4)]),
+        "R": p["R"],
+        "T_ref": p["T_ref"],
+        "T_max": p["T_max"],
+        "r_v": p["_dummy_weight"],
+    }
+
+
+def optimal_tension(ocp, lam3):
+    """Tension minimising the tether Hamiltonian for the costate component ``lam3``
+    (vectorised).
+
+    ``bound="fb"``: ``clip(T_ref + lam3 / R, 0, T_max)``.  ``bound="dummy"``: with the dummy
+    input eliminated, ``H_u = 0`` reads
+    ``R (T - T_ref) - lam3 + r_v (2 T - T_max) / (2 sqrt(T (T_max - T))) = 0``, strictly
+    increasing in ``T`` on ``(0, T_max)``: one root, found by bisection (60 halvings, to
+    ``T_max 2^-60``).
+    """
+    w = tether_weights(ocp)
+    R, T_ref, T_max, r_v = w["R"], w["T_ref"], w["T_max"], w["r_v"]
+    lam3 = np.asarray(lam3, dtype=float)
+    if ocp.bound == "fb":  # exact bounds: the unconstrained minimiser, clipped
+        return np.clip(T_ref + lam3 / R, 0.0, T_max)
+    lo = np.zeros_like(lam3)
+    hi = np.full_like(lam3, T_max)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        g = R * (mid - T_ref) - lam3 + r_v * (2 * mid - T_max) / (2 * np.sqrt(mid * (T_max - mid)))
+        up = g > 0
+        hi = np.where(up, mid, hi)
+        lo = np.where(up, lo, mid)
+    return 0.5 * (lo + hi)
+
+
 def open_loop_optimum_bvp(
     ocp, x0, t_final: float, n_nodes: int = 400, tol: float = 1e-8, bound: bool = False
 ):
@@ -91,8 +139,9 @@ def open_loop_optimum_bvp(
 
     Boundary conditions ``x(0) = x0``, ``lam(t_f) = S_f (x(t_f) - x_f)``.  Tension:
     ``bound=False``, unconstrained, ``That = T_ref + lam_3 / R``; ``bound=True``, the same
-    bounded problem C/GMRES solves (the dummy input eliminated,
-    :meth:`TetherOCP.optimal_tension`), whose cost then includes ``-r_v v``.
+    bounded problem C/GMRES solves (:func:`optimal_tension`; for the dummy input its cost
+    then includes ``-r_v v``).  The costate equation uses the hand-written Jacobian
+    :func:`gncrepro.models.tether.jacobians`, not the generated derivatives.
 
     Returns
     -------
@@ -101,9 +150,10 @@ def open_loop_optimum_bvp(
         ``physical_cost`` (without it), ``x_final``, ``success``, ``message``.
     """
     x0 = np.asarray(x0, dtype=float)
+    wt = tether_weights(ocp)
 
     def tension(lam3):
-        return ocp.optimal_tension(lam3) if bound else ocp.T_ref + lam3 / ocp.R
+        return optimal_tension(ocp, lam3) if bound else wt["T_ref"] + lam3 / wt["R"]
 
     def rhs(t, y):
         x, lam = y[:4], y[4:]
@@ -112,21 +162,21 @@ def open_loop_optimum_bvp(
         dlam = np.empty_like(lam)
         for k in range(y.shape[1]):
             fx, _ = jacobians(x[:, k], T[k])
-            dlam[:, k] = -(ocp.Q * (x[:, k] - ocp.x_target) + fx.T @ lam[:, k])
+            dlam[:, k] = -(wt["Q"] * (x[:, k] - wt["x_f"]) + fx.T @ lam[:, k])
         return np.vstack([dx, dlam])
 
     def bc(ya, yb):
-        return np.concatenate([ya[:4] - x0, yb[4:] - ocp.S_f * (yb[:4] - ocp.x_target)])
+        return np.concatenate([ya[:4] - x0, yb[4:] - wt["S_f"] * (yb[:4] - wt["x_f"])])
 
     t = np.linspace(0.0, t_final, n_nodes)
     y = np.zeros((8, t.size))
     s = t / t_final
-    y[0] = x0[0] + (ocp.x_target[0] - x0[0]) * (3 * s**2 - 2 * s**3)
+    y[0] = x0[0] + (wt["x_f"][0] - x0[0]) * (3 * s**2 - 2 * s**3)
     sol = solve_bvp(rhs, bc, t, y, tol=tol, max_nodes=200000)
     tt = np.linspace(0.0, t_final, 2001)
     yy = sol.sol(tt)
     T = tension(yy[6])
-    run = np.trapezoid(ocp.stage_cost(yy[:4].T, T), tt) + ocp.terminal_cost(yy[:4, -1])
+    run = np.trapezoid(ocp.stage_cost(yy[:4].T, T[:, None]), tt) + ocp.terminal_cost(yy[:4, -1])
     dummy = np.trapezoid(ocp.dummy_cost(T), tt) if bound else 0.0
     return {
         "t": tt,

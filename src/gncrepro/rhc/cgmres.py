@@ -1,12 +1,14 @@
-"""Continuation/GMRES (C/GMRES) for receding-horizon optimal control (Ohtsuka, Automatica 2004).
+"""Continuation/GMRES (C/GMRES) for receding-horizon optimal control (Ohtsuka, Automatica 2004):
+the numpy reference implementation.
 
 The horizon ``T`` is split into ``N`` steps of ``dtau = T / N``.  For the current state ``x`` and
-the stacked unknowns ``U = [U_0, ..., U_{N-1}]`` (inputs, dummy inputs and multipliers of each
-step), states are predicted forward by Euler, ``x_{i+1} = x_i + dtau f(x_i, U_i)``, costates
-backward, ``lam_N = phi_x(x_N)``, ``lam_i = lam_{i+1} + dtau H_x(x_i, U_i, lam_{i+1})``, and the
-stationarity residual is ``F = [H_u(x_i, U_i, lam_{i+1})]_i``.  Instead of solving ``F = 0`` at
-every instant, ``dU/dt`` is chosen so that ``dF/dt = -zeta F`` (the stabilized continuation):
-with forward differences of step ``h``,
+the stacked unknowns ``U = [w_0, ..., w_{N-1}]`` (inputs, multipliers and dummy inputs of each
+step, :mod:`gncrepro.rhc.ocp`), states are predicted forward by Euler,
+``x_{i+1} = x_i + dtau f(x_i, u_i)``, costates backward, ``lam_N = phi_x(x_N)``,
+``lam_i = lam_{i+1} + dtau H_x(x_i, w_i, lam_{i+1})``, and the stationarity residual is
+``F = [H_w(x_i, w_i, lam_{i+1})]_i``.  Instead of solving ``F = 0`` at every instant, ``dU/dt``
+is chosen so that ``dF/dt = -zeta F`` (the stabilized continuation): with forward differences
+of step ``h``,
 
     A v = [F(U + h v, x + h xdot, t + h) - F(U, x + h xdot, t + h)] / h,
     b   = (1/h - zeta) F(U, x, t) - F(U, x + h xdot, t + h) / h,
@@ -14,38 +16,42 @@ with forward differences of step ``h``,
 ``A Udot = b`` is solved by a fixed number ``kmax`` of GMRES iterations (no restart, started from
 the previous ``Udot``), and ``U <- U + dt Udot``.
 
-Horizon modes: ``"receding"``, ``T(t) = T_f (1 - exp(-alpha t))`` (``alpha <= 0``: fixed
-``T_f``); ``"fixed_final_time"``, ``T(t) = t_f - t`` (a manoeuvre that ends at ``t_f``).  The
-same continuation run in the horizon length at a frozen state, from ``T = 0`` to ``T_f``
+The horizon follows :class:`gncrepro.rhc.settings.CGMRESSettings` (receding or fixed final
+time).  The same continuation run in the horizon length at a frozen state, from ``T = 0``
 (:meth:`CGMRES.continuation_in_horizon`), turns the two-point boundary-value problem into an
-initial-value problem: it gives the optimal ``U`` from which a fixed-final-time run starts.
+initial-value problem: it gives the optimal ``U`` from which a run can start.
+
+:class:`gncrepro.rhc.compiled.CompiledCGMRES` runs the same algorithm compiled; this class is
+the reference the tests compare it with.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
+
+from gncrepro.rhc.settings import CGMRESSettings
 
 __all__ = ["Problem", "CGMRES", "CGMRESDiverged", "gmres_fixed"]
 
 
 class Problem(Protocol):
-    """What the solver needs of an optimal-control problem (all arrays 1-D)."""
+    """What the reference solver needs of a problem (all arrays 1-D); :class:`OCP` has it."""
 
     nx: int
-    nu: int  # unknowns per horizon step (inputs, dummy inputs, multipliers)
+    nu: int  # physical inputs: the first nu unknowns of a step
+    nw: int  # unknowns per horizon step
 
-    def f(self, x: np.ndarray, u: np.ndarray) -> np.ndarray: ...
+    def f(self, x: np.ndarray, w: np.ndarray) -> np.ndarray: ...
 
-    def hx(self, x: np.ndarray, u: np.ndarray, lam: np.ndarray) -> np.ndarray: ...
+    def hx(self, x: np.ndarray, w: np.ndarray, lam: np.ndarray) -> np.ndarray: ...
 
-    def hu(self, x: np.ndarray, u: np.ndarray, lam: np.ndarray) -> np.ndarray: ...
+    def hu(self, x: np.ndarray, w: np.ndarray, lam: np.ndarray) -> np.ndarray: ...
 
     def phix(self, x: np.ndarray) -> np.ndarray: ...
 
-    # optional: ``project(U) -> U`` applied after every real-time update (see TetherOCP)
+    def project(self, U: np.ndarray) -> np.ndarray: ...
 
 
 class CGMRESDiverged(RuntimeError):
@@ -84,75 +90,48 @@ def gmres_fixed(matvec, b: np.ndarray, x0: np.ndarray, kmax: int) -> np.ndarray:
     return x0 + V[:j_used].T @ y
 
 
-@dataclass
 class CGMRES:
-    """The C/GMRES solver for one problem.
+    """The C/GMRES solver for one problem (numpy reference).
 
     Parameters
     ----------
     problem : Problem
-    N : int
-        Horizon steps (>= 1).
-    Tf : float
-        Final horizon length (receding mode) or final time ``t_f`` (fixed-final-time mode), > 0.
-    mode : {"receding", "fixed_final_time"}
-    alpha : float
-        Horizon growth rate of the receding mode (``<= 0``: fixed ``Tf``).
-    zeta : float
-        Stabilisation gain of ``dF/dt = -zeta F`` (> 0; about ``1/dt`` is usual).
-    h : float
-        Forward-difference step (> 0).
-    kmax : int
-        GMRES iterations per update (>= 1).
-    f_bound : float
-        ``||F||`` above which an update raises :class:`CGMRESDiverged`.
+        Usually an :class:`gncrepro.rhc.ocp.OCP`.
+    settings : CGMRESSettings
+
+    Attributes
+    ----------
+    U : ndarray, shape (N nw,)
+        The unknowns of every horizon step (set it, or start with :meth:`continuation_in_horizon`
+        or :meth:`newton`); ``U[:nu]`` is the input applied at the next update.
+    Udot : ndarray, shape (N nw,)
+        Its rate from the last update (GMRES starts from it).
     """
 
-    problem: Problem
-    N: int
-    Tf: float
-    mode: str = "receding"
-    alpha: float = 0.5
-    zeta: float = 100.0
-    h: float = 1e-6
-    kmax: int = 5
-    f_bound: float = 1e6
-    U: np.ndarray = field(init=False, repr=False)
-    Udot: np.ndarray = field(init=False, repr=False)
-
-    def __post_init__(self):
-        if self.N < 1:
-            raise ValueError(f"N must be >= 1, got {self.N}")
-        if self.Tf <= 0:
-            raise ValueError(f"Tf must be > 0, got {self.Tf}")
-        if self.zeta <= 0 or self.h <= 0 or self.kmax < 1:
-            raise ValueError("zeta and h must be > 0 and kmax >= 1")
-        if self.mode not in ("receding", "fixed_final_time"):
-            raise ValueError(f"mode must be 'receding' or 'fixed_final_time', got {self.mode!r}")
-        n = self.N * self.problem.nu
+    def __init__(self, problem: Problem, settings: CGMRESSettings):
+        if not isinstance(settings, CGMRESSettings):
+            raise TypeError(f"settings must be a CGMRESSettings, got {type(settings).__name__}")
+        self.problem = problem
+        self.settings = settings
+        self.N = settings.N
+        self.h = settings.fd_step
+        n = self.N * problem.nw
         self.U = np.zeros(n)
         self.Udot = np.zeros(n)
 
     # ----------------------------------------------------------------------------------------
     def horizon(self, t: float) -> float:
         """Horizon length at time ``t``."""
-        if self.mode == "fixed_final_time":
-            return max(self.Tf - t, 0.0)
-        if self.alpha <= 0:
-            return self.Tf
-        return self.Tf * (1.0 - np.exp(-self.alpha * t))
+        return self.settings.horizon_at(t)
 
     def residual_T(self, U: np.ndarray, x: np.ndarray, T: float) -> np.ndarray:
-        """Stacked stationarity residual ``F`` (N nu,) for horizon length ``T``."""
-        p, N, nu = self.problem, self.N, self.problem.nu
+        """Stacked stationarity residual ``F`` (N nw,) for horizon length ``T``."""
+        p, N, nw = self.problem, self.N, self.problem.nw
         dtau = T / N
-        Us = U.reshape(N, nu)
-        xs = np.empty((N + 1, p.nx))
-        xs[0] = x
-        for i in range(N):
-            xs[i + 1] = xs[i] + dtau * p.f(xs[i], Us[i])
+        Us = np.asarray(U, dtype=float).reshape(N, nw)
+        xs = self.predicted(U, x, T)
         lam = p.phix(xs[N])
-        F = np.empty((N, nu))
+        F = np.empty((N, nw))
         for i in range(N - 1, -1, -1):
             F[i] = p.hu(xs[i], Us[i], lam)
             lam = lam + dtau * p.hx(xs[i], Us[i], lam)
@@ -165,7 +144,7 @@ class CGMRES:
         """Predicted states along the horizon (N + 1, nx)."""
         p, N = self.problem, self.N
         dtau = T / N
-        Us = U.reshape(N, p.nu)
+        Us = np.asarray(U, dtype=float).reshape(N, p.nw)
         xs = np.empty((N + 1, p.nx))
         xs[0] = x
         for i in range(N):
@@ -181,7 +160,7 @@ class CGMRES:
         Each step is damped (halved up to 30 times) until ``||F||`` decreases; the step is
         taken anyway if no halving decreases it.
         """
-        U = U0.copy()
+        U = np.array(U0, dtype=float)
         n = U.size
         F = self.residual_T(U, x, T)
         nf = float(np.linalg.norm(F))
@@ -205,7 +184,7 @@ class CGMRES:
         return U, nf
 
     def jacobian_T(self, U: np.ndarray, x: np.ndarray, T: float, h: float = 1e-7) -> np.ndarray:
-        """Dense ``dF/dU`` (N nu, N nu) by central differences of step ``h`` (error ~ h^2)."""
+        """Dense ``dF/dU`` (N nw, N nw) by central differences of step ``h`` (error ~ h^2)."""
         n = U.size
         J = np.empty((n, n))
         for j in range(n):
@@ -224,7 +203,7 @@ class CGMRES:
         Returns
         -------
         dict
-            ``U`` (N nu,), ``norm_F`` (final), ``iterations``, ``inv_jacobian_norm``
+            ``U`` (N nw,), ``norm_F`` (final), ``iterations``, ``inv_jacobian_norm``
             (``||J^-1||_2`` at the start point, the first-order bound on ``||U - U*||`` is
             ``||J^-1|| ||F(U0)||``) and ``converged``.
         """
@@ -248,28 +227,19 @@ class CGMRES:
             "converged": bool(nf < tol * 10),
         }
 
-    def initialise(self, x0: np.ndarray, t0: float, U_guess: np.ndarray) -> float:
-        """Set ``U`` by a (dense) Newton solve at ``t0`` from ``U_guess`` (one step's unknowns,
-        tiled); returns the final ``||F||``."""
-        guess = np.tile(np.asarray(U_guess, dtype=float), self.N)
-        T = self.horizon(t0)
-        r = self.newton_dense(x0, T if T > 0 else 1e-12, guess, iters=50, tol=1e-12)
-        self.U = r["U"]
-        self.Udot = np.zeros_like(self.U)
-        return r["norm_F"]
-
     def continuation_in_horizon(
-        self, x: np.ndarray, T_target: float, U_guess: np.ndarray, steps: int = 200, inner: int = 60
-    ) -> float:
-        """Stabilized continuation in the horizon length at a frozen state (the seed's point).
+        self, x: np.ndarray, T_target: float, w_guess: np.ndarray, steps: int = 200,
+        inner: int = 60,
+    ) -> float:  # fmt: skip
+        """Stabilized continuation in the horizon length at a frozen state (the seed's device).
 
-        From ``T = 0``, where the stationarity conditions decouple and are solved by Newton,
-        march ``T`` to ``T_target`` choosing ``dU/dT`` so that ``dF/dT = -zeta_T F``
-        (``zeta_T = steps / T_target``), by GMRES (``inner`` iterations per step); no iteration
-        on a two-point boundary-value problem.  Sets ``U`` and returns the final ``||F||``
-        (before any polishing).
+        From ``T = 0``, where the stationarity conditions decouple and are solved by Newton
+        from ``w_guess`` (one step's unknowns, tiled), march ``T`` to ``T_target`` choosing
+        ``dU/dT`` so that ``dF/dT = -zeta_T F`` (``zeta_T = steps / T_target``), by GMRES
+        (``inner`` iterations per step); no iteration on a two-point boundary-value problem.
+        Sets ``U`` (``Udot`` to zero) and returns the final ``||F||`` (before any polishing).
         """
-        guess = np.tile(np.asarray(U_guess, dtype=float), self.N)
+        guess = np.tile(np.asarray(w_guess, dtype=float), self.N)
         U, _ = self.newton(x, 1e-12, guess)
         dT = T_target / steps
         zeta_T = 1.0 / dT
@@ -292,29 +262,33 @@ class CGMRES:
         return float(np.linalg.norm(self.residual_T(U, x, T_target)))
 
     def update(self, x: np.ndarray, t: float, dt: float) -> tuple[np.ndarray, float]:
-        """One real-time update: returns the input ``U_0`` (nu,) to apply now and ``||F||``.
+        """One real-time update: returns the input ``u`` (nu,) to apply now and ``||F||``.
 
         ``U`` is advanced by ``dt Udot`` after the GMRES solve.
+
+        Raises
+        ------
+        CGMRESDiverged
+            If ``||F||`` is NaN or above ``settings.f_bound`` (naming the time).
         """
         p = self.problem
-        xdot = p.f(x, self.U[: p.nu])
         h = self.h
+        xdot = p.f(x, self.U[: p.nw])
         xh = x + h * xdot
         F = self.residual(self.U, x, t)
         nf = float(np.linalg.norm(F))
-        if not np.isfinite(nf) or nf > self.f_bound:
-            raise CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self.f_bound:.1e})")
+        if not nf <= self.settings.f_bound:
+            raise CGMRESDiverged(
+                f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self.settings.f_bound:.1e})"
+            )
         Fxh = self.residual(self.U, xh, t + h)
         # dF/dt = -zeta F with forward differences; GMRES starts from the previous Udot.
-        b = (1.0 / h - self.zeta) * F - Fxh / h
+        b = (1.0 / h - self.settings.zeta) * F - Fxh / h
 
         def mv(v):
             return (self.residual(self.U + h * v, xh, t + h) - Fxh) / h
 
-        self.Udot = gmres_fixed(mv, b, self.Udot, self.kmax)
+        self.Udot = gmres_fixed(mv, b, self.Udot, self.settings.kmax)
         u_now = self.U[: p.nu].copy()
-        self.U = self.U + dt * self.Udot
-        project = getattr(p, "project", None)
-        if project is not None:  # e.g. keep dummy inputs on their minimising branch
-            self.U = project(self.U)
+        self.U = p.project(self.U + dt * self.Udot)
         return u_now, nf

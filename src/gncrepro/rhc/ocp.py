@@ -1,0 +1,476 @@
+"""Optimal-control problems from sympy expressions, in the form C/GMRES needs.
+
+A problem over a horizon of length ``T`` (Euler-discretised by the solver into ``N`` steps)::
+
+    minimise  phi(x(T)) + int_0^T l(x, u) dtau   subject to  x' = f(x, u),
+              low_j <= u_j <= high_j  for the bounded inputs j,
+
+with Hamiltonian ``H = l + lam^T f`` (plus the bound terms below) and the costate convention
+of :mod:`gncrepro.rhc.cgmres` (``lam_N = phi_x``, ``lam_i = lam_{i+1} + dtau H_x``).  The
+unknowns of one horizon step, ``w``, are the inputs ``u`` followed by two auxiliary unknowns per
+bounded input, by the treatment ``bound``:
+
+* ``"fb"`` (Fischer-Burmeister): the multipliers ``mu_lo, mu_hi >= 0`` of ``low - u <= 0`` and
+  ``u - high <= 0``; ``H_u`` gains ``-mu_lo + mu_hi`` and the complementarity conditions are the
+  (smoothed) equations ``mu + g - sqrt(mu^2 + g^2 + eps^2) = 0`` with the slack ``g``
+  (``u - low`` or ``high - u``): exact, and regular where a bound is active.  A side given as
+  ``None`` has no multiplier (its unknown is held at zero by the equation ``mu = 0``).
+* ``"dummy"`` (Ohtsuka's dummy input): ``v`` and its multiplier ``mu`` with the equality
+  ``(u - low)(u - high) + v^2 = 0`` and the small linear cost ``-r_v v`` (``dummy_weight``),
+  ``H += mu ((u - low)(u - high) + v^2) - r_v v``.  The stationarity conditions have two
+  branches, ``(v, mu)`` and ``(-v, -mu)``; only ``v, mu > 0`` minimises in ``v``, so the solver
+  maps ``(v, mu) -> (|v|, |mu|)`` after every update (``project_dummy``).  The dummy cost biases
+  the optimum (by about ``r_v / R`` in a quadratic input cost ``R u^2 / 2``).
+
+The stationarity rows of a step are ``H_u`` (one per input), then per bounded input its two
+auxiliary equations.  Derivatives are taken by sympy once per problem; the compiled solver
+(:mod:`gncrepro.rhc.codegen`) and the numpy reference (:class:`gncrepro.rhc.cgmres.CGMRES`,
+through ``sympy.lambdify``) evaluate the same expressions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+__all__ = ["OCP", "ProblemSpec", "BOUNDS"]
+
+#: Treatments of input bounds (module docstring).
+BOUNDS = ("fb", "dummy")
+
+
+@dataclass(frozen=True)
+class ProblemSpec:
+    """A problem in canonical symbols (``x_i``, ``w_i``, ``lam_i``, ``p_i``): what the code
+    generator and the numpy reference evaluate.  ``project``: unknown indices (within a step)
+    mapped to their absolute value after each update."""
+
+    x: tuple
+    w: tuple
+    lam: tuple
+    p: tuple
+    nu: int
+    f: tuple
+    hx: tuple
+    hw: tuple
+    phix: tuple
+    stage: object  # l(x, u)
+    phi: object
+    v_exprs: tuple  # dummy inputs eliminated: v_j as a function of u (for condensed costs)
+    project: tuple = ()
+
+
+def _symbols(name, seq, what):
+    out = list(seq)
+    if not out:
+        raise ValueError(f"{name} must be a non-empty list of sympy symbols ({what})")
+    for s in out:
+        if not isinstance(s, sp.Symbol):
+            raise ValueError(f"{name} must hold sympy symbols ({what}), got {s!r}")
+    if len(set(out)) != len(out):
+        raise ValueError(f"{name} holds a symbol twice: {out}")
+    return out
+
+
+class OCP:
+    """An optimal-control problem for C/GMRES; build it with :meth:`from_sympy`.
+
+    Attributes
+    ----------
+    nx, nu, nw : int
+        States, physical inputs, unknowns per horizon step (``nu`` plus two per bounded
+        input).
+    params : dict
+        Parameter name -> value (a copy; change values with :meth:`with_params`).
+    bound : {"fb", "dummy"}
+    u_bounds : list
+        Per input ``None`` or ``(low, high)`` as numbers (at the current parameter values).
+    spec : ProblemSpec
+    """
+
+    def __init__(self, spec, param_names, param_values, bound, bounds_exprs, cache_dir=None):
+        self.spec = spec
+        self.nx = len(spec.x)
+        self.nu = spec.nu
+        self.nw = len(spec.w)
+        self.bound = bound
+        self._param_names = tuple(param_names)
+        self._bounds_exprs = bounds_exprs
+        self._cache_dir = cache_dir
+        self.p = np.asarray(param_values, dtype=float)
+        self._num = None
+        self._mod = None
+        self.u_bounds = self._numeric_bounds()
+
+    # ------------------------------------------------------------------------------------
+    @classmethod
+    def from_sympy(
+        cls,
+        x,
+        u,
+        f,
+        l,  # noqa: E741  (the conventional name of the stage cost)
+        phi,
+        u_bounds=None,
+        bound: str = "fb",
+        params: dict | None = None,
+        fb_eps: float = 1e-8,
+        dummy_weight: float = 0.01,
+        project_dummy: bool = True,
+        cache_dir=None,
+    ) -> OCP:
+        """Build a problem from sympy expressions.
+
+        Parameters
+        ----------
+        x : list of sympy.Symbol, length nx
+            States.
+        u : list of sympy.Symbol, length nu
+            Inputs.
+        f : list of sympy expressions, length nx
+            State derivatives ``x' = f(x, u)``.
+        l : sympy expression
+            Stage cost ``l(x, u)``.
+        phi : sympy expression
+            Terminal cost ``phi(x)``.
+        u_bounds : None or list of (None or (low, high)), length nu
+            Input bounds; ``None`` for no bound (one unknown per input per step).  ``low``,
+            ``high`` are numbers or expressions in the parameters, ``low < high``; with
+            ``bound="fb"`` either side may be ``None`` (one-sided).
+        bound : {"fb", "dummy"}
+            Treatment of the bounds (module docstring).
+        params : dict of sympy.Symbol -> float, optional
+            Symbols of ``f``, ``l``, ``phi`` or the bounds that are parameters, with their
+            values.  Values change without recompiling (:meth:`with_params`).
+        fb_eps : float
+            Smoothing of the Fischer-Burmeister function (>= 0).
+        dummy_weight : float
+            ``r_v`` of the dummy input's cost ``-r_v v`` (> 0).
+        project_dummy : bool
+            Map ``(v, mu)`` to ``(|v|, |mu|)`` after each update (``bound="dummy"``).
+        cache_dir : path, optional
+            Where the compiled module is kept (:func:`gncrepro.rhc.codegen.cache_dir`).
+
+        Raises
+        ------
+        ValueError
+            Naming the argument and what is allowed, before any derivative is taken.
+
+        Examples
+        --------
+        A lightly damped mode with a quadratic cost:
+
+        >>> import sympy as sp
+        >>> from gncrepro.rhc import OCP
+        >>> q, v, u = sp.symbols("q v u")
+        >>> ocp = OCP.from_sympy([q, v], [u], [v, -q - 0.02 * v + u],
+        ...                      (q**2 + v**2 + u**2) / 2, 5 * (q**2 + v**2))
+        >>> ocp.nx, ocp.nu, ocp.nw
+        (2, 1, 1)
+        """
+        xs = _symbols("x", x, "the states")
+        us = _symbols("u", u, "the inputs")
+        if set(xs) & set(us):
+            raise ValueError(f"x and u share symbols: {sorted(map(str, set(xs) & set(us)))}")
+        params = dict(params or {})
+        for s, val in params.items():
+            if not isinstance(s, sp.Symbol):
+                raise ValueError(f"params keys must be sympy symbols, got {s!r}")
+            if s in xs or s in us:
+                raise ValueError(f"params: {s} is also a state or an input")
+            try:
+                fv = float(val)
+            except (TypeError, ValueError):
+                raise ValueError(f"params[{s}] must be a number, got {val!r}") from None
+            if not np.isfinite(fv):
+                raise ValueError(f"params[{s}] must be finite, got {val!r}")
+        if bound not in BOUNDS:
+            raise ValueError(f"bound must be one of {BOUNDS}, got {bound!r}")
+        if not (fb_eps >= 0):
+            raise ValueError(f"fb_eps must be a number >= 0, got {fb_eps!r}")
+        if not (dummy_weight > 0):
+            raise ValueError(f"dummy_weight must be a number > 0, got {dummy_weight!r}")
+        try:
+            fl = [sp.sympify(e) for e in f]
+        except TypeError:
+            raise ValueError("f must be a list of sympy expressions, one per state") from None
+        if len(fl) != len(xs):
+            raise ValueError(f"f must have one expression per state ({len(xs)}), got {len(fl)}")
+        l_, phi_ = sp.sympify(l), sp.sympify(phi)
+        for name, e in (("l", l_), ("phi", phi_)):
+            if not isinstance(e, sp.Expr) or isinstance(e, sp.MatrixBase):
+                raise ValueError(f"{name} must be a scalar sympy expression, got {e!r}")
+        allowed = set(xs) | set(us) | set(params)
+        for name, exprs in (("f", fl), ("l", [l_])):
+            extra = set().union(*(e.free_symbols for e in exprs)) - allowed
+            if extra:
+                raise ValueError(
+                    f"{name} uses symbols that are neither states, inputs nor params: "
+                    f"{sorted(map(str, extra))}"
+                )
+        extra = phi_.free_symbols - set(xs) - set(params)
+        if extra:
+            raise ValueError(
+                f"phi may depend on the states and params only, it uses {sorted(map(str, extra))}"
+            )
+        # bounds
+        if u_bounds is None:
+            u_bounds = [None] * len(us)
+        u_bounds = list(u_bounds)
+        if len(u_bounds) != len(us):
+            raise ValueError(
+                f"u_bounds must have one entry (None or (low, high)) per input ({len(us)}), "
+                f"got {len(u_bounds)}"
+            )
+        bexprs = []
+        for j, b in enumerate(u_bounds):
+            if b is None:
+                bexprs.append(None)
+                continue
+            if not (isinstance(b, (tuple, list)) and len(b) == 2):
+                raise ValueError(f"u_bounds[{j}] must be None or (low, high), got {b!r}")
+            lo, hi = (None if s is None else sp.sympify(s) for s in b)
+            if lo is None and hi is None:
+                bexprs.append(None)
+                continue
+            if bound == "dummy" and (lo is None or hi is None):
+                raise ValueError(
+                    f"u_bounds[{j}] = {b!r}: bound='dummy' needs both low and high "
+                    "(use bound='fb' for a one-sided bound)"
+                )
+            for s in (lo, hi):
+                if s is not None and s.free_symbols - set(params):
+                    raise ValueError(
+                        f"u_bounds[{j}] may use params only, it uses "
+                        f"{sorted(map(str, s.free_symbols - set(params)))}"
+                    )
+            bexprs.append((lo, hi))
+        # canonical symbols
+        nx, nu = len(xs), len(us)
+        nb = sum(b is not None for b in bexprs)
+        nw = nu + 2 * nb
+        X = sp.symbols(f"x_0:{nx}", real=True)
+        W = sp.symbols(f"w_0:{nw}", real=True)
+        L = sp.symbols(f"lam_0:{nx}", real=True)
+        pnames = [s.name for s in params] + ["_fb_eps", "_dummy_weight"]
+        P = sp.symbols(f"p_0:{len(pnames)}", real=True)
+        sub = {**dict(zip(xs, X, strict=True)), **dict(zip(us, W[:nu], strict=True))}
+        sub.update(dict(zip(params, P[: len(params)], strict=True)))
+        eps, rv = P[-2], P[-1]
+        F = [e.xreplace(sub) for e in fl]
+        lc, phic = l_.xreplace(sub), phi_.xreplace(sub)
+        H = lc + sum(Li * Fi for Li, Fi in zip(L, F, strict=True))
+        aux_rows, v_exprs, project = [], [], []
+        k = nu
+        bcanon = []
+        for j, b in enumerate(bexprs):
+            if b is None:
+                bcanon.append(None)
+                continue
+            lo, hi = (None if s is None else s.xreplace(sub) for s in b)
+            bcanon.append((lo, hi))
+            uj, a1, a2 = W[j], W[k], W[k + 1]
+            if bound == "fb":
+                for mu, g, sign in ((a1, None if lo is None else uj - lo, -1),
+                                    (a2, None if hi is None else hi - uj, 1)):  # fmt: skip
+                    if g is None:
+                        aux_rows.append(mu)
+                    else:
+                        H = H + sign * mu * uj  # -mu_lo u + mu_hi u: the bound terms of H_u
+                        aux_rows.append(mu + g - sp.sqrt(mu**2 + g**2 + eps**2))
+                v_exprs.append(sp.Integer(0))
+            else:
+                c = (uj - lo) * (uj - hi)
+                H = H + a2 * (c + a1**2) - rv * a1
+                aux_rows.extend([sp.diff(H, a1), c + a1**2])
+                v_exprs.append(sp.sqrt(sp.Max(-c, 0)))
+                if project_dummy:
+                    project.extend([k, k + 1])
+            k += 2
+        hx = [sp.diff(H, s) for s in X]
+        hu = [sp.diff(H, W[j]) for j in range(nu)]
+        phix = [sp.diff(phic, s) for s in X]
+        spec = ProblemSpec(
+            x=tuple(X), w=tuple(W), lam=tuple(L), p=tuple(P), nu=nu, f=tuple(F),
+            hx=tuple(hx), hw=tuple(hu + aux_rows), phix=tuple(phix), stage=lc, phi=phic,
+            v_exprs=tuple(v_exprs), project=tuple(project),
+        )  # fmt: skip
+        values = [float(v) for v in params.values()] + [float(fb_eps), float(dummy_weight)]
+        return cls(spec, pnames, values, bound, bcanon, cache_dir)
+
+    # ------------------------------------------------------------------------------------
+    @property
+    def params(self) -> dict:
+        """Parameter name -> value (the bound treatment's ``_fb_eps``, ``_dummy_weight``
+        included)."""
+        return dict(zip(self._param_names, self.p.tolist(), strict=True))
+
+    def with_params(self, **values) -> OCP:
+        """A copy with some parameter values changed; shares the compiled code."""
+        unknown = set(values) - set(self._param_names)
+        if unknown:
+            raise ValueError(
+                f"unknown parameter(s) {sorted(unknown)}; the problem's parameters are "
+                f"{list(self._param_names)}"
+            )
+        new = object.__new__(OCP)
+        new.__dict__.update(self.__dict__)
+        p = self.p.copy()
+        for k, v in values.items():
+            p[self._param_names.index(k)] = float(v)
+        new.p = p
+        new.u_bounds = new._numeric_bounds()
+        return new
+
+    def _numeric_bounds(self):
+        sub = dict(zip(self.spec.p, self.p.tolist(), strict=True))
+        out = []
+        for j, b in enumerate(self._bounds_exprs):
+            if b is None:
+                out.append(None)
+                continue
+            lo, hi = (None if s is None else float(s.xreplace(sub)) for s in b)
+            if lo is not None and hi is not None and not lo < hi:
+                raise ValueError(f"u_bounds[{j}]: low = {lo} must be < high = {hi}")
+            out.append((lo, hi))
+        return out
+
+    @property
+    def bounded(self) -> list[int]:
+        """Indices of the bounded inputs."""
+        return [j for j, b in enumerate(self.u_bounds) if b is not None]
+
+    # ------------------------------------------------------------------------------------
+    @property
+    def compiled(self):
+        """The compiled module (:mod:`gncrepro.rhc.codegen`), generated and loaded on first
+        use."""
+        if self._mod is None:
+            from gncrepro.rhc.codegen import compile_problem
+
+            self._mod = compile_problem(self.spec, self._cache_dir)
+        return self._mod
+
+    def _numeric(self):
+        if self._num is None:
+            s = self.spec
+            args = (s.x, s.w, s.lam, s.p)
+            mods = ["math", "numpy"]
+            self._num = {
+                "f": sp.lambdify(args[:2] + (s.p,), list(s.f), mods),
+                "hx": sp.lambdify(args, list(s.hx), mods),
+                "hw": sp.lambdify(args, list(s.hw), mods),
+                "phix": sp.lambdify((s.x, s.p), list(s.phix), mods),
+                "l": sp.lambdify((s.x, s.w[: s.nu], s.p), s.stage, "numpy"),
+                "phi": sp.lambdify((s.x, s.p), s.phi, "numpy"),
+                "v": sp.lambdify((s.w[: s.nu], s.p), list(s.v_exprs), "numpy"),
+            }
+        return self._num
+
+    # the numpy evaluation (the reference solver's problem protocol), one point at a time
+    def f(self, x, w) -> np.ndarray:
+        """``f(x, u)`` (nx,) for a step's unknowns ``w`` (only the inputs are read)."""
+        w = np.asarray(w, dtype=float)
+        wf = np.zeros(self.nw)
+        wf[: w.size] = w
+        return np.array(self._numeric()["f"](x, wf, self.p), dtype=float)
+
+    def hx(self, x, w, lam) -> np.ndarray:
+        """``H_x`` (nx,)."""
+        return np.array(self._numeric()["hx"](x, w, lam, self.p), dtype=float)
+
+    def hu(self, x, w, lam) -> np.ndarray:
+        """The stationarity rows of one step (nw,): ``H_u`` then the bound equations."""
+        return np.array(self._numeric()["hw"](x, w, lam, self.p), dtype=float)
+
+    def phix(self, x) -> np.ndarray:
+        """``phi_x`` (nx,)."""
+        return np.array(self._numeric()["phix"](x, self.p), dtype=float)
+
+    def project(self, U: np.ndarray) -> np.ndarray:
+        """``U`` (N nw,) with each step's dummy inputs and multipliers made >= 0 (if
+        ``project_dummy``; else unchanged)."""
+        if not self.spec.project:
+            return U
+        U = np.array(U, dtype=float).reshape(-1, self.nw)
+        U[:, list(self.spec.project)] = np.abs(U[:, list(self.spec.project)])
+        return U.ravel()
+
+    def stage_cost(self, x, u) -> np.ndarray:
+        """``l(x, u)`` vectorised: ``x`` (..., nx), ``u`` (..., nu)."""
+        x, u = np.asarray(x, dtype=float), np.asarray(u, dtype=float)
+        if u.ndim == x.ndim - 1 and self.nu == 1:
+            u = u[..., None]
+        xs = [x[..., i] for i in range(self.nx)]
+        us = [u[..., j] for j in range(self.nu)]
+        return np.broadcast_to(self._numeric()["l"](xs, us, self.p), x.shape[:-1]).astype(float)
+
+    def terminal_cost(self, x) -> float:
+        """``phi(x)``."""
+        return float(self._numeric()["phi"](np.asarray(x, dtype=float), self.p))
+
+    def dummy_cost(self, u) -> np.ndarray:
+        """``-r_v sum_j v_j`` with the dummy inputs eliminated, ``v_j = sqrt(-(u_j - low_j)
+        (u_j - high_j))`` (0 outside the bounds), vectorised over ``u`` (..., nu); zero for
+        ``bound="fb"``."""
+        u = np.asarray(u, dtype=float)
+        if u.ndim == 0 or (self.nu == 1 and u.shape[-1:] != (1,)):
+            u = u[..., None]
+        if self.bound != "dummy" or not self.bounded:
+            return np.zeros(u.shape[:-1])
+        us = [u[..., j] for j in range(self.nu)]
+        vs = self._numeric()["v"](us, self.p)
+        return -self.params["_dummy_weight"] * sum(np.broadcast_to(v, u.shape[:-1]) for v in vs)
+
+    def step_unknowns(self, u) -> np.ndarray:
+        """One step's unknowns (nw,) for the inputs ``u`` (nu,), with the auxiliary unknowns
+        where their equations hold at ``u``: ``"fb"``, zero multipliers (exact for interior
+        ``u`` up to ``fb_eps``); ``"dummy"``, ``v = sqrt(-(u - low)(u - high))`` and
+        ``mu = r_v / (2 v)``, which needs ``u`` strictly inside its bounds.
+
+        Raises
+        ------
+        ValueError
+            If ``u`` has the wrong length, or (dummy input) is not strictly inside a bound.
+        """
+        u = np.atleast_1d(np.asarray(u, dtype=float))
+        if u.shape != (self.nu,):
+            raise ValueError(f"u0 must have shape ({self.nu},) (one value per input), got "
+                             f"{u.shape}")  # fmt: skip
+        w = np.zeros(self.nw)
+        w[: self.nu] = u
+        k = self.nu
+        rv = self.params["_dummy_weight"]
+        for j, b in enumerate(self.u_bounds):
+            if b is None:
+                continue
+            if self.bound == "dummy":
+                lo, hi = b
+                if not lo < u[j] < hi:
+                    raise ValueError(
+                        f"u0[{j}] = {u[j]:g} must lie strictly inside its bounds ({lo:g}, "
+                        f"{hi:g}) for bound='dummy' (v = 0 there: its multiplier is undefined)"
+                    )
+                v = np.sqrt((u[j] - lo) * (hi - u[j]))
+                w[k], w[k + 1] = v, rv / (2 * v)
+            k += 2
+        return w
+
+    def condensed_cost(self, useq, x0, T: float) -> float:
+        """The discretised horizon cost as a function of the inputs alone (``useq`` (N, nu)),
+        Euler over ``N`` steps of ``T / N`` from ``x0``, with the dummy inputs eliminated
+        (:meth:`dummy_cost`): written without costates, to check the costate recursion."""
+        useq = np.asarray(useq, dtype=float).reshape(-1, self.nu)
+        N = useq.shape[0]
+        dtau = T / N
+        x = np.asarray(x0, dtype=float).copy()
+        J = 0.0
+        num = self._numeric()
+        w = np.zeros(self.nw)
+        for u in useq:
+            J += dtau * (float(num["l"](x, u, self.p)) + float(self.dummy_cost(u)))
+            w[: self.nu] = u
+            x = x + dtau * np.array(num["f"](x, w, self.p), dtype=float)
+        return J + self.terminal_cost(x)

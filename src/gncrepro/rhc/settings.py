@@ -1,0 +1,103 @@
+"""Settings of the C/GMRES solver (one dataclass, validated on construction).
+
+The horizon length at time ``t`` is ``T(t) = horizon (1 - exp(-alpha t))`` in the
+``"receding"`` mode (``alpha <= 0``: ``T = horizon`` from the start) and
+``T(t) = max(horizon - t, 0)`` in the ``"fixed_final_time"`` mode, where ``horizon`` is the
+final time ``t_f`` of the manoeuvre.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = ["CGMRESSettings", "MODES"]
+
+#: Horizon modes (see the module docstring).
+MODES = ("receding", "fixed_final_time")
+
+
+@dataclass(frozen=True)
+class CGMRESSettings:
+    """C/GMRES settings.
+
+    Parameters
+    ----------
+    N : int
+        Horizon steps (>= 1); the horizon is split into ``N`` Euler steps of ``T / N``.
+    horizon : float
+        Final horizon length ``T_f`` (``"receding"``) or final time ``t_f``
+        (``"fixed_final_time"``), > 0 (dimension of time).
+    alpha : float
+        Growth rate of the receding horizon, ``T(t) = T_f (1 - exp(-alpha t))``; ``<= 0``
+        gives the full horizon from ``t = 0``.  Unused in the fixed-final-time mode.
+    kmax : int
+        GMRES iterations per update (>= 1; fewer are done if the Krylov space is exhausted).
+    zeta : float
+        Stabilisation gain of ``dF/dt = -zeta F`` (> 0, 1/time; about ``1/dt`` is usual).
+    fd_step : float
+        Forward-difference step ``h`` of the directional derivatives (> 0; 1e-6 suits double
+        precision and residuals of order one).
+    mode : {"receding", "fixed_final_time"}
+    f_bound : float
+        ``||F||`` above which (or NaN) an update raises
+        :class:`gncrepro.rhc.cgmres.CGMRESDiverged` (> 0).
+
+    Raises
+    ------
+    ValueError
+        Naming the argument and the allowed values, on construction.
+
+    Examples
+    --------
+    >>> from gncrepro.rhc import CGMRESSettings
+    >>> CGMRESSettings(N=20, horizon=2.0, alpha=1.0, kmax=5, zeta=100.0).horizon_at(1.0)
+    1.2642411176571153
+    """
+
+    N: int
+    horizon: float
+    alpha: float
+    kmax: int
+    zeta: float
+    fd_step: float = 1e-6
+    mode: str = "receding"
+    f_bound: float = 1e6
+
+    def __post_init__(self):
+        def _int(name, lo):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+                raise ValueError(f"{name} must be an integer >= {lo}, got {v!r}")
+
+        def _pos(name):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (v > 0):
+                raise ValueError(f"{name} must be a number > 0, got {v!r}")
+            if not math.isfinite(v) and name != "f_bound":
+                raise ValueError(f"{name} must be finite, got {v!r}")
+
+        _int("N", 1)
+        _int("kmax", 1)
+        for name in ("horizon", "zeta", "fd_step", "f_bound"):
+            _pos(name)
+        if isinstance(self.alpha, bool) or not isinstance(self.alpha, (int, float)):
+            raise ValueError(f"alpha must be a number, got {self.alpha!r}")
+        if not math.isfinite(self.alpha):
+            raise ValueError(f"alpha must be finite, got {self.alpha!r}")
+        if self.mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
+
+    def horizon_at(self, t: float) -> float:
+        """Horizon length ``T(t)`` (module docstring)."""
+        if self.mode == "fixed_final_time":
+            return max(self.horizon - t, 0.0)
+        if self.alpha <= 0:
+            return float(self.horizon)
+        return self.horizon * (1.0 - math.exp(-self.alpha * t))
+
+    def replace(self, **changes) -> CGMRESSettings:
+        """A copy with some fields changed (validated again)."""
+        from dataclasses import replace
+
+        return replace(self, **changes)

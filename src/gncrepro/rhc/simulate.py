@@ -1,0 +1,386 @@
+"""The closed loop, written once: real-time C/GMRES feedback on a plant.
+
+:func:`simulate` starts a solver (:func:`make_solver`: compiled or the numpy reference), runs
+``round(t_final / dt)`` updates, applies each update's first input to the plant over ``dt``
+(zero-order hold) and returns a :class:`ClosedLoopRun`.  The default plant is the problem's own
+``f`` integrated by classical RK4; :class:`InputPlant` adds an input gain and saturation (kept
+inside the compiled loop); any callable ``plant(x, u, dt) -> x_next`` replaces it (run from
+Python).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
+from gncrepro.rhc.settings import CGMRESSettings
+
+__all__ = [
+    "BACKENDS",
+    "STARTS",
+    "ClosedLoopRun",
+    "InputPlant",
+    "closed_loop_cost",
+    "make_solver",
+    "simulate",
+    "simulate_law",
+    "start_solver",
+]
+
+#: Solver implementations: the compiled kernel or the numpy reference.
+BACKENDS = ("numba", "numpy")
+#: How the unknowns are set before the first update (see :func:`simulate`).
+STARTS = ("given", "newton", "continuation")
+
+
+@dataclass(frozen=True)
+class InputPlant:
+    """The problem's own dynamics, RK4 over each ``dt``, with the input
+    ``clip(gain u, low, high)`` held (``low``/``high``: a number for every input, a list per
+    input, or ``None`` for no limit)."""
+
+    gain: float = 1.0
+    low: float | list | None = None
+    high: float | list | None = None
+
+    def limits(self, nu: int) -> np.ndarray:
+        """``[gain, low_0, high_0, low_1, ...]`` for the compiled loop."""
+
+        def per_input(v, default):
+            if v is None:
+                return [default] * nu
+            v = np.broadcast_to(np.asarray(v, dtype=float), (nu,))
+            return [default if not np.isfinite(a) else float(a) for a in v]
+
+        lo, hi = per_input(self.low, -np.inf), per_input(self.high, np.inf)
+        return np.array([float(self.gain), *[c for pair in zip(lo, hi, strict=True) for c in pair]])
+
+    def applied(self, u: np.ndarray) -> np.ndarray:
+        """The input the plant receives for commands ``u`` (..., nu)."""
+        u = np.asarray(u, dtype=float)
+        lim = self.limits(u.shape[-1])
+        return np.clip(lim[0] * u, lim[1::2], lim[2::2])
+
+
+@dataclass(frozen=True)
+class ClosedLoopRun:
+    """A closed-loop run.
+
+    Attributes
+    ----------
+    t : ndarray, shape (steps + 1,)
+    x : ndarray, shape (steps + 1, nx)
+        States (``x[0]`` the initial state).
+    u : ndarray, shape (steps, nu)
+        The commanded (first) input of each update, held over ``[t_k, t_k + dt)``; the plant
+        may apply less (:class:`InputPlant`).
+    residual_norm : ndarray, shape (steps,)
+        ``||F||`` at each update, before it.
+    start_residual_norm : float
+        ``||F||`` of the starting unknowns at ``t = 0``.
+    snapshots : tuple
+        ``(k, x_k, U)`` before the updates ``k`` asked for (``snapshot_steps``).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    residual_norm: np.ndarray
+    start_residual_norm: float
+    snapshots: tuple = field(default=(), repr=False)
+
+    def summary(self) -> dict:
+        """Final state, input range per input, largest and final ``||F||``."""
+        return {
+            "steps": int(self.u.shape[0]),
+            "final_state": self.x[-1].tolist(),
+            "min_u": self.u.min(axis=0).tolist(),
+            "max_u": self.u.max(axis=0).tolist(),
+            "max_residual_norm": float(np.max(self.residual_norm)),
+            "final_residual_norm": float(self.residual_norm[-1]),
+            "start_residual_norm": float(self.start_residual_norm),
+        }
+
+    def to_dict(self, every: int = 1) -> dict:
+        """JSON-ready arrays, every ``every``-th sample (the summary from every sample)."""
+        return {
+            "t": self.t[::every],
+            "x": self.x[::every],
+            "u": self.u[::every],
+            "residual_norm": self.residual_norm[::every],
+            "summary": self.summary(),
+        }
+
+
+def make_solver(ocp, settings: CGMRESSettings, backend: str = "numba") -> CGMRES:
+    """A C/GMRES solver of ``ocp``: compiled (``"numba"``) or the numpy reference
+    (``"numpy"``); both run the same algorithm."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    if backend == "numpy":
+        return CGMRES(ocp, settings)
+    from gncrepro.rhc.compiled import CompiledCGMRES
+
+    return CompiledCGMRES(ocp, settings)
+
+
+def start_solver(solver: CGMRES, x0, u0=None, start: str = "given") -> float:
+    """Set ``solver.U`` before the first update at ``t = 0``; returns ``||F||`` there.
+
+    ``start="given"``: every step's unknowns from ``u0`` (:meth:`OCP.step_unknowns`), as
+    given; ``"newton"``: then solved by dense Newton at the horizon ``T(0)`` (``1e-12`` if
+    zero); ``"continuation"``: the optimum at ``T(0) > 0`` by the stabilized continuation in
+    the horizon length from ``T = 0`` and Newton polishing
+    (:func:`gncrepro.rhc.baselines.open_loop_optimum`).
+
+    Raises
+    ------
+    ValueError
+        An unknown ``start``, a bad ``u0``, or ``"continuation"`` with ``T(0) = 0``.
+    CGMRESDiverged
+        If the start solve fails (Newton above 1e-8, or a broken-down continuation).
+    """
+    ocp = solver.problem
+    if start not in STARTS:
+        raise ValueError(f"start must be one of {STARTS}, got {start!r}")
+    x0 = np.asarray(x0, dtype=float)
+    if u0 is None:
+        u0 = _default_u0(ocp)
+    w0 = ocp.step_unknowns(u0)
+    T0 = solver.horizon(0.0)
+    solver.U = np.tile(w0, solver.N)
+    solver.Udot = np.zeros_like(solver.U)
+    if start == "newton":
+        r = solver.newton_dense(x0, T0 if T0 > 0 else 1e-12, solver.U, iters=50, tol=1e-12)
+        if not r["norm_F"] < 1e-8:
+            raise CGMRESDiverged(f"initial Newton solve at t = 0 left ||F|| = {r['norm_F']:.2e}")
+        solver.U = r["U"]
+    elif start == "continuation":
+        if not T0 > 0:
+            raise ValueError(
+                "start='continuation' needs a horizon > 0 at t = 0 (settings.alpha <= 0, or "
+                "the fixed-final-time mode)"
+            )
+        from gncrepro.rhc.baselines import open_loop_optimum
+
+        try:
+            open_loop_optimum(solver, x0, T0, w0)
+        except RuntimeError as exc:
+            raise CGMRESDiverged(f"start by continuation in the horizon, t = 0: {exc}") from exc
+    return float(np.linalg.norm(solver.residual(solver.U, x0, 0.0)))
+
+
+def _default_u0(ocp) -> np.ndarray:
+    """Zero, or for a bounded input the point of its bounds nearest zero (the midpoint when
+    zero is not strictly inside and the dummy input needs an interior point)."""
+    u = np.zeros(ocp.nu)
+    for j, b in enumerate(ocp.u_bounds):
+        if b is None:
+            continue
+        lo, hi = (-np.inf if b[0] is None else b[0]), (np.inf if b[1] is None else b[1])
+        if not lo < 0.0 < hi:
+            u[j] = 0.5 * (lo + hi) if np.isfinite(lo + hi) else (lo if np.isfinite(lo) else hi)
+    return u
+
+
+def _edges(n: int, chunks: int, snapshot_steps) -> tuple[set, set, list]:
+    """Progress points, snapshot steps and all piece boundaries of an ``n``-step run."""
+    prog = set(np.linspace(0, n, max(chunks, 1) + 1).astype(int).tolist()) - {0}
+    snap = set() if snapshot_steps is None else {int(k) for k in snapshot_steps if 0 <= k < n}
+    return prog, snap, sorted(prog | snap | {0, n})
+
+
+def simulate(
+    ocp,
+    x0,
+    t_final: float,
+    dt: float,
+    settings: CGMRESSettings,
+    u0=None,
+    plant: InputPlant | Callable | None = None,
+    progress: Callable[[str], None] | None = None,
+    *,
+    backend: str = "numba",
+    start: str = "given",
+    start_perturbation: float = 0.0,
+    snapshot_steps=None,
+    chunks: int = 10,
+) -> ClosedLoopRun:
+    """Closed loop of real-time C/GMRES feedback.
+
+    Parameters
+    ----------
+    ocp : OCP
+        The problem (:meth:`gncrepro.rhc.ocp.OCP.from_sympy`).
+    x0 : array_like, shape (nx,)
+    t_final, dt : float
+        Run length and update (sampling) interval, > 0; ``round(t_final / dt)`` updates.
+    settings : CGMRESSettings
+    u0 : array_like, shape (nu,), optional
+        Initial guess of the inputs of every horizon step, used as given (default zero, or
+        the bound nearest zero); see ``start``.
+    plant : InputPlant or callable, optional
+        Default: RK4 of ``ocp``'s own ``f`` over ``dt`` with the input held.  A callable
+        ``plant(x, u, dt) -> x_next`` replaces it (the loop then runs in Python).
+    progress : callable, optional
+        Called with a message at ``chunks`` evenly spaced points of the run.
+    backend : {"numba", "numpy"}
+    start : {"given", "newton", "continuation"}
+        How the unknowns are set before the first update (:func:`start_solver`).
+    start_perturbation : float
+        Scale the starting unknowns by ``1 + start_perturbation`` (a rounding probe).
+    snapshot_steps : iterable of int, optional
+        Updates before which ``(k, x_k, U)`` is recorded (:mod:`gncrepro.rhc.verify`).
+
+    Returns
+    -------
+    ClosedLoopRun
+
+    Raises
+    ------
+    ValueError
+        Bad ``x0``, ``t_final``, ``dt``, ``backend``, ``start`` or ``u0``, before any work.
+    CGMRESDiverged
+        ``||F||`` NaN or above ``settings.f_bound``; ``exc.t`` and ``exc.norm_F`` say when.
+
+    Examples
+    --------
+    >>> import numpy as np, sympy as sp
+    >>> from gncrepro.rhc import OCP, CGMRESSettings, simulate
+    >>> q, v, u = sp.symbols("q v u")
+    >>> ocp = OCP.from_sympy([q, v], [u], [v, -q - 0.02 * v + u],
+    ...                      (q**2 + v**2 + u**2) / 2, 5 * (q**2 + v**2))
+    >>> s = CGMRESSettings(N=20, horizon=2.0, alpha=1.0, kmax=5, zeta=100.0)
+    >>> run = simulate(ocp, [1.0, 0.0], 10.0, 0.01, s)
+    >>> bool(abs(run.x[-1]).max() < 1e-2)
+    True
+    """
+    x0 = np.asarray(x0, dtype=float)
+    if x0.shape != (ocp.nx,):
+        raise ValueError(f"x0 must have shape ({ocp.nx},), got {x0.shape}")
+    if not (t_final > 0 and dt > 0):
+        raise ValueError(f"t_final and dt must be > 0, got t_final = {t_final}, dt = {dt}")
+    n = int(round(t_final / dt))
+    if n < 1:
+        raise ValueError(f"t_final / dt must be at least 1 update, got {t_final / dt:g}")
+    solver = make_solver(ocp, settings, backend)
+    nf0 = start_solver(solver, x0, u0, start)
+    if start_perturbation:
+        solver.U = solver.U * (1.0 + start_perturbation)
+    X = np.empty((n + 1, ocp.nx))
+    X[0] = x0
+    Uc = np.empty((n, ocp.nu))
+    NF = np.empty(n)
+    prog, snap, edges = _edges(n, chunks, snapshot_steps)
+    snaps = []
+    if plant is None:
+        plant = InputPlant()
+    compiled = backend == "numba" and isinstance(plant, InputPlant)
+    if isinstance(plant, InputPlant):
+        lim = plant.limits(ocp.nu)
+
+        def step(x, u):
+            return _rk4(ocp, x, plant.applied(u), dt)
+
+    else:
+
+        def step(x, u):
+            return np.asarray(plant(x, u, dt), dtype=float)
+
+    def solver_law(k, x):
+        return solver.update(x, k * dt, dt)
+
+    NF[:] = np.nan
+    for k0, k1 in zip(edges[:-1], edges[1:], strict=True):
+        if k0 in snap:
+            snaps.append((int(k0), X[k0].copy(), solver.U.copy()))
+        if compiled:
+            bad = solver.mod.closed_loop(
+                solver.U, solver.Udot, X, Uc, NF, int(k0), int(k1), float(dt), solver.p,
+                solver.cfg, solver.ws, lim,
+            )  # fmt: skip
+            if bad >= 0:
+                _diverged(NF[bad], bad * dt, settings.f_bound)
+        else:
+            try:
+                _python_loop(solver_law, step, X, Uc, NF, k0, k1)
+            except CGMRESDiverged:
+                k = int(np.argmax(np.isnan(NF[k0:k1]))) + k0
+                nf = float(np.linalg.norm(solver.residual(solver.U, X[k], k * dt)))
+                _diverged(nf, k * dt, settings.f_bound)
+        if progress is not None and k1 in prog:
+            progress(f"t = {k1 * dt:.4g} of {n * dt:.4g}, ||F|| = {NF[k1 - 1]:.2e}")
+    return ClosedLoopRun(
+        t=dt * np.arange(n + 1), x=X, u=Uc, residual_norm=NF, start_residual_norm=nf0,
+        snapshots=tuple(snaps),
+    )  # fmt: skip
+
+
+def _python_loop(law, step, X, Uc, NF, k0, k1):
+    """Steps ``k0 .. k1 - 1``: ``Uc[k], NF[k] = law(k, X[k])``, ``X[k + 1] = step(X[k],
+    Uc[k])`` (the one closed loop run from Python, for C/GMRES and for tension laws alike)."""
+    for k in range(k0, k1):
+        Uc[k], NF[k] = law(k, X[k])
+        X[k + 1] = step(X[k], Uc[k])
+
+
+def simulate_law(law, ocp, x0, t_final: float, dt: float, plant=None) -> ClosedLoopRun:
+    """Closed loop of a state-feedback law ``law(k, x) -> u`` (a number or (nu,)) on the same
+    plant as :func:`simulate` (``plant``: :class:`InputPlant` or a callable), for baselines
+    and open-loop replays; ``residual_norm`` is zero."""
+    x0 = np.asarray(x0, dtype=float)
+    n = int(round(t_final / dt))
+    if x0.shape != (ocp.nx,) or n < 1:
+        raise ValueError(f"x0 must have shape ({ocp.nx},) and t_final >= dt")
+    plant = plant or InputPlant()
+    X = np.empty((n + 1, ocp.nx))
+    X[0] = x0
+    Uc = np.empty((n, ocp.nu))
+    NF = np.zeros(n)
+    if isinstance(plant, InputPlant):
+
+        def step(x, u):
+            return _rk4(ocp, x, plant.applied(u), dt)
+
+    else:
+
+        def step(x, u):
+            return np.asarray(plant(x, u, dt), dtype=float)
+
+    _python_loop(lambda k, x: (law(k, x), 0.0), step, X, Uc, NF, 0, n)
+    return ClosedLoopRun(t=dt * np.arange(n + 1), x=X, u=Uc, residual_norm=NF,
+                         start_residual_norm=0.0)  # fmt: skip
+
+
+def _diverged(nf: float, t: float, bound: float):
+    exc = CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {bound:.1e})")
+    exc.t, exc.norm_F = t, nf
+    raise exc
+
+
+def _rk4(ocp, x, u, dt):
+    """Classical RK4 of ``ocp.f`` over ``dt`` with ``u`` held (numpy)."""
+    k1 = ocp.f(x, u)
+    k2 = ocp.f(x + 0.5 * dt * k1, u)
+    k3 = ocp.f(x + 0.5 * dt * k2, u)
+    k4 = ocp.f(x + dt * k3, u)
+    return x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def closed_loop_cost(ocp, run: ClosedLoopRun, plant: InputPlant | None = None,
+                     dummy: bool = False) -> float:  # fmt: skip
+    """Cost of a sampled run: ``l`` at the applied input held over each step, trapezoidal in
+    the state (exact in a piecewise-constant input term, error O(dt^2) in the state term),
+    plus ``phi(x_final)``; ``dummy`` adds the dummy inputs' ``-r_v v``
+    (:meth:`OCP.dummy_cost`)."""
+    ua = (plant or InputPlant()).applied(run.u)
+    dt = float(run.t[1] - run.t[0])
+    left = ocp.stage_cost(run.x[:-1], ua)
+    right = ocp.stage_cost(run.x[1:], ua)
+    J = float(np.sum(0.5 * (left + right)) * dt)
+    if dummy:
+        J += float(np.sum(ocp.dummy_cost(ua)) * dt)
+    return J + ocp.terminal_cost(run.x[-1])
