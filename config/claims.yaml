@@ -733,12 +733,24 @@
   equation: "Assumption 4"
   statement: "\"The control force acts only along the tether through tension T\" (a tether cannot push: That >= 0)"
   kind: paper
-  reading: "the real-time controller's commanded tension stays >= -1e-3 throughout the deployment (the bound enters as the config's tether.bound says; the plant saturates commands at zero either way)."
+  reading: "the real-time controller's commanded tension stays >= -1e-3 throughout the default deployment and retrieval runs, started (config tether.start) from the optimum of the stabilized continuation in the horizon length at the initial state (the bound enters as the config's tether.bound says; the plant saturates commands at zero either way)."
   result:
-    files: [results/tables/tether/deployment_deviation.json]
+    files: [results/tables/tether/deployment_deviation.json, results/tables/tether/retrieval_deviation.json]
     key: summary.cgmres.min_tension
+    reduce: min
   range: [-0.001, null]
-  reason: "C/GMRES satisfies the bound's equations only as ||F|| -> 0, so while the horizon grows from zero and ||F|| is large the command can cross the bound."
+  reason: "C/GMRES satisfies the bound's equations only as ||F|| -> 0; the smallest command over both runs. The tolerance is the one this claim had before the start changed (issue 11); the tables' kmax_sweep shows the same runs with more GMRES iterations."
+- id: tether-sensitivity-tension-nonnegative
+  paper: tether
+  equation: "Assumption 4"
+  statement: "\"The control force acts only along the tether through tension T\" (a tether cannot push), over the sensitivity grid"
+  kind: paper
+  reading: "in every setting of the sensitivity grid (tension weight R x horizon T_f, config tether.sensitivity) whose deployment settles, the commanded tension stays >= -1e-2."
+  result:
+    files: [results/tables/tether/sensitivity.json]
+    key: settled_min_tension
+  range: [-0.01, null]
+  reason: "Smallest command over the settled runs (settings that do not settle or diverge are listed in the report with their numbers)."
 - id: tether-feedback-perturbed-start
   paper: tether
   equation: "real-time optimal state feedback"
@@ -893,3 +905,57 @@
     key: newton_check_summary.active_bound_samples
   range: [1, null]
   reason: "Count of sampled instants with a tension at a bound; zero would make tether-bound-active vacuous."
+
+# --- The receding-horizon library on a linear-quadratic problem (issue 11) --------------------
+- id: rhc-lq-riccati
+  paper: backbone
+  equation: "C/GMRES stationarity conditions = discrete LQ optimum"
+  statement: "On a linear-quadratic problem (a lightly damped mode, config rhc_lq) the converged C/GMRES horizon (dense Newton from the real-time iterate at sampled instants) equals the optimum of the same Euler-discretised problem by the discrete Riccati recursion."
+  kind: closed-form
+  result:
+    files: [results/tables/rhc/lq_check.json]
+    key: max_newton_rel_diff
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Relative 2-norm difference of the whole input sequence. Both sides are exact up to rounding (the problem is linear, so Newton with a central-difference Jacobian converges to rounding); about 1e-13 is expected, 1e-10 leaves margin and still catches any wrong term of H_x or H_u."
+- id: rhc-lq-riccati-gain
+  paper: backbone
+  equation: "C/GMRES stationarity conditions = discrete LQ optimum"
+  statement: "The first input of the converged C/GMRES horizon at each resolution of the limit sequence, -K0 x, has the discrete Riccati recursion's first gain."
+  kind: closed-form
+  result:
+    files: [results/tables/rhc/lq_check.json]
+    key: max_K0_riccati_rel_diff
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Relative difference of the gain vectors (from solves at x = e1 and x = e2); rounding only."
+- id: rhc-lq-realtime-bound
+  paper: backbone
+  equation: "C/GMRES (Ohtsuka 2004)"
+  statement: "At the sampled instants of the LQ closed loop the real-time iterate lies within the first-order bound ||J^-1|| ||F(U)|| of the Riccati optimum."
+  kind: independent
+  result:
+    files: [results/tables/rhc/lq_check.json]
+    key: max_bound_ratio
+  range: [0.0, 1.0]
+  reason: "For a linear problem U - U* = J^-1 F(U) exactly, so the ratio is at most 1 by the norm inequality; above 1 would mean a wrong residual or a wrong optimum."
+- id: rhc-lq-lqr-limit
+  paper: backbone
+  equation: "finite-horizon LQ -> LQR"
+  statement: "As the horizon resolution N and length T grow (T / N -> 0), the first input's gain K0(N, T) tends to the continuous LQR gain K (gncrepro.lqr): at the finest pair of the config's sequence it is within 5 % of K."
+  kind: closed-form
+  result:
+    files: [results/tables/rhc/lq_check.json]
+    key: finest_rel_gain_error
+  range: [0.0, 0.05]
+  reason: "Relative gain error ||K0 - K|| / ||K||. Two errors remain at finite (N, T): Euler's O(dtau) (about 0.7 dtau for this mode: 0.018 at dtau = 0.025) and the finite horizon's, decaying like the closed loop's slowest mode over T; 0.05 allows both at the default finest pair (N = 160, T = 4)."
+- id: rhc-lq-lqr-limit-monotone
+  paper: backbone
+  equation: "finite-horizon LQ -> LQR"
+  statement: "The gain error falls at every step of the sequence of growing (N, T)."
+  kind: closed-form
+  result:
+    files: [results/tables/rhc/lq_check.json]
+    key: max_gain_error_ratio
+  range: [0.0, 0.999]
+  reason: "Largest ratio of successive relative gain errors; below 1 at every step means convergence is seen, not assumed."

@@ -197,6 +197,11 @@ tether:
   formulations: [deviation, eq3]
   bound: fb             # tension bound: fb (Fischer-Burmeister, exact) or dummy (dummy input, -r_v v)
   backend: numba        # C/GMRES implementation: numba (compiled, cached) or numpy (reference)
+  # how a receding-horizon run starts: continuation (the full horizon from t = 0, at its optimum
+  # by the stabilized continuation in the horizon length; alpha unused) or grow (the horizon
+  # grown from zero as T_f (1 - exp(-alpha t)), from the solution at T = 0)
+  start: continuation
+  kmax_sweep: [10, 20]  # the deployment and retrieval runs again with these GMRES iterations
   f_bound: 1.0e+6       # ||F|| above which a run stops as diverged
   # real-time vs optimal: a fixed-final-time manoeuvre of t_final, closed loop at each horizon
   # resolution N against the solve_bvp optimum. Kept to about 1/3 orbit: over a whole orbit the
@@ -209,6 +214,16 @@ tether:
   perturbation: {dtheta: 0.1, dlength_rate: 0.05, actuator_gain: 0.9}
   # sensitivity of the deployment to the tension weight R and the horizon T_f
   sensitivity: {R: [0.1, 1.0, 10.0], horizon: [1.0, 2.0, 4.0]}
+
+# The receding-horizon library (gncrepro.rhc) on a linear-quadratic problem: a lightly damped
+# mode, the converged C/GMRES horizon against the discrete Riccati recursion of the same
+# Euler-discretised problem, and the first input's gain against the continuous LQR as the
+# horizon resolution N and length T grow.
+rhc_lq:
+  mode: {omega: 1.0, zeta: 0.01, b: 1.0, q: [1.0, 1.0], r: 1.0, s: [10.0, 10.0]}
+  x0: [1.0, 0.0]
+  run: {N: 20, horizon: 2.0, dt: 0.01, t_final: 5.0, kmax: 5}
+  limit: [[10, 1.0], [40, 2.0], [160, 4.0]]
 
 # LQR pole assignment with a nonnegative-definite weight (first note of the seed).
 # Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant

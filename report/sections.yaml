@@ -325,18 +325,23 @@ sections:
     status: "Regenerated as far as the seed goes (it stops before the paper's numbers): every weight, horizon and manoeuvre is a config parameter; the paper's own figures could not be compared."
     intro: |
       <p>Dimensionless in-plane dynamics (Eqs. 1-2, <code>gncrepro.models.tether</code>), state
-      [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770;; one orbit is 2&pi;. <code>gncrepro.rhc.cgmres</code>
-      implements Ohtsuka's continuation/GMRES: Euler prediction over N = {{ result('results/tables/tether/deployment_deviation.json', 'settings.N') }} steps, backward
+      [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770;; one orbit is 2&pi;. The controller is the
+      receding-horizon library <code>gncrepro.rhc</code>: the problem is written as sympy expressions
+      (<code>gncrepro.models.tether.tether_ocp</code>, <code>OCP.from_sympy</code>), its derivatives are generated and
+      compiled with the one generic C/GMRES kernel (numba), and a numpy reference of the same algorithm checks it in the
+      tests. Ohtsuka's continuation/GMRES: Euler prediction over N = {{ result('results/tables/tether/deployment_deviation.json', 'settings.N') }} steps, backward
       costates, dF/dt = &minus;&zeta;F (&zeta; = {{ result('results/tables/tether/deployment_deviation.json', 'settings.zeta') | sci }}) by {{ result('results/tables/tether/deployment_deviation.json', 'settings.kmax') }} GMRES iterations per
-      update of step {{ result('results/tables/tether/deployment_deviation.json', 'settings.dt') | sci }}, horizon grown as T<sub>f</sub>(1 &minus; e<sup>&minus;&alpha;t</sup>) with
-      T<sub>f</sub> = {{ result('results/tables/tether/deployment_deviation.json', 'settings.horizon') | sci }}, &alpha; = {{ result('results/tables/tether/deployment_deviation.json', 'settings.alpha') | sci }}. Cost: Eq. 3 as printed, or with the
+      update of step {{ result('results/tables/tether/deployment_deviation.json', 'settings.dt') | sci }}, horizon T<sub>f</sub> = {{ result('results/tables/tether/deployment_deviation.json', 'settings.horizon') | sci }}. Each run starts
+      ({{ result('results/tables/tether/deployment_deviation.json', 'settings.start') }}, config <code>tether.start</code>) from the optimum of the full horizon at the
+      initial state, found by the stabilized continuation in the horizon length from T = 0 (the seed's device: an
+      initial-value problem instead of a boundary-value problem); the alternative grows the horizon from zero as
+      T<sub>f</sub>(1 &minus; e<sup>&minus;&alpha;t</sup>), &alpha; = {{ result('results/tables/tether/deployment_deviation.json', 'settings.alpha') | sci }}. Cost: Eq. 3 as printed, or with the
       tension's deviation from its stationkeeping value 3&Lambda;<sub>f</sub>, plus a stage state weight (config). The
       bound 0 &le; T&#770; &le; T<sub>max</sub> enters by the method named {{ result('results/tables/tether/deployment_deviation.json', 'settings.bound') }} in the config:
       <code>fb</code>, multipliers with Fischer-Burmeister complementarity equations (exact, and regular where the
       bound is active), or <code>dummy</code>, Ohtsuka's dummy input with its small cost &minus;r<sub>v</sub>v. The
       plant never receives a negative tension (a tether cannot push): it saturates commands at zero, and the minimum
-      tensions quoted below are the controller's commands. The runs use a compiled (numba) kernel of the same
-      algorithm, checked against the generic numpy solver in the tests.</p>
+      tensions quoted below are the controller's commands.</p>
       <p><b>Findings.</b> With the deviation cost the real-time controller deploys to within
       {{ value('tether-deployment-feedback') | sci }} and retrieves to within {{ value('tether-retrieval-feedback') | sci }}
       of the target length in three orbits. With Eq. 3 as printed the deployed tether settles
@@ -347,11 +352,21 @@ sections:
       retrieval's libration grow until the subsatellite flips (peak |&Theta;| =
       {{ result('results/tables/tether/retrieval_deviation.json', 'summary.length_rate.peak_abs_theta') | sci }} rad), the known instability of retrieval, while the LQR law (peak
       {{ result('results/tables/tether/retrieval_deviation.json', 'summary.lqr.peak_abs_theta') | sci }} rad) and C/GMRES (peak {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.peak_abs_theta') | sci }} rad) hold it.</p>
-      <p><b>The tension bound.</b> The commanded tension dips to {{ value('tether-tension-nonnegative') | sci }} in the
-      deployment, in {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates, the last at
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }} orbits, while ||F|| is still
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }}: the horizon is growing from zero, the iterate lags the optimum and the
-      complementarity equations do not yet hold; once ||F|| is small they do. With the other method ({{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.bound') }})
+      <p><b>The tension bound.</b> Over the deployment and retrieval runs the commanded tension never falls below
+      {{ value('tether-tension-nonnegative') | sci }}. In the deployment it is negative in
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates, the last at
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }} orbits, with ||F|| =
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }} there. The start is the optimum
+      (||F|| = {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.start_norm_F') | sci }}), with the deployment's first tensions on the bound, but each update
+      predicts the state's motion to first order (Euler, dx/dt = f at t) while the plant moves by RK4, and F is steep in
+      the state, so ||F|| settles near the level above and a few GMRES iterations leave the command slightly off its
+      bound while the bound is active. With more GMRES iterations per update the same run's minimum command is
+      {% for x in result('results/tables/tether/deployment_deviation.json', 'summary.kmax_sweep') %}{{ x.min_tension | sci }} (k = {{ x.kmax }}){% if not loop.last %}, {% endif %}{% endfor %} (closed-loop cost {% for x in result('results/tables/tether/deployment_deviation.json', 'summary.kmax_sweep') %}{{ x.closed_loop_cost | sci }}{% if not loop.last %}, {% endif %}{% endfor %}): the remaining dip is the iteration count's, not the start's. Growing
+      the horizon from zero instead ({{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.start') }}) the command dips to
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.min_tension') | sci }} with ||F|| up to
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.max_norm_F') | sci }}: the growing horizon starts myopic and its iterate lags the
+      optimum. The retrieval's smallest command is {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.min_tension') | sci }}.
+      With the other method ({{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.bound') }})
       the deployment reaches ||F|| up to {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.max_norm_F') | sci }}
       (against {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}), ends
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_bound.final_length_error') | sci }} from the
@@ -393,22 +408,19 @@ sections:
       {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.min_aux') | sci }}) and a positive definite condensed Hessian (smallest eigenvalue ratio
       {{ value('tether-newton-minimum') | sci }}): a strict local minimum. The iterate's distance to it stays within the
       first-order bound ||J<sup>&minus;1</sup>|| ||F|| (worst ratio {{ value('tether-newton-bound') | sci }}); the applied
-      tension differs from the optimum's by at most {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (deployment) and
-      {{ result('results/tables/tether/retrieval_deviation.json', 'newton_check_summary.max_abs_dT0') | sci }} (retrieval), largest early in the run. The costate recursion's gradient
+      tension differs from the optimum's by at most {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_abs_dU0') | sci }} (deployment) and
+      {{ result('results/tables/tether/retrieval_deviation.json', 'newton_check_summary.max_abs_dU0') | sci }} (retrieval), largest early in the run. The costate recursion's gradient
       agrees with central differences of the horizon cost written out directly to {{ value('tether-adjoint-check') | sci }}
       (relative). Where the bound is active in the optimum
       ({{ value('tether-bound-active-samples') }} of the deployment's sampled instants), L-BFGS-B minimising that cost with
       the bounds as box constraints finds no lower cost (largest relative excess {{ value('tether-bound-active') | sci }},
       tensions within
-      {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_bounded_tension_diff') | sci }}).</p>
-      <p><b>How the run starts matters.</b> Started instead from the full horizon's optimum (the continuation in the
-      horizon length at the initial state, the seed's device) rather than growing the horizon from zero, the same
-      controller deploys at closed-loop cost {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }} instead of
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }} (retrieval: {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres_continuation_start.closed_loop_cost') | sci }}
-      instead of {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}), with ||F|| at most
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.max_norm_F') | sci }} instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }} and a minimum
-      commanded tension of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_continuation_start.min_tension') | sci }} instead of
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.min_tension') | sci }}: the growing horizon starts myopic and its iterate lags the optimum.</p>
+      {{ result('results/tables/tether/deployment_deviation.json', 'newton_check_summary.max_bounded_input_diff') | sci }}).</p>
+      <p><b>How the run starts matters.</b> Started from the continuation optimum the controller deploys at closed-loop cost
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }} (retrieval: {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres.closed_loop_cost') | sci }}); with the horizon
+      grown from zero the same controller costs {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.closed_loop_cost') | sci }} (retrieval:
+      {{ result('results/tables/tether/retrieval_deviation.json', 'summary.cgmres_other_start.closed_loop_cost') | sci }}), with ||F|| at most
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.max_norm_F') | sci }} instead of {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.max_norm_F') | sci }}.</p>
       <p><b>How reproducible a real-time run is.</b> Scaling the initial input sequence by 1 +
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.perturbation') | sci }} changes the deployment's closed-loop cost by
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.rounding_probe.rel_cost_change') | sci }} (relative) and its state by at most
@@ -426,12 +438,24 @@ sections:
       unstable). With the applied tension {{ result('results/tables/tether/feedback.json', 'perturbation.actuator_gain') | sci }} times the command the controller stays
       bounded but settles {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while
       the replay again diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
-      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>):
+      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>; each setting started from the
+      continuation optimum, and in brackets with the horizon grown from zero):
       {% for x in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ x.R }}, T<sub>f</sub> = {{ x.horizon }}:
-      {% if x.diverged %}solver diverged ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
+      {% if x.diverged %}no run ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
       {% if x.settling_time_orbits is none %}did not settle{% else %}settling {{ x.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ x.peak_abs_theta | sci }} rad, minimum
-      commanded tension {{ x.min_tension | sci }}, ||F|| up to {{ x.max_norm_F | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}.
-      Negative commands come from the start-up transient; the plant cuts them off.</p>
+      commanded tension {{ x.min_tension | sci }}, ||F|| up to {{ x.max_norm_F | sci }}{% endif %}
+      [{% set o = x.other_start %}{% if o.diverged %}no run: {{ o.diverged }}{% else %}{% if o.settling_time_orbits is none %}did not settle{% else %}settling {{ o.settling_time_orbits | sci }} orbits{% endif %},
+      minimum command {{ o.min_tension | sci }}{% endif %}]{% if not loop.last %}; {% endif %}{% endfor %}.
+      Over the {{ result('results/tables/tether/sensitivity.json', 'settled_runs') }} settings that settle from the continuation start the smallest command is
+      {{ value('tether-sensitivity-tension-nonnegative') | sci }}. Where the continuation in the horizon length breaks down
+      or the run diverges (a long horizon with an expensive tension), the grown horizon still settles, at the price of
+      the start-up dip in the command.</p>
+      <p><b>The library on a linear-quadratic problem.</b> The same C/GMRES, given a lightly damped mode with a quadratic
+      cost (config <code>rhc_lq</code>, no bounds: one unknown per step), converges (dense Newton from the real-time
+      iterate) to the discrete Riccati recursion's optimum of the same Euler-discretised problem to
+      {{ value('rhc-lq-riccati') | sci }} (relative), and its real-time iterate stays within the first-order bound (worst
+      ratio {{ value('rhc-lq-realtime-bound') | sci }}). As the horizon resolution and length grow, the first input's gain
+      tends to the continuous LQR gain (relative error {% for x in result('results/tables/rhc/lq_check.json', 'limit') %}{{ x.rel_gain_error | sci }} (N = {{ x.N }}, T = {{ x.horizon }}){% if not loop.last %}, {% endif %}{% endfor %}).</p>
     figures:
       - id: tether_runs
         alt: "length, libration angle, length rate, tension and residual against orbits for deployment and retrieval"
@@ -444,8 +468,9 @@ sections:
           cost (solid) and with Eq. 3 as printed (dashed); the LQR tension law about the target (orange dotted) and a
           length-rate law (green dotted). Columns: length, libration angle, length rate, commanded tension, the C/GMRES residual
           ||F||, and the (&Lambda;, &Theta;) phase plane.
-        code: [workflow/scripts/tether_run.py, src/gncrepro/rhc/cgmres.py, src/gncrepro/rhc/tether_ocp.py,
-               src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]
+        code: [workflow/scripts/tether_run.py, src/gncrepro/models/tether.py, src/gncrepro/rhc/ocp.py,
+               src/gncrepro/rhc/kernel.py, src/gncrepro/rhc/simulate.py, src/gncrepro/studies/tether.py,
+               src/gncrepro/figures/tether.py]
       - id: tether_fixed_final_time
         alt: "length, libration angle and tension of the fixed-final-time closed loop for three horizon resolutions against the open-loop optimum, and the errors against N"
         caption: |
@@ -454,7 +479,7 @@ sections:
           right: the closed loop's relative cost error and terminal-state error, and the N-step open-loop optimum's cost
           error, against N (log-log).
         code: [workflow/scripts/tether_fixed_final_time.py, src/gncrepro/studies/tether.py, src/gncrepro/rhc/baselines.py,
-               src/gncrepro/rhc/cgmres.py, src/gncrepro/figures/tether.py]
+               src/gncrepro/rhc/simulate.py, src/gncrepro/figures/tether.py]
       - id: tether_feedback
         alt: "length and libration angle of off-nominal deployments, feedback vs replay"
         caption: |
@@ -467,5 +492,6 @@ sections:
         caption: |
           <b>Settling, libration and commanded tension against the horizon, for each tension weight.</b> Settling time (length within 0.02 and angle within
           0.02 rad for the rest of the run), peak |&Theta;| and minimum commanded tension of the deployment against the horizon, one
-          curve per tension weight R; a missing point is a run that did not settle or whose solver diverged.
+          curve per tension weight R, started from the continuation optimum (solid) or with the horizon grown from zero
+          (dashed); a missing point is a run that did not settle or whose solver diverged.
         code: [workflow/scripts/tether_sensitivity.py, src/gncrepro/studies/tether.py, src/gncrepro/figures/tether.py]

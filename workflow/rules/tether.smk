@@ -1,17 +1,38 @@
 # Kokubun, Anazawa & Fujii: tethered subsatellite, real-time optimal feedback (issue 5).
 
+# The compiled C/GMRES problems live in the checkout's results/cache (gncrepro.rhc.codegen):
+# rhc_compile fills it once, before the jobs that load it, so a cold build compiles each
+# problem once and parallel jobs never race to write it.
+os.environ.setdefault("GNCREPRO_CACHE_DIR", str(Path(workflow.basedir) / "results" / "cache"))
+
 # The settings every run shares (solver, weights, baselines); each study adds its own section,
 # so that editing one study's section reruns that study only.
 TETHER_SOLVER_CFG = {
     k: v
     for k, v in config["tether"].items()
     if k not in ("deployment", "retrieval", "formulations", "perturbation", "sensitivity",
-                 "fixed_final_time")
+                 "fixed_final_time", "kmax_sweep")
 }
+
+
+rule rhc_compile:
+    input:
+        code=code("rhc_compile.py"),
+    output:
+        "results/cache/tether_problems.json",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/rhc_compile.log",
+    benchmark:
+        "results/benchmarks/rhc_compile.tsv"
+    script:
+        "../scripts/rhc_compile.py"
 
 
 rule tether_run:
     input:
+        compiled=rules.rhc_compile.output[0],
         code=code("tether_run.py"),
     output:
         "results/tables/tether/{case}_{formulation}.json",
@@ -21,6 +42,7 @@ rule tether_run:
     params:
         case=lambda wc: config["tether"][wc.case],
         cfg=TETHER_SOLVER_CFG,
+        kmax_sweep=config["tether"]["kmax_sweep"],
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -68,6 +90,7 @@ rule plot_tether:
 
 rule tether_feedback:
     input:
+        compiled=rules.rhc_compile.output[0],
         code=code("tether_feedback.py"),
     output:
         "results/tables/tether/feedback.json",
@@ -103,6 +126,7 @@ rule plot_tether_feedback:
 
 rule tether_sensitivity:
     input:
+        compiled=rules.rhc_compile.output[0],
         code=code("tether_sensitivity.py"),
     output:
         "results/tables/tether/sensitivity.json",
@@ -138,6 +162,7 @@ rule plot_tether_sensitivity:
 
 rule tether_fixed_final_time:
     input:
+        compiled=rules.rhc_compile.output[0],
         code=code("tether_fixed_final_time.py"),
     output:
         "results/tables/tether/fixed_final_time.json",
@@ -168,3 +193,20 @@ rule plot_tether_fixed_final_time:
         "results/benchmarks/plot_tether_fixed_final_time.tsv"
     script:
         "../scripts/plot_tether_fixed_final_time.py"
+
+
+rule rhc_lq_check:
+    input:
+        code=code("rhc_lq_check.py"),
+    output:
+        "results/tables/rhc/lq_check.json",
+    params:
+        cfg=config["rhc_lq"],
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/rhc/lq_check.log",
+    benchmark:
+        "results/benchmarks/rhc_lq_check.tsv"
+    script:
+        "../scripts/rhc_lq_check.py"

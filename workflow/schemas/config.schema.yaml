@@ -322,6 +322,15 @@ properties:
         description: the C/GMRES implementation, 'numba' (compiled, cached) or 'numpy' (the generic reference solver)
         enum: [numba, numpy]
         default: numba
+      start:
+        description: how a receding-horizon run starts, 'continuation' (the full horizon at its optimum by the continuation in the horizon length) or 'grow' (the horizon grown from zero)
+        enum: [continuation, grow]
+        default: continuation
+      kmax_sweep:
+        description: GMRES iterations per update at which the deployment and retrieval runs are repeated, integers from 1 to 200
+        type: array
+        items: {type: integer, minimum: 1, maximum: 200, description: "an integer from 1 to 200"}
+        default: [10, 20]
       f_bound:
         description: "||F|| above which a run stops as diverged, a number > 0"
         type: number
@@ -374,6 +383,53 @@ properties:
           lqr_r: {type: number, exclusiveMinimum: 0, description: "LQR tension weight, a number > 0"}
           kp: {type: number, description: "length gain, a number"}
           kd: {type: number, description: "length-rate gain, a number"}
+  rhc_lq:
+    description: the receding-horizon library checked on a linear-quadratic problem (a lightly damped mode) against the discrete Riccati recursion and the continuous LQR
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      mode:
+        description: the mode q'' + 2 zeta omega q' + omega^2 q = b u and the cost weights (q, s diagonals of the state weights, r the input weight)
+        type: object
+        additionalProperties: false
+        default: {omega: 1.0, zeta: 0.01, b: 1.0, q: [1.0, 1.0], r: 1.0, s: [10.0, 10.0]}
+        properties:
+          omega: {type: number, exclusiveMinimum: 0, description: "natural frequency, a number > 0"}
+          zeta: {type: number, minimum: 0, exclusiveMaximum: 1, description: "damping ratio, a number in [0, 1)"}
+          b: {type: number, not: {const: 0}, description: "input gain, a nonzero number"}
+          q: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, description: "stage state weights, two numbers >= 0"}
+          r: {type: number, exclusiveMinimum: 0, description: "input weight, a number > 0"}
+          s: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, description: "terminal state weights, two numbers >= 0"}
+      x0:
+        description: initial state [q, q'], two numbers
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number}
+        default: [1.0, 0.0]
+      run:
+        description: the closed-loop run whose real-time iterates are checked
+        type: object
+        additionalProperties: false
+        default: {N: 20, horizon: 2.0, dt: 0.01, t_final: 5.0, kmax: 5}
+        properties:
+          N: {type: integer, minimum: 1, maximum: 500, description: "horizon steps, an integer from 1 to 500"}
+          horizon: {type: number, exclusiveMinimum: 0, description: "horizon length, a number > 0"}
+          dt: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "update step, a number in (0, 0.5]"}
+          t_final: {type: number, exclusiveMinimum: 0, maximum: 100, description: "run length, a number in (0, 100]"}
+          kmax: {type: integer, minimum: 1, maximum: 200, description: "GMRES iterations per update, an integer from 1 to 200"}
+      limit:
+        description: "[N, T] pairs of growing horizon resolution and length at which the first input's gain is compared with the continuous LQR gain"
+        type: array
+        minItems: 2
+        items:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: number, exclusiveMinimum: 0}
+          description: "[N, T]: an integer N from 1 to 400 and a horizon T > 0"
+        default: [[10, 1.0], [40, 2.0], [160, 4.0]]
   pole_assignment:
     description: LQR pole assignment with a nonnegative-definite weight
     type: object

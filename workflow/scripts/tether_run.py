@@ -12,6 +12,7 @@ with job_log(sm.log[0], f"tether {name}"):
         dict(sm.params.case),
         sm.wildcards.formulation,
         cfg,
+        kmax_sweep=list(sm.params.kmax_sweep),
         progress=lambda msg: print(f"[{name}] {msg}", flush=True),
     )
     write_json(sm.output[0], table)

@@ -115,12 +115,16 @@ def plot_sensitivity(table: dict):
         ("peak_abs_theta", "peak |Theta| (rad)"),
         ("min_tension", "minimum commanded tension That"),
     )
-    for R in table["R"]:
+    for i, R in enumerate(table["R"]):
         rows = [r for r in table["rows"] if r["R"] == R]
         hz = [r["horizon"] for r in rows]
+        color = f"C{i}"
         for ax, (k, _) in zip(axes, keys, strict=True):
             vals = [np.nan if r[k] is None else r[k] for r in rows]
-            ax.plot(hz, vals, "o-", ms=4, label=f"R = {R:g}")
+            ax.plot(hz, vals, "o-", ms=4, color=color, label=f"R = {R:g}")
+            other = [r.get("other_start") or {} for r in rows]
+            vals = [np.nan if o.get(k) is None else o[k] for o in other]
+            ax.plot(hz, vals, "s--", ms=3, color=color, alpha=0.6)
     for ax, (_, lab) in zip(axes, keys, strict=True):
         ax.set_xlabel("horizon T_f (dimensionless time)")
         ax.set_ylabel(lab)
@@ -128,7 +132,8 @@ def plot_sensitivity(table: dict):
     axes[0].legend(fontsize=7)
     fig.suptitle(
         "Deployment with C/GMRES: sensitivity to the tension weight R and the horizon "
-        "(missing points: did not settle, or the solver diverged)",
+        "(solid: started at the continuation optimum; dashed: horizon grown from zero; "
+        "missing points: did not settle, or the solver diverged)",
         fontsize=9,
     )
     return fig

@@ -16,7 +16,13 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["check_steps", "newton_checks", "summarise_checks", "on_manifold"]
+__all__ = [
+    "check_steps",
+    "discrete_lq_inputs",
+    "newton_checks",
+    "on_manifold",
+    "summarise_checks",
+]
 
 
 def check_steps(n: int, uniform: int = 10) -> list[int]:
@@ -224,3 +230,40 @@ def summarise_checks(rows: list[dict]) -> dict:
         ),
         "max_adjoint_rel_error": max(r["adjoint_rel_error"] for r in rows),
     }
+
+
+def discrete_lq_inputs(A, B, Q, R, S, x0, T: float, N: int) -> tuple[np.ndarray, np.ndarray]:
+    """Optimal inputs of the Euler-discretised linear-quadratic horizon by the discrete Riccati
+    recursion (an algorithm independent of C/GMRES, for its checks).
+
+    The problem C/GMRES discretises: ``x_{i+1} = (I + dtau A) x_i + dtau B u_i``, cost
+    ``sum_i dtau (x_i^T Q x_i + u_i^T R u_i) / 2 + x_N^T S x_N / 2``, ``dtau = T / N``.
+    ``P_N = S``, ``K_i = (dtau R + Bd^T P_{i+1} Bd)^-1 Bd^T P_{i+1} Ad``,
+    ``P_i = dtau Q + Ad^T P_{i+1} (Ad - Bd K_i)``, ``u_i = -K_i x_i``.
+
+    Returns
+    -------
+    u : ndarray, shape (N, nu)
+        The optimal inputs from ``x0``.
+    K0 : ndarray, shape (nu, nx)
+        The first step's gain (``u_0 = -K0 x0``).
+    """
+    A, B = np.atleast_2d(A).astype(float), np.atleast_2d(B).astype(float)
+    Q, R, S = np.atleast_2d(Q), np.atleast_2d(R), np.atleast_2d(S)
+    dtau = T / N
+    Ad = np.eye(A.shape[0]) + dtau * A
+    Bd = dtau * B
+    P = S.astype(float)
+    gains = []
+    for _ in range(N):
+        K = np.linalg.solve(dtau * R + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
+        P = dtau * Q + Ad.T @ P @ (Ad - Bd @ K)
+        P = 0.5 * (P + P.T)
+        gains.append(K)
+    gains = gains[::-1]
+    x = np.asarray(x0, dtype=float)
+    u = np.empty((N, B.shape[1]))
+    for i, K in enumerate(gains):
+        u[i] = -K @ x
+        x = Ad @ x + Bd @ u[i]
+    return u, gains[0]

@@ -33,6 +33,7 @@ __all__ = [
     "feedback_study",
     "sensitivity_study",
     "fixed_final_time_study",
+    "compile_problems",
 ]
 
 #: Defaults of the optional settings (the config schema fills the same ones).
@@ -182,10 +183,15 @@ def _decimate(run: dict, every: int) -> dict:
     return out
 
 
-def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
+_SWEEP_KEYS = ("min_tension", "negative_tension_steps", "closed_loop_cost", "max_norm_F",
+               "final_length_error")  # fmt: skip
+
+
+def tether_case(case: dict, formulation: str, cfg: dict, progress=None, kmax_sweep=()) -> dict:
     """One manoeuvre (``case``: ``start``, ``target`` lengths): C/GMRES started as the config
-    says (with Newton checks), the other start, the other bound treatment, rounding probes, and
-    the baseline tension laws.  Trajectories are stored every ``cfg["store_every"]`` steps."""
+    says (with Newton checks), the other start, the other bound treatment, rounding probes, the
+    same run with each GMRES iteration count of ``kmax_sweep``, and the baseline tension laws.
+    Trajectories are stored every ``cfg["store_every"]`` steps."""
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     target = case["target"]
     ocp = tether_problem(case, cfg, formulation)
@@ -210,6 +216,10 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
             "max_state_change": float(np.max(np.abs(probe["x"] - r["x"]))),
             "final_state_change": float(np.max(np.abs(probe["x"][-1] - r["x"][-1]))),
         }
+    sweep = []
+    for k in kmax_sweep:
+        sk = run_cgmres(ocp, x0, {**cfg, "kmax": int(k)})["summary"]
+        sweep.append({"kmax": int(k), **{key: sk[key] for key in _SWEEP_KEYS}})
     b = cfg["baselines"]
     laws = {
         "lqr": lqr_tension_law(target, b["lqr_q"], b["lqr_r"]),
@@ -232,6 +242,10 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None) -> dict:
             "cgmres": run["summary"],
             "cgmres_other_start": {"start": other_start, **alt["summary"]},
             "cgmres_other_bound": {"bound": other, **alt_bound["summary"]},
+            "kmax_sweep": [
+                {"kmax": cfg["kmax"], **{k: run["summary"][k] for k in _SWEEP_KEYS}},
+                *sweep,
+            ],  # fmt: skip
             **{k: v["summary"] for k, v in base.items()},
         },
         "newton_check": checks,
@@ -328,22 +342,21 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
     """Settling time, peak |Theta| and minimum tension vs the tension weight and the horizon.
 
     Each pair ``(R, T_f)`` is a full receding-horizon run of ``case`` (deviation formulation,
-    the other settings from ``cfg``).  A run whose solver diverges is recorded with its error
-    message instead of numbers.
+    the other settings from ``cfg``), started as the config says and (``other_start``) the
+    other way.  A run whose solver diverges is recorded with its error message instead of
+    numbers.
     """
     rows = []
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
     base = tether_problem(case, cfg)
+    start = _opt(cfg, "start")
+    other = STARTS[1 - STARTS.index(start)]
     for R in R_values:
         ocp = base.with_params(R=float(R))
         for Tf in horizons:
             c = {**cfg, "horizon": float(Tf)}
-            row = {"R": float(R), "horizon": float(Tf), "diverged": None}
-            try:
-                s = run_cgmres(ocp, x0, c)["summary"]
-                row.update({k: s[k] for k in _SENSITIVITY_KEYS})
-            except CGMRESDiverged as exc:
-                row.update({"diverged": str(exc), **dict.fromkeys(_SENSITIVITY_KEYS)})
+            row = {"R": float(R), "horizon": float(Tf), **_sensitivity_row(ocp, x0, c, start)}
+            row["other_start"] = {"start": other, **_sensitivity_row(ocp, x0, c, other)}
             rows.append(row)
             if progress is not None:
                 progress(f"R = {R:g}, T_f = {Tf:g}: {rows[-1]}")
@@ -357,6 +370,14 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
         "settled_min_tension": min((r["min_tension"] for r in settled), default=None),
         "settled_runs": len(settled),
     }
+
+
+def _sensitivity_row(ocp, x0, cfg, start) -> dict:
+    try:
+        s = run_cgmres(ocp, x0, cfg, start=start)["summary"]
+    except CGMRESDiverged as exc:
+        return {"diverged": str(exc), **dict.fromkeys(_SENSITIVITY_KEYS)}
+    return {"diverged": None, **{k: s[k] for k in _SENSITIVITY_KEYS}}
 
 
 def _slope(n, err) -> float | None:
@@ -465,3 +486,21 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
         # the continuous optimum bounds every admissible input's cost from below
         "min_rel_cost_error": min(r["rel_cost_error"] for r in rows) if rows else None,
     }
+
+
+def compile_problems() -> dict:
+    """Compile (or load) the tether problems of both bound treatments and run each compiled
+    entry point once, so that numba caches it (:mod:`gncrepro.rhc.codegen`); returns
+    ``{bound: module name}``.  Weights are run-time parameters: these two modules serve every
+    study."""
+    out = {}
+    for bound in ("fb", "dummy"):
+        ocp = tm.tether_ocp(1.0, [10.0] * 4, [1.0] * 4, bound=bound)
+        st = CGMRESSettings(N=4, horizon=0.5, alpha=0.0, kmax=2, zeta=100.0)
+        x0 = np.array([0.9, 0.0, 0.0, 0.0])
+        run = simulate(ocp, x0, 0.02, 0.01, st, u0=[2.7], plant=_plant(), start="continuation")
+        s = make_solver(ocp, st)
+        s.U = run.snapshots[0][2] if run.snapshots else s.U
+        s.update(run.x[-1], 0.02, 0.01)
+        out[bound] = ocp.compiled.__name__
+    return out

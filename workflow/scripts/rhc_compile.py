@@ -1,0 +1,19 @@
+"""Compile the tether's C/GMRES problems once, before the jobs that use them.
+
+Generates (or finds) each problem's module in the cache (GNCREPRO_CACHE_DIR, set by the
+tether rules to results/cache) and runs every compiled entry point once, so that numba writes
+its machine code there; the tether jobs then only load it.  Writes a manifest of the modules.
+"""
+
+import time
+
+from gncrepro.io import write_json
+from gncrepro.joblog import job_log
+from gncrepro.studies.tether import compile_problems
+
+sm = snakemake  # noqa: F821  (injected by Snakemake)
+with job_log(sm.log[0], "rhc compile"):
+    t0 = time.perf_counter()
+    manifest = compile_problems()
+    print(f"compiled or loaded {sorted(manifest)} in {time.perf_counter() - t0:.2f} s")
+    write_json(sm.output[0], manifest)
