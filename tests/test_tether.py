@@ -1,13 +1,19 @@
-"""Tether dynamics (seed Eqs. 1-2), the C/GMRES solver and the tether problem (issue 5, partial)."""
+"""Tether dynamics (seed Eqs. 1-2), the tether problem on the C/GMRES library, its studies and
+the independent checks of the real-time solution (dense Newton, solve_bvp)."""
 
 import numpy as np
 import pytest
 
 from gncrepro.models import tether as tm
-from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law
-from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged, gmres_fixed
-from gncrepro.rhc.tether_ocp import TetherOCP
-from gncrepro.studies.tether import rk4_step as rk4
+from gncrepro.rhc import CGMRESDiverged, InputPlant
+from gncrepro.rhc.baselines import (
+    length_rate_law,
+    lqr_tension_law,
+    open_loop_optimum_bvp,
+    optimal_tension,
+)
+from gncrepro.rhc.simulate import simulate_law
+from gncrepro.studies.tether import fixed_final_time_study, run_cgmres, tether_case
 
 
 def test_stationkeeping_and_linearisation_closed_form():
@@ -41,77 +47,115 @@ def test_jacobians_match_finite_differences():
         )
 
 
-def test_vectorised_dynamics():
-    X = np.array([[1.0, 0.1, 0.0, 0.0], [0.5, -0.2, 0.1, 0.0]])
-    out = tm.dynamics(X, np.array([3.0, 1.0]))
-    for k in range(2):
-        np.testing.assert_allclose(out[k], tm.dynamics(X[k], [3.0, 1.0][k]))
-
-
-def test_gmres_fixed_solves_small_systems_exactly():
-    rng = np.random.default_rng(1)
-    A = rng.normal(size=(6, 6)) + 6 * np.eye(6)
-    b = rng.normal(size=6)
-    x = gmres_fixed(lambda v: A @ v, b, np.zeros(6), 6)
-    np.testing.assert_allclose(A @ x, b, atol=1e-10)  # full Krylov space: exact
-
-
-def _deploy(formulation, orbits=3.0, dt=0.01):
-    ocp = TetherOCP(x_target=[1, 0, 0, 0], S_f=[10] * 4, Q=[1] * 4, R=1.0, formulation=formulation)
-    s = CGMRES(ocp, N=20, Tf=2.0, alpha=1.0, zeta=1 / dt, h=1e-6, kmax=5)
-    x = np.array([0.2, 0.0, 0.0, 0.0])
-    assert s.initialise(x, 0.0, ocp.initial_guess(0.6)) < 1e-10
-    t, th_min, T_min, nf_max = 0.0, 0.0, np.inf, 0.0
-    for _ in range(int(orbits * tm.ORBIT / dt)):
-        u, nf = s.update(x, t, dt)
-        x = rk4(x, u[0], dt)
-        t += dt
-        th_min, T_min, nf_max = min(th_min, x[1]), min(T_min, u[0]), max(nf_max, nf)
-    return x, th_min, T_min, nf_max
-
-
-@pytest.mark.slow
-def test_receding_deployment_reaches_target_and_eq3_settles_short():
-    x, th_min, T_min, nf = _deploy("deviation")
-    assert abs(x[0] - 1.0) < 2e-3 and abs(x[1]) < 1e-3  # measured 0.9996 after 3 orbits
-    assert th_min < -0.1  # deployment drives the libration angle negative (Coriolis)
-    assert nf < 10
-    # Eq. 3 as printed penalises the holding tension 3 Lambda: the tether stops short
-    x3, *_ = _deploy("eq3")
-    assert x3[0] < 0.7  # measured 0.58
+def test_tether_problem_refuses_bad_parameters():
+    with pytest.raises(ValueError, match="target length"):
+        tm.tether_ocp(0.0, [1] * 4, [0] * 4)
+    with pytest.raises(ValueError, match="formulation must be one of"):
+        tm.tether_ocp(1.0, [1] * 4, [0] * 4, formulation="x")
+    with pytest.raises(ValueError, match="S_f must be four numbers >= 0"):
+        tm.tether_ocp(1.0, [1] * 3, [0] * 4)
+    with pytest.raises(ValueError, match="bound must be one of"):
+        tm.tether_ocp(1.0, [1] * 4, [0] * 4, bound="clip")
 
 
 def test_tension_laws_hold_stationkeeping():
+    ocp = tm.tether_ocp(1.0, [1.0] * 4, [1.0] * 4)
     for law in (lqr_tension_law(1.0), length_rate_law(1.0)):
-        x = np.array([1.0, 0.0, 0.0, 0.0])
-        assert law(x) == pytest.approx(3.0)
-        x = np.array([1.05, 0.0, 0.0, 0.0])
-        for _ in range(2000):
-            x = rk4(x, law(x), 0.01)
-        assert abs(x[0] - 1.0) < 0.05
+        assert law(np.array([1.0, 0.0, 0.0, 0.0])) == pytest.approx(3.0)
+        run = simulate_law(lambda k, x, law=law: law(x), ocp, [1.05, 0, 0, 0], 20.0, 0.01,
+                           plant=InputPlant(low=0.0))  # fmt: skip
+        assert abs(run.x[-1, 0] - 1.0) < 0.05
 
 
-def test_bad_parameters_are_refused():
-    with pytest.raises(ValueError, match="target length"):
-        TetherOCP(x_target=[0.0, 0, 0, 0], S_f=[1] * 4, Q=[0] * 4)
-    with pytest.raises(ValueError, match="formulation"):
-        TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[1] * 4, Q=[0] * 4, formulation="x")
-    ocp = TetherOCP(x_target=[1.0, 0, 0, 0], S_f=[1] * 4, Q=[0] * 4)
-    with pytest.raises(ValueError, match="N must be"):
-        CGMRES(ocp, N=0, Tf=1.0)
-    s = CGMRES(ocp, N=5, Tf=1.0, f_bound=1e-30)
-    with pytest.raises(CGMRESDiverged, match="t = 0"):
-        s.update(np.array([0.5, 0, 0, 0]), 0.0, 0.01)
+def _cfg(tether_cfg, **kw):
+    return {**tether_cfg, **kw}
 
 
-def test_physics_checks_and_short_case(tether_cfg):
-    from gncrepro.studies.tether import physics_checks, tether_case
+@pytest.mark.slow
+def test_deployment_reaches_target_and_eq3_settles_short(tether_cfg):
+    cfg = _cfg(tether_cfg, orbits=3.0, N=20, horizon=2.0)
+    case = {"start": 0.2, "target": 1.0}
+    from gncrepro.studies.tether import tether_problem
 
-    p = physics_checks()
-    assert p["equilibrium_residual_max"] < 1e-14 and p["eigenvalue_error_max"] < 1e-12
-    cfg = {**tether_cfg, "dt": 0.02}
-    t = tether_case({"start": 0.2, "target": 1.0}, "deviation", cfg)
+    x0 = np.array([0.2, 0.0, 0.0, 0.0])
+    run = run_cgmres(tether_problem(case, cfg), x0, cfg)
+    s = run["summary"]
+    # started at the continuation optimum: measured 6.5e-9 and 4.4e-8 after three orbits
+    assert s["final_length_error"] < 1e-6 and abs(s["final_angle"]) < 1e-6
+    assert s["mean_theta_first_orbit"] < -0.1  # deployment drives Theta negative (Coriolis)
+    assert s["max_norm_F"] < 0.2  # measured 0.094 (0.68 with the horizon grown from zero)
+    # Eq. 3 as printed penalises the holding tension 3 Lambda: the tether stops short
+    eq3 = run_cgmres(tether_problem(case, cfg, "eq3"), x0, cfg)["summary"]
+    assert eq3["final_length_error"] > 0.3  # measured 0.42
+
+
+def test_divergence_names_the_time_and_the_case(tether_cfg):
+    with pytest.raises(CGMRESDiverged, match=r"'deviation deployment 0.2 -> 1' diverged.*at t ="):
+        tether_case({"start": 0.2, "target": 1.0}, "deviation", _cfg(tether_cfg, f_bound=1e-30))
+    with pytest.raises(CGMRESDiverged, match=r"at t = 0\.0000 \(0\.000 orbits"):
+        tether_case({"start": 0.2, "target": 1.0}, "deviation",
+                    _cfg(tether_cfg, f_bound=1e-30, start="grow"))  # fmt: skip
+
+
+def test_short_case_checks_the_realtime_iterate(tether_cfg):
+    t = tether_case({"start": 0.2, "target": 1.0}, "deviation", tether_cfg, kmax_sweep=[10])
     s = t["summary"]
     assert s["cgmres"]["mean_theta_first_orbit"] < 0  # Coriolis sign in deployment
     assert s["lqr"]["min_tension"] >= 0 and s["length_rate"]["min_tension"] >= 0  # clipped
     assert len(t["cgmres"]["t"]) == len(t["cgmres"]["x"])
+    assert s["cgmres_other_start"]["start"] == "grow" and s["kmax_sweep"][1]["kmax"] == 10
+    rows = t["newton_check"]
+    assert len(rows) >= 5
+    for r in rows:
+        assert r["converged"] and r["norm_F_newton"] < 1e-10
+        # first-order bound ||U - U*|| <= ||J^-1|| ||F||; measured ratios <= 0.2
+        assert r["bound_ratio"] < 1.0
+        assert r["adjoint_rel_error"] < 1e-4  # central differences of step 1e-6
+    assert t["newton_check_summary"]["max_bound_ratio"] == max(r["bound_ratio"] for r in rows)
+
+
+def test_optimal_tension_solves_the_stationarity_condition():
+    ocp = tm.tether_ocp(1.0, [1.0] * 4, [0.0] * 4, r_v=0.05, bound="dummy")
+    lam3 = np.array([-50.0, -3.0, 0.0, 2.5, 40.0])
+    T = optimal_tension(ocp, lam3)
+    assert np.all((T > 0) & (T < 10.0))
+    v = np.sqrt(T * (10.0 - T))
+    g = (T - 3.0) - lam3 + 0.05 * (2 * T - 10.0) / (2 * v)
+    # bisection to T_max 2^-60; g' is at least R = 1 so |g| is of that order or rounding
+    np.testing.assert_allclose(g, 0.0, atol=1e-9)
+    fb = tm.tether_ocp(1.0, [1.0] * 4, [0.0] * 4)
+    np.testing.assert_allclose(optimal_tension(fb, [-10.0, 0.0, 40.0]), [0.0, 3.0, 10.0])
+    assert fb.dummy_cost(2.0) == 0.0
+
+
+def test_bounded_bvp_tends_to_unbounded_as_the_dummy_weight_vanishes():
+    x0 = np.array([1.0, 0, 0, 0])
+    free = open_loop_optimum_bvp(tm.tether_ocp(0.8, [10.0] * 4, [1.0] * 4), x0, 2.0)
+    tiny_ocp = tm.tether_ocp(0.8, [10.0] * 4, [1.0] * 4, r_v=1e-7, bound="dummy")
+    tiny = open_loop_optimum_bvp(tiny_ocp, x0, 2.0, bound=True)
+    assert free["success"] and tiny["success"]
+    # the dummy term changes the tension by ~r_v and the cost by ~r_v * int v (v <= 5)
+    assert tiny["physical_cost"] == pytest.approx(free["cost"], abs=1e-5)
+    np.testing.assert_allclose(tiny["x_final"], free["x_final"], atol=1e-5)
+
+
+@pytest.mark.slow
+def test_fixed_final_time_feedback_converges_to_the_optimum(tether_cfg):
+    r = fixed_final_time_study({"start": 1.0, "target": 0.8}, tether_cfg, 1.0, [10, 20, 40])
+    # Euler over the horizon: cost error O(N^-2) (stationary at the optimum), state O(1/N);
+    # measured slopes -2.06 and -1.08 on this short manoeuvre
+    assert r["cost_error_slope"] == pytest.approx(-2.0, abs=0.3)
+    assert r["state_error_slope"] == pytest.approx(-1.0, abs=0.2)
+    errs = [abs(row["rel_cost_error"]) for row in r["rows"]]
+    assert errs == sorted(errs, reverse=True) and errs[-1] < 1e-3  # measured 2.5e-4
+    # no admissible input beats the continuous optimum (quadrature error O(dt^2) ~ 1e-6)
+    assert r["min_rel_cost_error"] > -1e-5
+    assert r["bvp"]["cost_check_diff"] < 1e-8
+
+
+def test_physics_table_checks_the_generated_dynamics():
+    from gncrepro.studies.tether import physics_checks
+
+    p = physics_checks()
+    assert p["equilibrium_residual_max"] < 1e-14 and p["eigenvalue_error_max"] < 1e-12
+    assert p["generated_dynamics_error_max"] < 1e-13  # sympy -> lambdify vs hand-written

@@ -66,6 +66,9 @@ def project(root, tmp_path_factory):
         cfg["tether"]["orbits"] = 0.5
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
         cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
+        cfg["tether"]["kmax_sweep"] = [10]
+        cfg["rhc_lq"] = {"run": {"N": 20, "horizon": 2.0, "dt": 0.01, "t_final": 1.0, "kmax": 5},
+                         "limit": [[10, 1.0], [40, 2.0], [160, 4.0]]}  # fmt: skip
 
     _edit_config(dst, small)
     return dst
@@ -79,6 +82,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
+    assert jobs["rhc_compile"] == 1 and jobs["rhc_lq_check"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (
