@@ -1,33 +1,40 @@
-"""Time per control update of the tether C/GMRES against CasADi + IPOPT (and CasADi's SQP).
+"""Time per control update of the library's compiled C/GMRES on the tether, against the numpy
+reference, CasADi + IPOPT and CasADi's SQP, and the compile time of a new problem.
 
 Run:  pip install -e ".[bench]" && OPENBLAS_NUM_THREADS=1 python benchmarks/bench_cgmres.py
-      [--orbits 3] [--N 10 20 50]
+      [--orbits 3] [--N 10 20 50] [--repeats 15]
 Writes benchmarks/results/cgmres.json.
 
 Every solver controls the same closed loop: the config's deployment (tension-deviation cost,
-config weights and receding horizon T(t) = T_f (1 - exp(-alpha t)), dt, RK4 plant), and solves
-the same discretised horizon (Euler over N steps, the config's tension bound: for ``"fb"``,
-the exact bounds 0 <= That <= T_max, which IPOPT and SQP take as variable bounds; for
-``"dummy"``, also the dummy input's ``-r_v v``, ``v = sqrt(That (T_max - That))``).  The plant
-saturates every command at zero.  Per update:
+config weights, receding horizon grown as T(t) = T_f (1 - exp(-alpha t)) from the solution at
+T = 0, as the specialised kernel it replaces was measured; dt, RK4 plant saturating at zero),
+and solves the same discretised horizon (Euler over N steps, the tension bound
+0 <= That <= T_max: Fischer-Burmeister for C/GMRES, variable bounds for IPOPT and SQP).  Per
+update:
 
-* ``numba``: the compiled C/GMRES (k = 5 GMRES iterations), timed inside the compiled loop
-  (total loop time / updates, median of 5 whole runs; the RK4 plant step, ~0.1 us, included)
-  and per call from Python (median of repeated calls at a mid-run state);
-* ``numpy``: the generic reference solver, per call;
+* ``compiled``: the generic kernel generated for the tether (``gncrepro.rhc``, k = 5 GMRES
+  iterations), timed inside its compiled closed loop (total loop time / updates, median of
+  ``--repeats`` whole runs; the RK4 plant step included) and per call from Python
+  (``CompiledCGMRES.update``, median of repeated timings at the state one orbit in);
+* ``numpy``: the numpy reference, per call;
 * ``ipopt``: CasADi + IPOPT, single shooting over the same N inputs, warm-started from the
   previous update's solution and multipliers, tolerance 1e-8; each solve timed
-  (``perf_counter`` around the call; median over the run);
+  (``perf_counter`` around the call; median over the run), run as the law of
+  :func:`gncrepro.rhc.simulate.simulate_law` on the same plant;
 * ``sqp``: CasADi's ``sqpmethod`` with its ``qrqp`` QP solver, warm-started likewise.
 
-The closed-loop cost of each run is computed by the same routine
-(:func:`gncrepro.studies.tether.closed_loop_cost`, without the dummy term).
+``specialised_before`` is the hand-written tether kernel this library replaced, measured by the
+same method before its removal (benchmarks/results/cgmres_specialised_before.json).
+``compile`` times a new problem (the tether, both bound treatments) in fresh processes: cold
+(an empty cache directory) and cached (the same directory again).
 """
 
 import argparse
 import json
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -38,91 +45,88 @@ from _machine import machine, median_time  # noqa: E402
 
 from gncrepro.config import load_config  # noqa: E402
 from gncrepro.models import tether as tm  # noqa: E402
-from gncrepro.rhc.tether_jit import simulate  # noqa: E402
-from gncrepro.studies.tether import (  # noqa: E402
-    closed_loop_cost,
-    make_solver,
-    rk4_step,
-    tether_problem,
-)
+from gncrepro.rhc import InputPlant, closed_loop_cost, make_solver, start_solver  # noqa: E402
+from gncrepro.rhc.simulate import ClosedLoopRun, simulate_law  # noqa: E402
+from gncrepro.studies.tether import solver_settings, tether_problem  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+PLANT = InputPlant(low=0.0)
 
 
-def _solver(ocp, cfg, N, backend):
-    return make_solver(
-        ocp, N, cfg["horizon"], "receding", cfg["alpha"], cfg["kmax"],
-        cfg["zeta_factor"] / cfg["dt"], backend,
-    )  # fmt: skip
+def _run(solver, ocp, x0, n, dt):
+    """One compiled closed loop of ``n`` updates from the solver's current ``U``."""
+    X = np.empty((n + 1, ocp.nx))
+    X[0] = x0
+    Uc, NF = np.empty((n, ocp.nu)), np.empty(n)
+    t0 = time.perf_counter()
+    bad = solver.closed_loop(X, Uc, NF, 0, n, dt, PLANT.limits(ocp.nu))
+    elapsed = time.perf_counter() - t0
+    assert bad < 0, "diverged"
+    run = ClosedLoopRun(t=dt * np.arange(n + 1), x=X, u=Uc, residual_norm=NF,
+                        start_residual_norm=0.0)  # fmt: skip
+    return elapsed / n, run
 
 
-def bench_cgmres(ocp, cfg, N, x0, t_final, backend):
+def bench_cgmres(ocp, cfg, N, x0, n, backend, repeats):
     dt = cfg["dt"]
-    s = _solver(ocp, cfg, N, backend)
-    s.initialise(x0, 0.0, ocp.initial_guess(tm.equilibrium_tension(x0[0])))
+    st = solver_settings(cfg, "grow", N=N)
+    s = make_solver(ocp, st, backend)
+    start_solver(s, x0, [tm.equilibrium_tension(x0[0])], "newton")
     U0, Ud0 = s.U.copy(), s.Udot.copy()
-    n = int(round(t_final / dt))
+    out = {}
     if backend == "numba":
         runs = []
-        for _ in range(5):
-            s.U[:], s.Udot[:] = U0, Ud0
-            t0 = time.perf_counter()
-            _, X, T, NF = simulate(s, x0, t_final, dt, chunks=1)
-            runs.append((time.perf_counter() - t0) / n)
-        in_loop = statistics.median(runs)
-    else:
-        t0 = time.perf_counter()
-        X = np.empty((n + 1, 4))
-        X[0] = x0
-        T = np.empty(n)
-        for k in range(n):
-            u, _ = s.update(X[k], k * dt, dt)
-            T[k] = u[0]
-            X[k + 1] = rk4_step(X[k], max(T[k], 0.0), dt)  # as the compiled loop
-        in_loop = (time.perf_counter() - t0) / n
-    # per Python call, at the state and solution one orbit into the run
+        for _ in range(repeats):
+            s.U, s.Udot = U0.copy(), Ud0.copy()
+            per, run = _run(s, ocp, x0, n, dt)
+            runs.append(per)
+        out["per_update_in_loop_s"] = statistics.median(runs)
+        out["in_loop_runs"] = repeats
+    else:  # the reference is too slow for whole runs: replay the compiled run's states
+        s2 = make_solver(ocp, st)
+        s2.U, s2.Udot = U0.copy(), Ud0.copy()
+        _, run = _run(s2, ocp, x0, n, dt)
     k_mid = min(int(round(tm.ORBIT / dt)), n - 1)
-    s2 = _solver(ocp, cfg, N, backend)
-    s2.initialise(x0, 0.0, ocp.initial_guess(tm.equilibrium_tension(x0[0])))
+    s.U, s.Udot = U0.copy(), Ud0.copy()
     for k in range(k_mid):  # replay to the mid-run solution
-        s2.update(X[k], k * dt, dt)
-    Um, Udm, xm, tm_ = s2.U.copy(), s2.Udot.copy(), X[k_mid].copy(), k_mid * dt
+        s.update(run.x[k], k * dt, dt)
+    Um, Udm, xm, tmid = s.U.copy(), s.Udot.copy(), run.x[k_mid].copy(), k_mid * dt
 
     def one():
-        s2.U[:] = Um
-        s2.Udot[:] = Udm
-        s2.update(xm, tm_, dt)
+        s.U[:] = Um
+        s.Udot[:] = Udm
+        s.update(xm, tmid, dt)
 
-    per_call = median_time(one, repeat=7, min_total=0.05)
-    return {
-        "per_update_in_loop_s": in_loop,
-        "per_update_call_s": per_call,
-        "closed_loop_cost": closed_loop_cost(ocp, X, np.maximum(T, 0.0), dt),
-        "final_length_error": float(abs(X[-1, 0] - ocp.x_target[0])),
-        "min_tension": float(T.min()),
-    }
+    reps = 5 if backend == "numba" else 1
+    out["per_update_call_s"] = statistics.median(
+        median_time(one, repeat=7, min_total=0.05) for _ in range(reps)
+    )
+    out.update(
+        closed_loop_cost=closed_loop_cost(ocp, run, PLANT),
+        final_length_error=float(abs(run.x[-1, 0] - ocp.params["x_f0"])),
+        min_tension=float(run.u.min()),
+    )
+    return out
 
 
 def casadi_solver(ocp, N, method):
     """NLP of the discretised horizon: unknowns the N tensions, parameters ``[x0, T]``."""
     import casadi as ca
 
+    p_ = ocp.params
+    xf = [p_[f"x_f{i}"] for i in range(4)]
+    Q = [p_[f"Q{i}"] for i in range(4)]
+    S = [p_[f"S_f{i}"] for i in range(4)]
     u = ca.SX.sym("u", N)
     p = ca.SX.sym("p", 5)
     x = p[:4]
-    T = p[4]
-    dtau = T / N
-    xf = ocp.x_target
+    dtau = p[4] / N
     J = 0
     for i in range(N):
         lam, th, dlam, dth = x[0], x[1], x[2], x[3]
         e = x - xf
-        J += dtau * (
-            0.5 * ocp.R * (u[i] - ocp.T_ref) ** 2
-            + 0.5 * sum(ocp.Q[j] * e[j] ** 2 for j in range(4))
-        )
-        if ocp.bound == "dummy":  # the dummy input eliminated: its cost -r_v v
-            J -= dtau * ocp.r_v * ca.sqrt(u[i] * (ocp.T_max - u[i]))
+        J += dtau * (0.5 * p_["R"] * (u[i] - p_["T_ref"]) ** 2
+                     + 0.5 * sum(Q[j] * e[j] ** 2 for j in range(4)))  # fmt: skip
         f = ca.vertcat(
             dlam,
             dth,
@@ -130,131 +134,147 @@ def casadi_solver(ocp, N, method):
             -2 * (dlam / lam) * (dth + 1) - 3 * ca.sin(th) * ca.cos(th),
         )
         x = x + dtau * f
-    e = x - xf
-    phi = 0.5 * sum(ocp.S_f[j] * e[j] ** 2 for j in range(4))
-    e0 = p[:4] - xf
-    phi0 = 0.5 * sum(ocp.S_f[j] * e0[j] ** 2 for j in range(4))
+    e, e0 = x - xf, p[:4] - xf
+    phi = 0.5 * sum(S[j] * e[j] ** 2 for j in range(4))
+    phi0 = 0.5 * sum(S[j] * e0[j] ** 2 for j in range(4))
     # (J + phi - phi(x0)) / dtau: the same minimiser for dtau > 0, and well scaled as the
     # receding horizon grows from zero (C/GMRES's stationarity conditions are scaled alike)
-    obj = (J + phi - phi0) / dtau
-    nlp = {"x": u, "p": p, "f": obj}
+    nlp = {"x": u, "p": p, "f": (J + phi - phi0) / dtau}
     if method == "ipopt":
         opts = {
-            "print_time": False,
-            "ipopt.print_level": 0,
-            "ipopt.sb": "yes",
-            "ipopt.tol": 1e-8,
-            "ipopt.warm_start_init_point": "yes",
-            "ipopt.warm_start_bound_push": 1e-9,
-            "ipopt.warm_start_mult_bound_push": 1e-9,
-            "ipopt.mu_init": 1e-6,
-        }
+            "print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.tol": 1e-8,
+            "ipopt.warm_start_init_point": "yes", "ipopt.warm_start_bound_push": 1e-9,
+            "ipopt.warm_start_mult_bound_push": 1e-9, "ipopt.mu_init": 1e-6,
+        }  # fmt: skip
         return ca.nlpsol("ipopt", "ipopt", nlp, opts)
     opts = {
-        "print_time": False,
-        "print_header": False,
-        "print_iteration": False,
-        "print_status": False,
-        "qpsol": "qrqp",
+        "print_time": False, "print_header": False, "print_iteration": False,
+        "print_status": False, "qpsol": "qrqp",
         "qpsol_options": {"print_iter": False, "print_header": False, "error_on_fail": False},
-        "error_on_fail": False,
-        "tol_pr": 1e-8,
-        "tol_du": 1e-8,
-    }
+        "error_on_fail": False, "tol_pr": 1e-8, "tol_du": 1e-8,
+    }  # fmt: skip
     return ca.nlpsol("sqp", "sqpmethod", nlp, opts)
 
 
-def bench_casadi(ocp, cfg, N, x0, t_final, method):
+def bench_casadi(ocp, cfg, N, x0, n, method):
     dt = cfg["dt"]
     solver = casadi_solver(ocp, N, method)
-    n = int(round(t_final / dt))
-    X = np.empty((n + 1, 4))
-    X[0] = x0
-    T = np.empty(n)
     times = []
-    fails = 0
-    w = np.full(N, tm.equilibrium_tension(x0[0]))
-    lam_x = np.zeros(N)
-    # exact bounds for "fb"; for the dummy input's sqrt, a hair inside them
-    eps = 0.0 if ocp.bound == "fb" else 1e-6 * ocp.T_max
-    for k in range(n):
+    state = {"w": np.full(N, tm.equilibrium_tension(x0[0])), "lam": np.zeros(N), "fails": 0}
+    T_max = ocp.params["T_max"]
+
+    def law(k, x):
         Th = max(cfg["horizon"] * (1 - np.exp(-cfg["alpha"] * k * dt)), 1e-9)
         t0 = time.perf_counter()
-        sol = solver(x0=w, p=np.r_[X[k], Th], lbx=eps, ubx=ocp.T_max - eps, lam_x0=lam_x)
+        sol = solver(x0=state["w"], p=np.r_[x, Th], lbx=0.0, ubx=T_max, lam_x0=state["lam"])
         times.append(time.perf_counter() - t0)
-        if not solver.stats()["success"]:
-            fails += 1
-        w = np.asarray(sol["x"]).ravel()
-        lam_x = np.asarray(sol["lam_x"]).ravel()
-        T[k] = w[0]
-        X[k + 1] = rk4_step(X[k], max(T[k], 0.0), dt)
+        state["fails"] += not solver.stats()["success"]
+        state["w"] = np.asarray(sol["x"]).ravel()
+        state["lam"] = np.asarray(sol["lam_x"]).ravel()
+        return state["w"][:1]
+
+    run = simulate_law(law, ocp, x0, n * dt, dt, plant=PLANT)
     return {
         "per_update_median_s": statistics.median(times),
         "per_update_p90_s": float(np.percentile(times, 90)),
-        "failed_solves": fails,
+        "failed_solves": state["fails"],
         "updates": n,
-        "closed_loop_cost": closed_loop_cost(ocp, X, T, dt),
-        "final_length_error": float(abs(X[-1, 0] - ocp.x_target[0])),
-        "min_tension": float(T.min()),
+        "closed_loop_cost": closed_loop_cost(ocp, run, PLANT),
+        "final_length_error": float(abs(run.x[-1, 0] - ocp.params["x_f0"])),
+        "min_tension": float(run.u.min()),
     }
+
+
+_COMPILE = """
+import sys, time
+t0 = time.perf_counter()
+from gncrepro.models.tether import tether_ocp
+from gncrepro.studies import tether as st
+import gncrepro.rhc.codegen as cg
+t1 = time.perf_counter()
+import os
+os.environ["GNCREPRO_CACHE_DIR"] = sys.argv[1]
+st.compile_problems()
+t2 = time.perf_counter()
+print(t1 - t0, t2 - t1)
+"""
+
+
+def bench_compile() -> dict:
+    """Import, then generate + compile (or load) both tether problems, in fresh processes."""
+    out = {}
+    with tempfile.TemporaryDirectory() as d:
+        for name in ("cold", "cached"):
+            r = subprocess.run([sys.executable, "-c", _COMPILE, d], capture_output=True,
+                               text=True, check=True)  # fmt: skip
+            imp, comp = map(float, r.stdout.split())
+            out[name] = {"import_s": imp, "two_problems_s": comp}
+    return out
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--orbits", type=float, default=None, help="run length (default: config)")
     ap.add_argument("--N", type=int, nargs="+", default=[10, 20, 50])
+    ap.add_argument("--repeats", type=int, default=15, help="whole compiled runs per N")
+    ap.add_argument("--no-casadi", action="store_true", help="skip IPOPT and SQP")
     args = ap.parse_args()
     cfg = load_config(ROOT / "config" / "config.yaml")["tether"]
     ocp = tether_problem(cfg["deployment"], cfg)
     x0 = np.array([cfg["deployment"]["start"], 0.0, 0.0, 0.0])
-    t_final = (args.orbits or cfg["orbits"]) * tm.ORBIT
-    # compile (or load the cache) outside the timings
-    warm = _solver(ocp, cfg, 5, "numba")
-    warm.initialise(x0, 0.0, ocp.initial_guess(0.6))
-    simulate(warm, x0, 0.05, cfg["dt"], chunks=1)
+    n = int(round((args.orbits or cfg["orbits"]) * tm.ORBIT / cfg["dt"]))
+    before = json.loads((ROOT / "benchmarks/results/cgmres_specialised_before.json").read_text())
+    old = {r["N"]: r for r in before["rows"]}
+    compile_times = bench_compile()
+    print("compile", compile_times, flush=True)
     rows = []
     for N in args.N:
         row = {"N": N, "kmax": cfg["kmax"]}
         for backend in ("numba", "numpy"):
-            row[backend] = bench_cgmres(ocp, cfg, N, x0, t_final, backend)
+            row[backend] = bench_cgmres(ocp, cfg, N, x0, n, backend, args.repeats)
             print(N, backend, row[backend], flush=True)
-        for method in ("ipopt", "sqp"):
+        if N in old:
+            row["specialised_before"] = {k: old[N][k] for k in
+                                         ("per_update_in_loop_s", "per_update_call_s")}  # fmt: skip
+            row["in_loop_ratio_to_specialised"] = (
+                row["numba"]["per_update_in_loop_s"] / old[N]["per_update_in_loop_s"]
+            )
+            row["call_ratio_to_specialised"] = (
+                row["numba"]["per_update_call_s"] / old[N]["per_update_call_s"]
+            )
+        for method in () if args.no_casadi else ("ipopt", "sqp"):
             try:
-                row[method] = bench_casadi(ocp, cfg, N, x0, t_final, method)
+                r = bench_casadi(ocp, cfg, N, x0, n, method)
             except Exception as exc:  # record, do not hide, a solver that cannot run
-                row[method] = {"error": f"{type(exc).__name__}: {exc}"}
-            print(N, method, row[method], flush=True)
-        nb = row["numba"]
-        for method in ("ipopt", "sqp"):
-            r = row[method]
+                r = {"error": f"{type(exc).__name__}: {exc}"}
             if "error" not in r:
-                r["speedup_vs_numba"] = r["per_update_median_s"] / nb["per_update_in_loop_s"]
-                r["speedup_vs_numba_call"] = r["per_update_median_s"] / nb["per_update_call_s"]
-                r["cost_rel_diff_numba"] = (nb["closed_loop_cost"] - r["closed_loop_cost"]) / r[
+                nb = row["numba"]
+                r["speedup_vs_compiled"] = r["per_update_median_s"] / nb["per_update_in_loop_s"]
+                r["speedup_vs_compiled_call"] = r["per_update_median_s"] / nb["per_update_call_s"]
+                r["cost_rel_diff_compiled"] = (nb["closed_loop_cost"] - r["closed_loop_cost"]) / r[
                     "closed_loop_cost"
                 ]
+            row[method] = r
+            print(N, method, r, flush=True)
         rows.append(row)
-    # Where the closed-loop cost gap comes from: more GMRES iterations per update (N = 20)
     sweep = []
-    ipopt20 = next((r["ipopt"] for r in rows if r["N"] == 20 and "error" not in r["ipopt"]), None)
     for k in (5, 10, 20, 60):
-        c = {**cfg, "kmax": k}
-        r = {"kmax": k, "numba": bench_cgmres(ocp, c, 20, x0, t_final, "numba")}
-        if ipopt20 is not None:
-            r["cost_rel_diff_ipopt"] = (
-                r["numba"]["closed_loop_cost"] - ipopt20["closed_loop_cost"]
-            ) / ipopt20["closed_loop_cost"]
+        r = {"kmax": k, "numba": bench_cgmres(ocp, {**cfg, "kmax": k}, 20, x0, n, "numba", 5)}
         print("kmax sweep", r, flush=True)
         sweep.append(r)
-    import casadi
-
     out = {
         "machine": machine(),
-        "casadi": casadi.__version__,
-        "case": {"deployment": cfg["deployment"], "orbits": t_final / tm.ORBIT, "dt": cfg["dt"]},
+        "loaded": "see the closing note: the machine was shared with other sessions",
+        "case": {"deployment": cfg["deployment"], "orbits": n * cfg["dt"] / tm.ORBIT,
+                 "dt": cfg["dt"], "start": "grow (as the specialised kernel was measured)"},
+        "compile": compile_times,
         "rows": rows,
         "kmax_sweep_N20": sweep,
-    }
+    }  # fmt: skip
+    if not args.no_casadi:
+        import casadi
+
+        out["casadi"] = casadi.__version__
     dst = ROOT / "benchmarks" / "results" / "cgmres.json"
     dst.write_text(json.dumps(out, indent=2) + "\n")
     print(f"wrote {dst}")

@@ -238,3 +238,33 @@ def test_bad_config_stops_before_any_job_and_keeps_results(project):
 def test_lint_is_clean(project):
     proc = _snakemake(project, "--lint", check=False)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_kernel_template_edit_reruns_every_compiled_job(project):
+    # the generated problem modules are built from rhc/kernel.py (read by rhc/codegen.py): the
+    # rules list it among their inputs, so an edit reruns the compile job and every job that
+    # runs C/GMRES, and nothing else
+    mod = project / "src" / "gncrepro" / "rhc" / "kernel.py"
+    good = mod.read_text()
+    try:
+        mod.write_text(good + "\n# edited by the test\n")
+        jobs = _planned_jobs(project)
+    finally:
+        mod.write_text(good)
+    assert jobs == {
+        "rhc_compile": 1,
+        "rhc_lq_check": 1,
+        "tether_run": 4,
+        "tether_feedback": 1,
+        "tether_sensitivity": 1,
+        "tether_fixed_final_time": 1,
+        "tether_physics": 1,
+        "plot_tether": 1,
+        "plot_tether_feedback": 1,
+        "plot_tether_sensitivity": 1,
+        "plot_tether_fixed_final_time": 1,
+        "check": 1,
+        "report": 1,
+        "all": 1,
+    }
+    assert _planned_jobs(project) == {}  # restored: checksums match again

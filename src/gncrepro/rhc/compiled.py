@@ -26,49 +26,82 @@ class CompiledCGMRES(CGMRES):
 
     Same parameters, attributes and results as :class:`CGMRES` (to rounding).  The parameter
     values are copied when the solver is built: build a new solver after
-    :meth:`OCP.with_params`.
+    :meth:`OCP.with_params`.  ``U`` and ``Udot`` live in the kernel's memory
+    (:mod:`gncrepro.rhc.kernel`); assigning them copies into it.
     """
 
     def __init__(self, problem, settings: CGMRESSettings):
-        super().__init__(problem, settings)
-        self.mod = problem.compiled
+        mod = problem.compiled
         s = settings
-        self.cfg = np.array(
-            [
-                0.0 if s.mode == "receding" else 1.0,
-                s.horizon, s.alpha, s.zeta, s.fd_step, s.kmax, s.f_bound, s.N,
-                max(s.kmax, KRYLOV_CAP),
-            ],
-            dtype=float,
-        )  # fmt: skip
-        self.p = np.ascontiguousarray(problem.p, dtype=float)
-        self.ws = np.zeros(self.mod.workspace_size(self.N, max(s.kmax, KRYLOV_CAP)))
+        kcap = max(s.kmax, KRYLOV_CAP)
+        n = s.N * problem.nw
+        p = np.asarray(problem.p, dtype=float)
+        self.mem = np.zeros(mod.memory_size(s.N, kcap))
+        cfg = [0.0 if s.mode == "receding" else 1.0, s.horizon, s.alpha, s.zeta, s.fd_step,
+               s.kmax, s.f_bound, s.N, kcap]  # fmt: skip
+        self.mem[:9] = cfg
+        self.mem[9 : 9 + p.size] = p
+        o = 9 + p.size
+        self._Uv = self.mem[o : o + n]
+        self._Udv = self.mem[o + n : o + 2 * n]
+        self.V = np.zeros((min(kcap, n) + 1, n))  # the Krylov basis
+        self.aux = np.zeros((2, n))
+        self.mod = mod
+        self.kcap = kcap
         self._nu = problem.nu
+        self._bound = float(s.f_bound)
+        self._update = mod.update  # the per-call path: few lookups, few arguments
+        super().__init__(problem, settings)
+
+    @property
+    def U(self):
+        return self._Uv
+
+    @U.setter
+    def U(self, value):
+        self._Uv[:] = value
+
+    @property
+    def Udot(self):
+        return self._Udv
+
+    @Udot.setter
+    def Udot(self, value):
+        self._Udv[:] = value
 
     def residual_T(self, U, x, T):
-        F = np.empty(self.N * self.problem.nw)
-        self.mod.residual_into(
-            np.ascontiguousarray(U, dtype=float), np.ascontiguousarray(x, dtype=float),
-            float(T), self.N, self.p, self.ws, int(self.cfg[8]), F,
-        )  # fmt: skip
+        F = np.empty(self._Uv.size)
+        self.mod.residual_into(self.mem, np.ascontiguousarray(U, dtype=float),
+                               np.ascontiguousarray(x, dtype=float), float(T), F)  # fmt: skip
         return F
 
     def update(self, x, t, dt):
-        u_now = self.U[: self._nu].copy()
-        nf = self.mod.update(self.U, self.Udot, x, t, dt, self.p, self.cfg, self.ws)
-        if not nf <= self.cfg[6]:
-            raise CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self.cfg[6]:.1e})")
+        u_now = self._Uv[: self._nu].copy()
+        nf = self._update(self.mem, self.V, self.aux, x, t, dt)
+        if not nf <= self._bound:
+            raise CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self._bound:.1e})")
         return u_now, nf
 
+    update.__doc__ = CGMRES.update.__doc__
+
+    def closed_loop(self, X, Ucmd, NF, k0: int, k1: int, dt: float, limits) -> int:
+        """Updates ``k0 .. k1 - 1`` of a closed loop inside the compiled kernel: ``Ucmd[k]``
+        the commanded first input, ``NF[k]`` ``||F||``, ``X[k + 1]`` by RK4 of the problem's
+        ``f`` with the input ``clip(limits[0] u, limits[1 + 2 j], limits[2 + 2 j])`` held
+        (:meth:`gncrepro.rhc.simulate.InputPlant.limits`).  Returns the first step whose
+        ``||F||`` is NaN or above the bound (``-1``: none)."""
+        return int(self.mod.closed_loop(self.mem, self.V, self.aux, X, Ucmd, NF, int(k0),
+                                        int(k1), float(dt), limits))  # fmt: skip
+
     def continuation_in_horizon(self, x, T_target, w_guess, steps=200, inner=60):
-        if inner > self.cfg[8]:
+        if inner > self.kcap:
             return super().continuation_in_horizon(x, T_target, w_guess, steps, inner)
         x = np.ascontiguousarray(x, dtype=float)
         guess = np.tile(np.asarray(w_guess, dtype=float), self.N)
         U, _ = self.newton(x, 1e-12, guess)
         U = np.ascontiguousarray(U)
-        self.mod.continuation(U, x, float(T_target), int(steps), int(inner), self.p, self.cfg,
-                              self.ws)  # fmt: skip
+        self.mod.continuation(self.mem, self.V, self.aux, U, x, float(T_target), int(steps),
+                              int(inner))  # fmt: skip
         self.U = U
         self.Udot = np.zeros_like(U)
         return float(np.linalg.norm(self.residual_T(U, x, T_target)))

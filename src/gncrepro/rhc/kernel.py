@@ -13,10 +13,15 @@ docstring for the equations): Euler prediction over ``N`` steps, backward costat
 ``kmax`` GMRES iterations (modified Gram-Schmidt, Givens rotations) from the previous
 ``dU/dt``, and ``U <- U + dt dU/dt``.
 
-Arrays: ``U``, ``Udot`` (N NW,) the unknowns of all steps and their rate; ``p`` (NP,) the
-problem's parameters; ``cfg`` (9,) the settings ``[mode, T_f, alpha, zeta, h, kmax, f_bound,
-N, kcap]`` (mode 0: receding, 1: fixed final time; ``kcap >= kmax`` the Krylov dimension the
-workspace holds); ``ws`` one flat workspace of :func:`workspace_size` floats.
+The entry points take one float array ``mem`` holding, in order, the settings ``cfg`` (9,)
+``[mode, T_f, alpha, zeta, h, kmax, f_bound, N, kcap]`` (mode 0: receding, 1: fixed final
+time; ``kcap >= kmax`` the Krylov dimension the workspace holds), the parameters ``p`` (NP,),
+the unknowns ``U`` and their rate ``Udot`` (N NW each) and the workspace ``ws``
+(:func:`memory_size` floats in all), plus the Krylov basis ``V`` (kcap + 1, N NW) and a scratch
+``aux`` (2, N NW) as arrays of their own (the compiler then knows they do not overlap ``mem``):
+few arguments, so a call from Python is cheap.  Inside, every vector is addressed in its array
+by an offset (as C would use pointers): the loops make no views and touch no reference
+counts.
 """
 
 import math
@@ -32,80 +37,86 @@ NP = 0  # parameters
 PROJECT = False  # map dummy inputs and their multipliers to their minimising branch
 
 
-# Flat arrays addressed by offsets (no views): the state is x[xo : xo + NX], the step's
-# unknowns w[wo : wo + NW]; hw is written at hw[wo : wo + NW].
-def prob_f(x, xo, w, wo, p, out):  # out[:NX] = f(x, u; p), u = w[wo : wo + NU]
+# Flat arrays addressed by offsets: the state is x[xo : xo + NX], the step's unknowns
+# w[wo : wo + NW] (its inputs the first NU); states and costates travel as NX-tuples.
+def prob_load(x, xo):  # the tuple (x[xo], ..., x[xo + NX - 1])
     raise NotImplementedError
 
 
-def prob_hxu(x, xo, w, wo, lam, p, hx, hw):  # hx[:NX] = H_x, hw[wo : wo + NW] = H_w rows
+def prob_store(xt, out, oo):  # out[oo : oo + NX] = xt
     raise NotImplementedError
 
 
-def prob_phix(x, xo, p, out):  # out[:NX] = phi_x(x; p)
+def prob_f(x, xo, w, wo, p, out, oo):  # out[oo : oo + NX] = f(x, u; p)
     raise NotImplementedError
 
 
-def prob_project(U):  # in place, only if PROJECT
+def prob_euler(xt, w, wo, p, dtau):  # the tuple xt + dtau f(xt, u; p)
+    raise NotImplementedError
+
+
+def prob_costate(x, xo, w, wo, lt, p, dtau, hw, ho):
+    # hw[ho : ho + NW] = the stationarity rows H_w(x, w, lam); returns lam + dtau H_x(x, w, lam)
+    # for the costate tuple lt = lam
+    raise NotImplementedError
+
+
+def prob_phix(xt, p):  # the tuple phi_x(xt; p)
+    raise NotImplementedError
+
+
+def prob_project(U, uo, n):  # in place on U[uo : uo + n], only if PROJECT
     raise NotImplementedError
 
 
 # </problem>
 
 
-def workspace_size(N, kcap):
-    """Floats of the workspace for ``N`` steps and Krylov dimensions up to ``kcap`` (plain
-    Python: called once per solver)."""
+@njit(cache=True)
+def layout(N, kcap):
+    """Offsets in the workspace: states along the horizon, f, costate, H_x, xdot, x + h xdot,
+    an RK4 state and its four stages, F, F(x + h xdot), a residual, b, U + h v, the new dU/dt,
+    a plant input, the Krylov basis V, the Hessenberg matrix, Givens cosines and sines, the
+    rotated right-hand side, the small solution; the last entry is the size."""
     n = N * NW
     k = min(kcap, n)
-    return (N + 1) * NX + 6 * NX + 7 * n + (k + 1) * n + (k + 1) * k + 4 * k + 2
+    oxs = 0
+    ofv = oxs + (N + 1) * NX
+    olam = ofv + NX
+    ohx = olam + NX
+    oxdot = ohx + NX
+    oxh = oxdot + NX
+    oxt = oxh + NX
+    ok = oxt + NX
+    oF = ok + 4 * NX
+    oFxh = oF + n
+    oFt = oFxh + n
+    ob = oFt + n
+    oUh = ob + n
+    onew = oUh + n
+    ow = onew + n
+    oV = ow + NW
+    oH = oV + (k + 1) * n
+    ocs = oH + (k + 1) * k
+    osn = ocs + k
+    og = osn + k
+    oy = og + k + 1
+    end = oy + k + 1
+    return (oxs, ofv, olam, ohx, oxdot, oxh, oxt, ok, oF, oFxh, oFt, ob, oUh, onew, ow, oV, oH,
+            ocs, osn, og, oy, end)  # fmt: skip
+
+
+def memory_size(N, kcap):
+    """Floats of ``mem`` for ``N`` steps and Krylov dimensions up to ``kcap``."""
+    return 9 + NP + 2 * N * NW + int(layout.py_func(N, kcap)[-1])
 
 
 @njit(cache=True)
-def _views(ws, N, kmax):
-    n = N * NW
-    k = min(kmax, n)
-    o = 0
-    xs = ws[o : o + (N + 1) * NX]  # flat: state i at xs[i NX : (i + 1) NX]
-    o += (N + 1) * NX
-    fv = ws[o : o + NX]
-    o += NX
-    lam = ws[o : o + NX]
-    o += NX
-    hxv = ws[o : o + NX]
-    o += NX
-    xdot = ws[o : o + NX]
-    o += NX
-    xh = ws[o : o + NX]
-    o += NX
-    xt = ws[o : o + NX]
-    o += NX
-    F = ws[o : o + n]
-    o += n
-    Fxh = ws[o : o + n]
-    o += n
-    Ftmp = ws[o : o + n]
-    o += n
-    b = ws[o : o + n]
-    o += n
-    Uh = ws[o : o + n]
-    o += n
-    newdot = ws[o : o + n]
-    o += n
-    wbuf = ws[o : o + n]
-    o += n
-    V = ws[o : o + (k + 1) * n].reshape((k + 1, n))
-    o += (k + 1) * n
-    Hm = ws[o : o + (k + 1) * k].reshape((k + 1, k))
-    o += (k + 1) * k
-    cs = ws[o : o + k]
-    o += k
-    sn = ws[o : o + k]
-    o += k
-    g = ws[o : o + k + 1]
-    o += k + 1
-    y = ws[o : o + k + 1]
-    return xs, fv, lam, hxv, xdot, xh, xt, F, Fxh, Ftmp, b, Uh, newdot, wbuf, V, Hm, cs, sn, g, y
+def unpack(mem):
+    """Views ``(cfg, p, U, Udot, ws)`` of ``mem``."""
+    n = int(mem[7]) * NW
+    o = 9 + NP
+    return mem[:9], mem[9:o], mem[o : o + n], mem[o + n : o + 2 * n], mem[o + 2 * n :]
 
 
 @njit(cache=True)
@@ -120,193 +131,214 @@ def horizon_at(t, cfg):
 
 
 @njit(cache=True)
-def residual(U, x, T, N, p, xs, fv, lam, hxv, F):
-    """Stacked stationarity residual ``F`` (N NW,) into ``F`` for horizon length ``T``
-    (``xs`` flat, (N + 1) NX)."""
+def residual(U, uo, x, xo, T, N, p, ws, L, F, fo):
+    """Stacked stationarity residual ``F[fo : fo + N NW]`` of the unknowns ``U[uo : ...]`` at
+    the state ``x[xo : xo + NX]`` for horizon length ``T`` (``L``: :func:`layout`)."""
+    oxs = L[0]
     dtau = T / N
-    for j in range(NX):
-        xs[j] = x[j]
-    for i in range(N):
-        prob_f(xs, i * NX, U, i * NW, p, fv)
-        for j in range(NX):
-            xs[(i + 1) * NX + j] = xs[i * NX + j] + dtau * fv[j]
-    prob_phix(xs, N * NX, p, lam)
-    for i in range(N - 1, -1, -1):
-        prob_hxu(xs, i * NX, U, i * NW, lam, p, hxv, F)
-        for j in range(NX):
-            lam[j] += dtau * hxv[j]
+    xt = prob_load(x, xo)
+    prob_store(xt, ws, oxs)
+    for i in range(N):  # x_{i+1} = x_i + dtau f(x_i, u_i)
+        xt = prob_euler(xt, U, uo + i * NW, p, dtau)
+        prob_store(xt, ws, oxs + (i + 1) * NX)
+    lt = prob_phix(xt, p)  # lam_N = phi_x(x_N)
+    for i in range(N - 1, -1, -1):  # F_i = H_w(x_i, w_i, lam_{i+1}), lam_i = lam_{i+1} + dtau H_x
+        lt = prob_costate(ws, oxs + i * NX, U, uo + i * NW, lt, p, dtau, F, fo + i * NW)
 
 
 @njit(cache=True)
-def residual_into(U, x, T, N, p, ws, kcap, F):
-    """:func:`residual` with the workspace of :func:`workspace_size`, result in ``F``."""
-    xs, fv, lam, hxv = _views(ws, N, kcap)[:4]
-    residual(U, x, T, N, p, xs, fv, lam, hxv, F)
+def residual_into(mem, U, x, T, F):
+    """:func:`residual` of ``U`` (any unknowns) at ``x`` into the array ``F`` (N NW,)."""
+    cfg, p, _, _, ws = unpack(mem)
+    N = int(cfg[7])
+    residual(U, 0, x, 0, T, N, p, ws, layout(N, int(cfg[8])), F, 0)
 
 
 @njit(cache=True)
-def _gmres(U, xh, Th, N, p, h, Fxh, b, x0, kmax, vw, out):
-    """``kmax`` GMRES iterations on ``A v = b``, ``A v = (F(U + h v, xh, Th) - Fxh) / h``,
-    from ``x0``; result in ``out``."""
-    xs, fv, lam, hxv = vw[0], vw[1], vw[2], vw[3]
-    Ftmp, Uh, V, Hm, cs, sn, g, y = vw[9], vw[11], vw[14], vw[15], vw[16], vw[17], vw[18], vw[19]
-    n = b.size
+def _matvec(U, ws, L, xh, xho, Th, N, p, h, src, Uh, Ft):
+    """``Ft = (F(U + h v, xh, Th) - F(U, xh, Th)) / h`` for ``v = src`` (``F(U, xh, Th)`` is at
+    ``ws[L[9] :]``; ``Uh`` is scratch)."""
+    n = N * NW
+    oFxh = L[9]
     for i in range(n):
-        Uh[i] = U[i] + h * x0[i]
-    residual(Uh, xh, Th, N, p, xs, fv, lam, hxv, Ftmp)
+        Uh[i] = U[i] + h * src[i]
+    residual(Uh, 0, xh, xho, Th, N, p, ws, L, Ft, 0)
+    ih = 1.0 / h
+    for i in range(n):
+        Ft[i] = (Ft[i] - ws[oFxh + i]) * ih
+
+
+@njit(cache=True)
+def _gmres(U, ws, V, aux, L, xh, xho, Th, N, p, h, x0, kmax):
+    """``kmax`` GMRES iterations (modified Gram-Schmidt, Givens rotations) on ``A v = b``
+    (``b`` at ``ws[L[11] :]``, ``A`` by :func:`_matvec`) from ``x0``; the result at
+    ``ws[L[13] :]``.  ``V`` (kcap + 1, n) holds the Krylov basis and ``aux`` (2, n) scratch:
+    arrays of their own, so the compiler knows they do not overlap the workspace."""
+    n = N * NW
+    ob, onew, oH, ocs, osn, og, oy = L[11], L[13], L[16], L[17], L[18], L[19], L[20]
+    Uh, Ft = aux[0], aux[1]
+    k = min(kmax, n)
+    _matvec(U, ws, L, xh, xho, Th, N, p, h, x0, Uh, Ft)
     beta = 0.0
     for i in range(n):
-        r = b[i] - (Ftmp[i] - Fxh[i]) / h
+        r = ws[ob + i] - Ft[i]
         V[0, i] = r
         beta += r * r
     beta = math.sqrt(beta)
     for i in range(n):
-        out[i] = x0[i]
+        ws[onew + i] = x0[i]
     if beta == 0.0:
         return
-    k = min(kmax, n)
+    ib = 1.0 / beta
     for i in range(n):
-        V[0, i] /= beta
+        V[0, i] *= ib
     for m in range(k + 1):
-        g[m] = 0.0
-    g[0] = beta
+        ws[og + m] = 0.0
+    ws[og] = beta
     used = k
     for j in range(k):
+        _matvec(U, ws, L, xh, xho, Th, N, p, h, V[j], Uh, Ft)
         for i in range(n):
-            Uh[i] = U[i] + h * V[j, i]
-        residual(Uh, xh, Th, N, p, xs, fv, lam, hxv, Ftmp)
-        w = V[j + 1]
-        for i in range(n):
-            w[i] = (Ftmp[i] - Fxh[i]) / h
+            V[j + 1, i] = Ft[i]
         for m in range(j + 1):
             hij = 0.0
             for i in range(n):
-                hij += w[i] * V[m, i]
-            Hm[m, j] = hij
+                hij += V[j + 1, i] * V[m, i]
+            ws[oH + m * k + j] = hij
             for i in range(n):
-                w[i] -= hij * V[m, i]
+                V[j + 1, i] -= hij * V[m, i]
         nw = 0.0
         for i in range(n):
-            nw += w[i] * w[i]
+            nw += V[j + 1, i] * V[j + 1, i]
         nw = math.sqrt(nw)
-        Hm[j + 1, j] = nw
+        ws[oH + (j + 1) * k + j] = nw
         for m in range(j):  # the previous rotations on column j, then a new one
-            tmp = cs[m] * Hm[m, j] + sn[m] * Hm[m + 1, j]
-            Hm[m + 1, j] = -sn[m] * Hm[m, j] + cs[m] * Hm[m + 1, j]
-            Hm[m, j] = tmp
-        den = math.sqrt(Hm[j, j] ** 2 + Hm[j + 1, j] ** 2)
+            a, b = ws[oH + m * k + j], ws[oH + (m + 1) * k + j]
+            ws[oH + m * k + j] = ws[ocs + m] * a + ws[osn + m] * b
+            ws[oH + (m + 1) * k + j] = -ws[osn + m] * a + ws[ocs + m] * b
+        a, b = ws[oH + j * k + j], ws[oH + (j + 1) * k + j]
+        den = math.sqrt(a * a + b * b)
         if den == 0.0:
             used = j
             break
-        cs[j] = Hm[j, j] / den
-        sn[j] = Hm[j + 1, j] / den
-        Hm[j, j] = den
-        Hm[j + 1, j] = 0.0
-        g[j + 1] = -sn[j] * g[j]
-        g[j] = cs[j] * g[j]
+        ws[ocs + j] = a / den
+        ws[osn + j] = b / den
+        ws[oH + j * k + j] = den
+        ws[oH + (j + 1) * k + j] = 0.0
+        ws[og + j + 1] = -ws[osn + j] * ws[og + j]
+        ws[og + j] = ws[ocs + j] * ws[og + j]
         if nw <= 1e-14 * beta:  # breakdown: the Krylov space holds the solution
             used = j + 1
             break
+        inw = 1.0 / nw
         for i in range(n):
-            w[i] /= nw
+            V[j + 1, i] *= inw
     for m in range(used - 1, -1, -1):  # back substitution
-        acc = g[m]
+        acc = ws[og + m]
         for q in range(m + 1, used):
-            acc -= Hm[m, q] * y[q]
-        y[m] = acc / Hm[m, m]
+            acc -= ws[oH + m * k + q] * ws[oy + q]
+        ws[oy + m] = acc / ws[oH + m * k + m]
     for m in range(used):
+        ym = ws[oy + m]
         for i in range(n):
-            out[i] += y[m] * V[m, i]
+            ws[onew + i] += ym * V[m, i]
 
 
 @njit(cache=True)
-def update(U, Udot, x, t, dt, p, cfg, ws):
-    """One real-time update in place (``U``, ``Udot``); returns ``||F||`` before it.  If that is
-    NaN or above ``cfg[6]`` nothing is changed (the caller raises)."""
+def _update(U, Udot, x, xo, t, dt, p, cfg, ws, V, aux, L):
     N = int(cfg[7])
-    kmax = int(cfg[5])
     h = cfg[4]
-    zeta = cfg[3]
-    vw = _views(ws, N, int(cfg[8]))
-    xs, fv, lam, hxv, xdot, xh = vw[0], vw[1], vw[2], vw[3], vw[4], vw[5]
-    F, Fxh, b, newdot = vw[7], vw[8], vw[10], vw[12]
-    n = U.size
+    oF, oFxh, ob, onew, oxdot, oxh = L[8], L[9], L[11], L[13], L[4], L[5]
+    n = N * NW
     T = horizon_at(t, cfg)
     Th = horizon_at(t + h, cfg)
-    prob_f(x, 0, U, 0, p, xdot)
+    prob_f(x, xo, U, 0, p, ws, oxdot)
     for j in range(NX):
-        xh[j] = x[j] + h * xdot[j]
-    residual(U, x, T, N, p, xs, fv, lam, hxv, F)
+        ws[oxh + j] = x[xo + j] + h * ws[oxdot + j]
+    residual(U, 0, x, xo, T, N, p, ws, L, ws, oF)
     nf = 0.0
     for i in range(n):
-        nf += F[i] * F[i]
+        nf += ws[oF + i] * ws[oF + i]
     nf = math.sqrt(nf)
     if not (nf <= cfg[6]):
         return nf
-    residual(U, xh, Th, N, p, xs, fv, lam, hxv, Fxh)
+    residual(U, 0, ws, oxh, Th, N, p, ws, L, ws, oFxh)
+    ih = 1.0 / h
+    c = ih - cfg[3]
     for i in range(n):
-        b[i] = (1.0 / h - zeta) * F[i] - Fxh[i] / h
-    _gmres(U, xh, Th, N, p, h, Fxh, b, Udot, kmax, vw, newdot)
+        ws[ob + i] = c * ws[oF + i] - ws[oFxh + i] * ih
+    _gmres(U, ws, V, aux, L, ws, oxh, Th, N, p, h, Udot, int(cfg[5]))
     for i in range(n):
-        Udot[i] = newdot[i]
-        U[i] += dt * newdot[i]
+        Udot[i] = ws[onew + i]
+        U[i] += dt * ws[onew + i]
     if PROJECT:
-        prob_project(U)
+        prob_project(U, 0, n)
     return nf
 
 
 @njit(cache=True)
-def plant_step(x, u, dt, p, plant, ws, N, kcap, out):
-    """Classical RK4 of the problem's own ``f`` over ``dt`` with the input held at
-    ``clip(plant[0] u, plant[1 + 2j], plant[2 + 2j])`` per input ``j``."""
-    vw = _views(ws, N, kcap)
-    k1, xt, wb = vw[1], vw[6], vw[13]
-    for j in range(NU):
-        wb[j] = min(max(plant[0] * u[j], plant[1 + 2 * j]), plant[2 + 2 * j])
-    k = np.empty((4, NX))
-    for j in range(NX):
-        xt[j] = x[j]
-    for s in range(4):
-        prob_f(xt, 0, wb, 0, p, k1)
-        for j in range(NX):
-            k[s, j] = k1[j]
-        c = dt if s == 2 else 0.5 * dt
-        if s < 3:
-            for j in range(NX):
-                xt[j] = x[j] + c * k1[j]
-    for j in range(NX):
-        out[j] = x[j] + dt / 6.0 * (k[0, j] + 2.0 * k[1, j] + 2.0 * k[2, j] + k[3, j])
+def update(mem, V, aux, x, t, dt):
+    """One real-time update in place (``U``, ``Udot`` in ``mem``) at the state ``x``; returns
+    ``||F||`` before it.  If that is NaN or above the bound nothing is changed (the caller
+    raises)."""
+    cfg, p, U, Udot, ws = unpack(mem)
+    return _update(U, Udot, x, 0, t, dt, p, cfg, ws, V, aux, layout(int(cfg[7]), int(cfg[8])))
 
 
 @njit(cache=True)
-def closed_loop(U, Udot, X, Ucmd, NF, k0, k1, dt, p, cfg, ws, plant):
-    """Closed loop from step ``k0`` to ``k1``: update, record the commanded first input
-    ``Ucmd[k]`` and ``||F||`` ``NF[k]``, then :func:`plant_step`.  Returns the first step whose
+def _plant_step(X, k, u, dt, p, plant, ws, L):
+    """``X[k + 1]`` from ``X[k]``: classical RK4 of the problem's own ``f`` over ``dt`` with
+    the input held at ``clip(plant[0] u_j, plant[1 + 2j], plant[2 + 2j])``."""
+    oxt, ok, ow = L[6], L[7], L[14]
+    for j in range(NW):
+        ws[ow + j] = 0.0
+    for j in range(NU):
+        ws[ow + j] = min(max(plant[0] * u[j], plant[1 + 2 * j]), plant[2 + 2 * j])
+    for j in range(NX):
+        ws[oxt + j] = X[k, j]
+    for s in range(4):
+        prob_f(ws, oxt, ws, ow, p, ws, ok + s * NX)
+        if s < 3:
+            c = dt if s == 2 else 0.5 * dt
+            for j in range(NX):
+                ws[oxt + j] = X[k, j] + c * ws[ok + s * NX + j]
+    for j in range(NX):
+        X[k + 1, j] = X[k, j] + dt / 6.0 * (
+            ws[ok + j] + 2.0 * ws[ok + NX + j] + 2.0 * ws[ok + 2 * NX + j] + ws[ok + 3 * NX + j]
+        )
+
+
+@njit(cache=True)
+def closed_loop(mem, V, aux, X, Ucmd, NF, k0, k1, dt, plant):
+    """Closed loop from step ``k0`` to ``k1``: record the commanded first input ``Ucmd[k]``,
+    update (``||F||`` into ``NF[k]``), then one plant step.  Returns the first step whose
     ``||F||`` is NaN or above the bound (``-1``: none)."""
-    N = int(cfg[7])
-    kcap = int(cfg[8])
+    cfg, p, U, Udot, ws = unpack(mem)
+    L = layout(int(cfg[7]), int(cfg[8]))
+    nx = X.shape[1]
+    Xf = X.reshape(X.shape[0] * nx)
     for k in range(k0, k1):
         for j in range(NU):
             Ucmd[k, j] = U[j]
-        nf = update(U, Udot, X[k], k * dt, dt, p, cfg, ws)
+        nf = _update(U, Udot, Xf, k * nx, k * dt, dt, p, cfg, ws, V, aux, L)
         NF[k] = nf
         if not (nf <= cfg[6]):
             return k
-        plant_step(X[k], Ucmd[k], dt, p, plant, ws, N, kcap, X[k + 1])
+        _plant_step(X, k, Ucmd[k], dt, p, plant, ws, L)
     return -1
 
 
 @njit(cache=True)
-def continuation(U, x, T_target, steps, inner, p, cfg, ws):
+def continuation(mem, V, aux, U, x, T_target, steps, inner):
     """Stabilized continuation in the horizon length at the frozen state ``x``, from
     ``T = 1e-12`` (``U`` solved there) to ``T_target`` in ``steps`` steps, ``dU/dT`` by
     ``inner`` GMRES iterations per step so that ``dF/dT = -(steps / T_target) F``; ``U`` in
     place (as :meth:`gncrepro.rhc.cgmres.CGMRES.continuation_in_horizon`)."""
+    cfg, p, _, _, ws = unpack(mem)
     N = int(cfg[7])
     h = cfg[4]
-    vw = _views(ws, N, int(cfg[8]))
-    xs, fv, lam, hxv = vw[0], vw[1], vw[2], vw[3]
-    F, Fh, b, newdot = vw[7], vw[8], vw[10], vw[12]
+    L = layout(N, int(cfg[8]))
+    oF, oFxh, ob, onew = L[8], L[9], L[11], L[13]
     n = U.size
     Udot = np.zeros(n)
     dT = T_target / steps
@@ -314,12 +346,12 @@ def continuation(U, x, T_target, steps, inner, p, cfg, ws):
     T = 1e-12
     k = min(inner, n, int(cfg[8]))
     for _ in range(steps):
-        residual(U, x, T, N, p, xs, fv, lam, hxv, F)
-        residual(U, x, T + h, N, p, xs, fv, lam, hxv, Fh)
+        residual(U, 0, x, 0, T, N, p, ws, L, ws, oF)
+        residual(U, 0, x, 0, T + h, N, p, ws, L, ws, oFxh)
         for i in range(n):
-            b[i] = -zT * F[i] - (Fh[i] - F[i]) / h
-        _gmres(U, x, T + h, N, p, h, Fh, b, Udot, k, vw, newdot)
+            ws[ob + i] = -zT * ws[oF + i] - (ws[oFxh + i] - ws[oF + i]) / h
+        _gmres(U, ws, V, aux, L, x, 0, T + h, N, p, h, Udot, k)
         for i in range(n):
-            Udot[i] = newdot[i]
-            U[i] += dT * newdot[i]
+            Udot[i] = ws[onew + i]
+            U[i] += dT * ws[onew + i]
         T += dT

@@ -298,10 +298,7 @@ def simulate(
         if k0 in snap:
             snaps.append((int(k0), X[k0].copy(), solver.U.copy()))
         if compiled:
-            bad = solver.mod.closed_loop(
-                solver.U, solver.Udot, X, Uc, NF, int(k0), int(k1), float(dt), solver.p,
-                solver.cfg, solver.ws, lim,
-            )  # fmt: skip
+            bad = solver.closed_loop(X, Uc, NF, k0, k1, dt, lim)
             if bad >= 0:
                 _diverged(NF[bad], bad * dt, settings.f_bound)
         else:
