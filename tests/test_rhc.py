@@ -263,3 +263,15 @@ def test_generated_module_is_written_once_and_reused(tmp_path):
                           text=True, env=env, check=True).stdout.strip()  # fmt: skip
     assert out1 == out2 and os.stat(out2).st_mtime_ns == stamp  # not rewritten: numba's cache holds
     assert not list(tmp_path.glob(".*.tmp"))  # no temporary file left behind
+
+
+def test_readme_notebook_example_runs(root):
+    text = (root / "README.md").read_text()
+    start = text.index("The receding-horizon library `gncrepro.rhc`, in a notebook.")
+    a = text.index("```python", start) + len("```python")
+    code = text[a : text.index("```", a)]
+    scope: dict = {}
+    exec(compile(code, "README.md", "exec"), scope)  # noqa: S102  (the README's own example)
+    assert scope["run"].x.shape == (1886, 4)
+    assert abs(scope["run"].x[-1, 0] - 1.0) < 1e-3  # the tether deployed (measured 6.5e-9)
+    assert max(r["bound_ratio"] for r in scope["rows"]) < 1.0
