@@ -82,7 +82,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
-    assert jobs["rhc_compile"] == 1 and jobs["rhc_lq_check"] == 1
+    assert jobs["rhc_compile"] == 2 and jobs["rhc_lq_check"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     for rule in (
@@ -252,7 +252,7 @@ def test_kernel_template_edit_reruns_every_compiled_job(project):
     finally:
         mod.write_text(good)
     assert jobs == {
-        "rhc_compile": 1,
+        "rhc_compile": 2,
         "rhc_lq_check": 1,
         "tether_run": 4,
         "tether_feedback": 1,

@@ -15,24 +15,33 @@ TETHER_SOLVER_CFG = {
 }
 
 
+# the compiled problems a rule needs: the config's bound treatment (and the other one for the
+# runs that compare both), one compile job per treatment so that the two compile in parallel
+TETHER_BOUND = config["tether"]["bound"]
+COMPILED = "results/cache/tether_{bound}.json"
+
+
 rule rhc_compile:
     input:
         code=code("rhc_compile.py"),
     output:
-        "results/cache/tether_problems.json",
+        COMPILED,
+    wildcard_constraints:
+        bound="fb|dummy",
+    priority: 10  # on the critical path of every C/GMRES job
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/tether/rhc_compile.log",
+        "results/logs/tether/rhc_compile_{bound}.log",
     benchmark:
-        "results/benchmarks/rhc_compile.tsv"
+        "results/benchmarks/rhc_compile/{bound}.tsv"
     script:
         "../scripts/rhc_compile.py"
 
 
 rule tether_run:
     input:
-        compiled=rules.rhc_compile.output[0],
+        compiled=expand(COMPILED, bound=["fb", "dummy"]),
         code=code("tether_run.py"),
     output:
         "results/tables/tether/{case}_{formulation}.json",
@@ -90,7 +99,7 @@ rule plot_tether:
 
 rule tether_feedback:
     input:
-        compiled=rules.rhc_compile.output[0],
+        compiled=COMPILED.format(bound=TETHER_BOUND),
         code=code("tether_feedback.py"),
     output:
         "results/tables/tether/feedback.json",
@@ -126,7 +135,7 @@ rule plot_tether_feedback:
 
 rule tether_sensitivity:
     input:
-        compiled=rules.rhc_compile.output[0],
+        compiled=COMPILED.format(bound=TETHER_BOUND),
         code=code("tether_sensitivity.py"),
     output:
         "results/tables/tether/sensitivity.json",
@@ -162,7 +171,7 @@ rule plot_tether_sensitivity:
 
 rule tether_fixed_final_time:
     input:
-        compiled=rules.rhc_compile.output[0],
+        compiled=COMPILED.format(bound=TETHER_BOUND),
         code=code("tether_fixed_final_time.py"),
     output:
         "results/tables/tether/fixed_final_time.json",

@@ -1,4 +1,4 @@
-"""Compile the tether's C/GMRES problems once, before the jobs that use them.
+"""Compile one of the tether's C/GMRES problems once, before the jobs that use it.
 
 Generates (or finds) each problem's module in the cache (GNCREPRO_CACHE_DIR, set by the
 tether rules to results/cache) and runs every compiled entry point once, so that numba writes
@@ -12,8 +12,8 @@ from gncrepro.joblog import job_log
 from gncrepro.studies.tether import compile_problems
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
-with job_log(sm.log[0], "rhc compile"):
+with job_log(sm.log[0], f"rhc compile {sm.wildcards.bound}"):
     t0 = time.perf_counter()
-    manifest = compile_problems()
+    manifest = compile_problems([sm.wildcards.bound])
     print(f"compiled or loaded {sorted(manifest)} in {time.perf_counter() - t0:.2f} s")
     write_json(sm.output[0], manifest)

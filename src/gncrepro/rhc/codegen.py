@@ -11,8 +11,9 @@ Where the cache lives: ``cache_dir`` if given, else the environment variable
 ``GNCREPRO_CACHE_DIR``, else ``$XDG_CACHE_HOME/gncrepro`` (``~/.cache/gncrepro``).  The
 pipeline sets ``GNCREPRO_CACHE_DIR`` to ``results/cache`` so a cold build in a fresh clone
 compiles each problem once (in one job, before the jobs that use it).  The module's name is a
-hash of its text, which is written once (atomically: a temporary file renamed into place) and
-never rewritten, so concurrent processes either find it complete or write identical bytes;
+hash of the problem's expressions, the generator and the kernel (:func:`problem_key`); its text
+is generated only when absent and written once (atomically: a temporary file renamed into
+place), never rewritten, so concurrent processes either find it complete or write identical bytes;
 numba keys its cache on the file, so an unchanged file keeps its machine code valid.
 """
 
@@ -30,7 +31,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from gncrepro.rhc import kernel
 
-__all__ = ["cache_dir", "compile_problem", "module_source"]
+__all__ = ["cache_dir", "compile_problem", "module_source", "problem_key"]
 
 #: Bumped when the generated text changes meaning (part of every module's hash).
 GENERATOR_VERSION = 4
@@ -172,20 +173,30 @@ def module_source(spec) -> str:
     return "\n".join(parts) + "\n\n" + body.lstrip("\n")
 
 
+def problem_key(spec) -> str:
+    """The cache key of a problem: a hash of its expressions (``srepr``), the generator and
+    the kernel template, cheap to compute (the module text itself is generated only when the
+    cache does not hold it)."""
+    parts = [str(GENERATOR_VERSION), Path(__file__).read_text(), Path(kernel.__file__).read_text()]
+    for name in ("f", "hx", "hw", "phix"):
+        parts.append(sp.srepr(tuple(getattr(spec, name))))
+    parts += [repr((len(spec.x), spec.nu, len(spec.w), len(spec.p), tuple(spec.project)))]
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:20]
+
+
 def compile_problem(spec, path: str | os.PathLike | None = None):
     """Import (writing it first if absent) the compiled module of a problem ``spec``.
 
     Returns the module; its functions compile on first call or load from numba's cache.
     """
-    src = module_source(spec)
-    key = hashlib.sha256(f"{GENERATOR_VERSION}\n{src}".encode()).hexdigest()[:20]
-    name = f"gncrepro_ocp_{key}"
+    name = f"gncrepro_ocp_{problem_key(spec)}"
     if name in sys.modules:
         return sys.modules[name]
     d = cache_dir(path)
     d.mkdir(parents=True, exist_ok=True)
     file = d / f"{name}.py"
     if not file.is_file():
+        src = module_source(spec)
         fd, tmp = tempfile.mkstemp(dir=d, prefix=f".{name}.", suffix=".tmp")
         with os.fdopen(fd, "w") as fh:
             fh.write(src)

@@ -80,7 +80,7 @@ def layout(N, kcap):
     rotated right-hand side, the small solution; the last entry is the size."""
     n = N * NW
     k = min(kcap, n)
-    oxs = 0
+    oxs = N - N  # 0, typed as a run-time integer (see _zero)
     ofv = oxs + (N + 1) * NX
     olam = ofv + NX
     ohx = olam + NX
@@ -104,6 +104,13 @@ def layout(N, kcap):
     end = oy + k + 1
     return (oxs, ofv, olam, ohx, oxdot, oxh, oxt, ok, oF, oFxh, oFt, ob, oUh, onew, ow, oV, oH,
             ocs, osn, og, oy, end)  # fmt: skip
+
+
+@njit(cache=True)
+def _zero(N):
+    """0 as a run-time integer: a literal 0 passed to a jitted function makes numba compile a
+    specialisation of its own, so offsets are never passed as literals."""
+    return N - N
 
 
 def memory_size(N, kcap):
@@ -151,7 +158,8 @@ def residual_into(mem, U, x, T, F):
     """:func:`residual` of ``U`` (any unknowns) at ``x`` into the array ``F`` (N NW,)."""
     cfg, p, _, _, ws = unpack(mem)
     N = int(cfg[7])
-    residual(U, 0, x, 0, T, N, p, ws, layout(N, int(cfg[8])), F, 0)
+    z = _zero(N)
+    residual(U, z, x, z, T, N, p, ws, layout(N, int(cfg[8])), F, z)
 
 
 @njit(cache=True)
@@ -162,7 +170,8 @@ def _matvec(U, ws, L, xh, xho, Th, N, p, h, src, Uh, Ft):
     oFxh = L[9]
     for i in range(n):
         Uh[i] = U[i] + h * src[i]
-    residual(Uh, 0, xh, xho, Th, N, p, ws, L, Ft, 0)
+    z = _zero(N)
+    residual(Uh, z, xh, xho, Th, N, p, ws, L, Ft, z)
     ih = 1.0 / h
     for i in range(n):
         Ft[i] = (Ft[i] - ws[oFxh + i]) * ih
@@ -255,14 +264,15 @@ def _update(U, Udot, x, xo, t, dt, p, cfg, ws, V, aux, L):
     prob_f(x, xo, U, 0, p, ws, oxdot)
     for j in range(NX):
         ws[oxh + j] = x[xo + j] + h * ws[oxdot + j]
-    residual(U, 0, x, xo, T, N, p, ws, L, ws, oF)
+    z = _zero(N)
+    residual(U, z, x, xo, T, N, p, ws, L, ws, oF)
     nf = 0.0
     for i in range(n):
         nf += ws[oF + i] * ws[oF + i]
     nf = math.sqrt(nf)
     if not (nf <= cfg[6]):
         return nf
-    residual(U, 0, ws, oxh, Th, N, p, ws, L, ws, oFxh)
+    residual(U, z, ws, oxh, Th, N, p, ws, L, ws, oFxh)
     ih = 1.0 / h
     c = ih - cfg[3]
     for i in range(n):
@@ -282,7 +292,8 @@ def update(mem, V, aux, x, t, dt):
     ``||F||`` before it.  If that is NaN or above the bound nothing is changed (the caller
     raises)."""
     cfg, p, U, Udot, ws = unpack(mem)
-    return _update(U, Udot, x, 0, t, dt, p, cfg, ws, V, aux, layout(int(cfg[7]), int(cfg[8])))
+    N = int(cfg[7])
+    return _update(U, Udot, x, _zero(N), t, dt, p, cfg, ws, V, aux, layout(N, int(cfg[8])))
 
 
 @njit(cache=True)
@@ -345,12 +356,13 @@ def continuation(mem, V, aux, U, x, T_target, steps, inner):
     zT = 1.0 / dT
     T = 1e-12
     k = min(inner, n, int(cfg[8]))
+    z = _zero(N)
     for _ in range(steps):
-        residual(U, 0, x, 0, T, N, p, ws, L, ws, oF)
-        residual(U, 0, x, 0, T + h, N, p, ws, L, ws, oFxh)
+        residual(U, z, x, z, T, N, p, ws, L, ws, oF)
+        residual(U, z, x, z, T + h, N, p, ws, L, ws, oFxh)
         for i in range(n):
             ws[ob + i] = -zT * ws[oF + i] - (ws[oFxh + i] - ws[oF + i]) / h
-        _gmres(U, ws, V, aux, L, x, 0, T + h, N, p, h, Udot, k)
+        _gmres(U, ws, V, aux, L, x, z, T + h, N, p, h, Udot, k)
         for i in range(n):
             Udot[i] = ws[onew + i]
             U[i] += dT * ws[onew + i]

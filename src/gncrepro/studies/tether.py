@@ -488,13 +488,13 @@ def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, prog
     }
 
 
-def compile_problems() -> dict:
-    """Compile (or load) the tether problems of both bound treatments and run each compiled
-    entry point once, so that numba caches it (:mod:`gncrepro.rhc.codegen`); returns
-    ``{bound: module name}``.  Weights are run-time parameters: these two modules serve every
-    study."""
+def compile_problems(bounds=("fb", "dummy")) -> dict:
+    """Compile (or load) the tether problems of the given bound treatments and run each
+    compiled entry point once, so that numba caches it (:mod:`gncrepro.rhc.codegen`); returns
+    ``{bound: module name}``.  Weights are run-time parameters: one module per treatment serves
+    every study."""
     out = {}
-    for bound in ("fb", "dummy"):
+    for bound in bounds:
         ocp = tm.tether_ocp(1.0, [10.0] * 4, [1.0] * 4, bound=bound)
         st = CGMRESSettings(N=4, horizon=0.5, alpha=0.0, kmax=2, zeta=100.0)
         x0 = np.array([0.9, 0.0, 0.0, 0.0])
