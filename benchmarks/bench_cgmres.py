@@ -15,8 +15,10 @@ update:
 * ``compiled``: the generic kernel generated for the tether (``gncrepro.rhc``, k = 5 GMRES
   iterations), timed inside its compiled closed loop (total loop time / updates, median of
   ``--repeats`` whole runs; the RK4 plant step included) and per call from Python
-  (``CompiledCGMRES.update``, median of repeated timings at the state one orbit in);
-* ``numpy``: the numpy reference, per call;
+  (``CompiledCGMRES.update`` called once per step over the same run's states, total / updates,
+  median of 7; ``per_update_call_reset_s``: the earlier method, one update repeated at the state
+  one orbit in with ``U`` and ``Udot`` reset before each call, which adds two copies);
+* ``numpy``: the numpy reference, per call (the first 200 updates of the run);
 * ``ipopt``: CasADi + IPOPT, single shooting over the same N inputs, warm-started from the
   previous update's solution and multipliers, tolerance 1e-8; each solve timed
   (``perf_counter`` around the call; median over the run), run as the law of
@@ -86,21 +88,34 @@ def bench_cgmres(ocp, cfg, N, x0, n, backend, repeats):
         s2 = make_solver(ocp, st)
         s2.U, s2.Udot = U0.copy(), Ud0.copy()
         _, run = _run(s2, ocp, x0, n, dt)
-    k_mid = min(int(round(tm.ORBIT / dt)), n - 1)
-    s.U, s.Udot = U0.copy(), Ud0.copy()
-    for k in range(k_mid):  # replay to the mid-run solution
-        s.update(run.x[k], k * dt, dt)
-    Um, Udm, xm, tmid = s.U.copy(), s.Udot.copy(), run.x[k_mid].copy(), k_mid * dt
+    # per call from Python: the run's updates replayed one call at a time (the same states,
+    # hence the same iterates), total time / updates, median over repeats
+    reps = 7 if backend == "numba" else 1
+    m = n if backend == "numba" else min(n, 200)
+    calls = []
+    for _ in range(reps):
+        s.U, s.Udot = U0.copy(), Ud0.copy()
+        upd, X = s.update, run.x
+        t0 = time.perf_counter()
+        for k in range(m):
+            upd(X[k], k * dt, dt)
+        calls.append((time.perf_counter() - t0) / m)
+    out["per_update_call_s"] = statistics.median(calls)
+    if backend == "numba":  # the earlier method: one update repeated at the state one orbit in
+        k_mid = min(int(round(tm.ORBIT / dt)), n - 1)
+        s.U, s.Udot = U0.copy(), Ud0.copy()
+        for k in range(k_mid):
+            s.update(run.x[k], k * dt, dt)
+        Um, Udm, xm, tmid = s.U.copy(), s.Udot.copy(), run.x[k_mid].copy(), k_mid * dt
 
-    def one():
-        s.U[:] = Um
-        s.Udot[:] = Udm
-        s.update(xm, tmid, dt)
+        def one():
+            s.U[:] = Um
+            s.Udot[:] = Udm
+            s.update(xm, tmid, dt)
 
-    reps = 5 if backend == "numba" else 1
-    out["per_update_call_s"] = statistics.median(
-        median_time(one, repeat=7, min_total=0.05) for _ in range(reps)
-    )
+        out["per_update_call_reset_s"] = statistics.median(
+            median_time(one, repeat=7, min_total=0.05) for _ in range(5)
+        )
     out.update(
         closed_loop_cost=closed_loop_cost(ocp, run, PLANT),
         final_length_error=float(abs(run.x[-1, 0] - ocp.params["x_f0"])),

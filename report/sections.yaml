@@ -359,8 +359,10 @@ sections:
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }} there. The start is the optimum
       (||F|| = {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.start_norm_F') | sci }}), with the deployment's first tensions on the bound, but each update
       predicts the state's motion to first order (Euler, dx/dt = f at t) while the plant moves by RK4, and F is steep in
-      the state, so ||F|| settles near the level above and a few GMRES iterations leave the command slightly off its
-      bound while the bound is active. With more GMRES iterations per update the same run's minimum command is
+      the state: after the first update ||F|| is {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.norm_F_plant_state') | sci }} at the state the plant reached but
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.norm_F_predicted_state') | sci }} at the predicted one (they differ by
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.state_prediction_error') | sci }}). So ||F|| stays near that level, and a few
+      GMRES iterations leave the command slightly off its bound while the bound is active. With more GMRES iterations per update the same run's minimum command is
       {% for x in result('results/tables/tether/deployment_deviation.json', 'summary.kmax_sweep') %}{{ x.min_tension | sci }} (k = {{ x.kmax }}){% if not loop.last %}, {% endif %}{% endfor %} (closed-loop cost {% for x in result('results/tables/tether/deployment_deviation.json', 'summary.kmax_sweep') %}{{ x.closed_loop_cost | sci }}{% if not loop.last %}, {% endif %}{% endfor %}): the remaining dip is the iteration count's, not the start's. Growing
       the horizon from zero instead ({{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.start') }}) the command dips to
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.min_tension') | sci }} with ||F|| up to
@@ -447,9 +449,9 @@ sections:
       [{% set o = x.other_start %}{% if o.diverged %}no run: {{ o.diverged }}{% else %}{% if o.settling_time_orbits is none %}did not settle{% else %}settling {{ o.settling_time_orbits | sci }} orbits{% endif %},
       minimum command {{ o.min_tension | sci }}{% endif %}]{% if not loop.last %}; {% endif %}{% endfor %}.
       Over the {{ result('results/tables/tether/sensitivity.json', 'settled_runs') }} settings that settle from the continuation start the smallest command is
-      {{ value('tether-sensitivity-tension-nonnegative') | sci }}. Where the continuation in the horizon length breaks down
-      or the run diverges (a long horizon with an expensive tension), the grown horizon still settles, at the price of
-      the start-up dip in the command.</p>
+      {{ value('tether-sensitivity-tension-nonnegative') | sci }}. Where the continuation start breaks down or diverges (an
+      expensive tension with a long horizon: the optimum at the frozen initial state is not found, or the run leaves it),
+      the bracketed results show how the horizon grown from zero fares there.</p>
       <p><b>The library on a linear-quadratic problem.</b> The same C/GMRES, given a lightly damped mode with a quadratic
       cost (config <code>rhc_lq</code>, no bounds: one unknown per step), converges (dense Newton from the real-time
       iterate) to the discrete Riccati recursion's optimum of the same Euler-discretised problem to

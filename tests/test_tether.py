@@ -13,7 +13,8 @@ from gncrepro.rhc.baselines import (
     optimal_tension,
 )
 from gncrepro.rhc.simulate import simulate_law
-from gncrepro.studies.tether import fixed_final_time_study, run_cgmres, tether_case
+from gncrepro.studies.tether import run_cgmres, tether_case
+from gncrepro.studies.tether_fixed_final_time import fixed_final_time_study
 
 
 def test_stationkeeping_and_linearisation_closed_form():

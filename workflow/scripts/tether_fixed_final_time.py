@@ -2,7 +2,7 @@
 
 from gncrepro.io import write_json
 from gncrepro.joblog import job_log
-from gncrepro.studies.tether import fixed_final_time_study
+from gncrepro.studies.tether_fixed_final_time import fixed_final_time_study
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 with job_log(sm.log[0], "tether fixed final time"):

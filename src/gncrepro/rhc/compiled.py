@@ -13,7 +13,7 @@ import numpy as np
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
 from gncrepro.rhc.settings import CGMRESSettings
 
-__all__ = ["CompiledCGMRES"]
+__all__ = ["CompiledCGMRES", "precompile"]
 
 
 #: Krylov dimension the workspace holds beyond ``kmax``: the continuation in the horizon
@@ -107,3 +107,38 @@ class CompiledCGMRES(CGMRES):
         return float(np.linalg.norm(self.residual_T(U, x, T_target)))
 
     continuation_in_horizon.__doc__ = CGMRES.continuation_in_horizon.__doc__
+
+
+def precompile(ocp) -> str:
+    """Compile (or load from the cache) every entry point of ``ocp``'s module with the argument
+    types the library uses, so that later processes only load machine code; returns the
+    module's name.  Each entry point is called once on a tiny horizon at ``x = 1``; the values
+    do not matter (numba compiles before it runs, so a run-time error there, such as a
+    singular point of the dynamics, still leaves the machine code cached)."""
+    from gncrepro.rhc.settings import CGMRESSettings
+    from gncrepro.rhc.simulate import InputPlant, _default_u0
+
+    s = CompiledCGMRES(ocp, CGMRESSettings(N=2, horizon=0.1, alpha=0.0, kmax=2, zeta=100.0))
+    x0 = np.ones(ocp.nx)
+    w0 = ocp.step_unknowns(_default_u0(ocp))
+    calls = (
+        lambda: s.residual_T(s.U, x0, 0.1),
+        lambda: s.update(x0, 0.0, 0.01),
+        lambda: s.closed_loop(
+            np.ones((2, ocp.nx)),
+            np.zeros((1, ocp.nu)),
+            np.zeros(1),
+            0,
+            1,
+            0.01,
+            InputPlant().limits(ocp.nu),
+        ),  # fmt: skip
+        lambda: s.continuation_in_horizon(x0, 0.1, w0, steps=1, inner=2),
+    )
+    for call in calls:
+        try:
+            with np.errstate(all="ignore"):
+                call()
+        except (ArithmeticError, CGMRESDiverged):
+            pass
+    return ocp.compiled.__name__

@@ -12,15 +12,17 @@ import numpy as np
 
 from gncrepro.models import tether as tm
 from gncrepro.rhc import verify
-from gncrepro.rhc.baselines import (
-    length_rate_law,
-    lqr_tension_law,
-    open_loop_optimum,
-    open_loop_optimum_bvp,
-)
+from gncrepro.rhc.baselines import length_rate_law, lqr_tension_law
 from gncrepro.rhc.cgmres import CGMRESDiverged
 from gncrepro.rhc.settings import CGMRESSettings
-from gncrepro.rhc.simulate import InputPlant, closed_loop_cost, make_solver, simulate, simulate_law
+from gncrepro.rhc.simulate import (
+    InputPlant,
+    closed_loop_cost,
+    make_solver,
+    simulate,
+    simulate_law,
+    start_solver,
+)
 
 __all__ = [
     "STARTS",
@@ -32,7 +34,6 @@ __all__ = [
     "physics_checks",
     "feedback_study",
     "sensitivity_study",
-    "fixed_final_time_study",
     "compile_problems",
 ]
 
@@ -228,6 +229,7 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None, kmax_swe
     base = {k: run_law(lambda k_, x, law=law: law(x), ocp, x0, target, cfg)
             for k, law in laws.items()}  # fmt: skip
     ev = cfg["store_every"]
+    run["summary"]["first_update"] = _first_update_probe(ocp, x0, cfg)
     checks = run.pop("newton_check")
     summary = verify.summarise_checks(checks)
     summary["first_sample_orbits"] = summary["first_sample_t"] / tm.ORBIT
@@ -250,6 +252,29 @@ def tether_case(case: dict, formulation: str, cfg: dict, progress=None, kmax_swe
         },
         "newton_check": checks,
         "newton_check_summary": summary,
+    }
+
+
+def _first_update_probe(ocp, x0, cfg) -> dict:
+    """Where the residual after the first update comes from: ``||F||`` at the state the plant
+    reaches (RK4 over ``dt``) against ``||F||`` at the state the update predicted to first
+    order (``x0 + dt f(x0, u0)``), both with the updated unknowns."""
+    from gncrepro.rhc.simulate import _rk4
+
+    settings = solver_settings(cfg)
+    s = make_solver(ocp, settings, _opt(cfg, "backend"))
+    start = _opt(cfg, "start")
+    start_solver(s, x0, [tm.equilibrium_tension(x0[0])],
+                 "continuation" if start == "continuation" else "newton")  # fmt: skip
+    dt = cfg["dt"]
+    u, nf0 = s.update(x0, 0.0, dt)
+    x_plant = _rk4(ocp, x0, _plant().applied(u), dt)
+    x_euler = x0 + dt * ocp.f(x0, u)
+    return {
+        "norm_F_start": nf0,
+        "norm_F_plant_state": float(np.linalg.norm(s.residual(s.U, x_plant, dt))),
+        "norm_F_predicted_state": float(np.linalg.norm(s.residual(s.U, x_euler, dt))),
+        "state_prediction_error": float(np.linalg.norm(x_plant - x_euler)),
     }
 
 
@@ -380,127 +405,10 @@ def _sensitivity_row(ocp, x0, cfg, start) -> dict:
     return {"diverged": None, **{k: s[k] for k in _SENSITIVITY_KEYS}}
 
 
-def _slope(n, err) -> float | None:
-    """Least-squares slope of ``log err`` against ``log n`` (the observed order is minus it)."""
-    n, err = np.asarray(n, float), np.asarray(err, float)
-    if n.size < 2 or np.any(err <= 0):
-        return None
-    return float(np.polyfit(np.log(n), np.log(err), 1)[0])
-
-
-def fixed_final_time_study(case: dict, cfg: dict, t_final: float, N_values, progress=None):
-    """Real-time vs optimal, fixed final time ``t_final``.
-
-    For each horizon resolution ``N``: the optimal input sequence at ``t = 0`` by the
-    stabilized continuation in the horizon length (from ``T = 0``, an initial-value problem)
-    polished by Newton; then the closed loop from it in the fixed-final-time mode
-    (``T(t) = t_f - t``).  Both are compared with the open-loop optimum of the same bounded cost
-    solved independently as a two-point BVP (``solve_bvp``, :func:`open_loop_optimum_bvp` with
-    ``bound=True``), checked by a second solve at a 100x tighter tolerance.
-
-    Euler prediction over the horizon makes the input applied at ``t`` first-order accurate in
-    ``(t_f - t) / N``: expect the terminal-state error to fall as ``1/N`` and, the cost being
-    stationary at the optimum, the cost error as ``1/N^2``.
-    """
-    x0 = np.array([case["start"], 0.0, 0.0, 0.0])
-    ocp = tether_problem(case, cfg)
-    dt = cfg["dt"]
-    bvp = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-8)
-    bvp_fine = open_loop_optimum_bvp(ocp, x0, t_final, bound=True, tol=1e-10, n_nodes=800)
-    if not (bvp["success"] and bvp_fine["success"]):
-        raise RuntimeError(f"solve_bvp failed for the fixed-final-time case: {bvp['message']}")
-    u0 = [tm.equilibrium_tension(x0[0])]
-    rows = []
-    for N in sorted(int(n) for n in N_values):
-        st = solver_settings(cfg, "grow", N=N, horizon=float(t_final), mode="fixed_final_time")
-        s = make_solver(ocp, st, _opt(cfg, "backend"))
-        advice = (
-            "; a shorter manoeuvre (tether.fixed_final_time.t_final) or a smaller N is better "
-            "conditioned"
-        )
-        try:
-            opt = open_loop_optimum(s, x0, t_final, ocp.step_unknowns(u0))
-        except RuntimeError as exc:
-            raise RuntimeError(f"fixed-final-time start, N = {N}, t_final = {t_final:g}: "
-                               f"{exc}{advice}") from exc  # fmt: skip
-        Ts = opt["U"].reshape(N, ocp.nw)[:, 0]
-        xs = opt["x"]
-        discrete = float(
-            np.sum(ocp.stage_cost(xs[:-1], Ts[:, None]) + ocp.dummy_cost(Ts)) * t_final / N
-            + ocp.terminal_cost(xs[-1])
-        )
-        try:
-            run = simulate(ocp, x0, t_final, dt, st, u0=u0, plant=_plant(),
-                           backend=_opt(cfg, "backend"), start="continuation")  # fmt: skip
-        except CGMRESDiverged as exc:
-            raise CGMRESDiverged(f"tether fixed-final-time case (N = {N}) diverged: {exc}") from exc
-        cost = closed_loop_cost(ocp, run, _plant(), dummy=True)
-        X, T = run.x, run.u[:, 0]
-        rows.append(
-            {
-                "N": N,
-                "continuation_norm_F": opt["continuation_norm_F"],
-                "newton_norm_F": opt["norm_F"],
-                "discrete_optimum_cost": discrete,
-                "discrete_rel_cost_error": (discrete - bvp["cost"]) / bvp["cost"],
-                "closed_loop_cost": cost,
-                "rel_cost_error": (cost - bvp["cost"]) / bvp["cost"],
-                "terminal_state": X[-1],
-                "terminal_state_error": float(np.linalg.norm(X[-1] - bvp["x_final"])),
-                "max_norm_F": float(np.max(run.residual_norm)),
-                "min_tension": float(np.min(T)),
-                "t": run.t[::5],
-                "x": X[::5],
-                "tension": T[::5],
-            }
-        )
-        if progress is not None:
-            r = rows[-1]
-            progress(
-                f"N = {N}: closed-loop cost {cost:.6f} (optimum {bvp['cost']:.6f}, rel. "
-                f"{r['rel_cost_error']:+.2e}), terminal-state error {r['terminal_state_error']:.2e}"
-            )
-    Ns = [r["N"] for r in rows]
-    return {
-        "case": case,
-        "settings": _settings_table(cfg),
-        "t_final": float(t_final),
-        "t_final_orbits": float(t_final / tm.ORBIT),
-        "bvp": {
-            "cost": bvp["cost"],
-            "physical_cost": bvp["physical_cost"],
-            "x_final": bvp["x_final"],
-            "min_tension": float(np.min(bvp["That"])),
-            "max_tension": float(np.max(bvp["That"])),
-            "cost_check_diff": abs(bvp["cost"] - bvp_fine["cost"]),
-            "state_check_diff": float(np.linalg.norm(bvp["x_final"] - bvp_fine["x_final"])),
-            "t": bvp["t"][::10],
-            "x": bvp["x"].T[::10],
-            "tension": bvp["That"][::10],
-        },
-        "rows": rows,
-        "cost_error_slope": _slope(Ns, [abs(r["rel_cost_error"]) for r in rows]),
-        "state_error_slope": _slope(Ns, [r["terminal_state_error"] for r in rows]),
-        "discrete_cost_error_slope": _slope(Ns, [abs(r["discrete_rel_cost_error"]) for r in rows]),
-        "finest": rows[-1] if rows else None,
-        # the continuous optimum bounds every admissible input's cost from below
-        "min_rel_cost_error": min(r["rel_cost_error"] for r in rows) if rows else None,
-    }
-
-
 def compile_problems(bounds=("fb", "dummy")) -> dict:
-    """Compile (or load) the tether problems of the given bound treatments and run each
-    compiled entry point once, so that numba caches it (:mod:`gncrepro.rhc.codegen`); returns
-    ``{bound: module name}``.  Weights are run-time parameters: one module per treatment serves
-    every study."""
-    out = {}
-    for bound in bounds:
-        ocp = tm.tether_ocp(1.0, [10.0] * 4, [1.0] * 4, bound=bound)
-        st = CGMRESSettings(N=4, horizon=0.5, alpha=0.0, kmax=2, zeta=100.0)
-        x0 = np.array([0.9, 0.0, 0.0, 0.0])
-        run = simulate(ocp, x0, 0.02, 0.01, st, u0=[2.7], plant=_plant(), start="continuation")
-        s = make_solver(ocp, st)
-        s.U = run.snapshots[0][2] if run.snapshots else s.U
-        s.update(run.x[-1], 0.02, 0.01)
-        out[bound] = ocp.compiled.__name__
-    return out
+    """Compile (or load) the tether problems of the given bound treatments
+    (:func:`gncrepro.rhc.compiled.precompile`); returns ``{bound: module name}``.  Weights are
+    run-time parameters: one module per treatment serves every study."""
+    from gncrepro.rhc.compiled import precompile
+
+    return {b: precompile(tm.tether_ocp(1.0, [10.0] * 4, [1.0] * 4, bound=b)) for b in bounds}
