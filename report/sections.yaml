@@ -357,12 +357,12 @@ sections:
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.negative_tension_steps') }} updates, the last at
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.last_negative_tension_orbits') | sci }} orbits, with ||F|| =
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.norm_F_at_min_tension') | sci }} there. The start is the optimum
-      (||F|| = {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.start_norm_F') | sci }}), with the deployment's first tensions on the bound, but each update
-      predicts the state's motion to first order (Euler, dx/dt = f at t) while the plant moves by RK4, and F is steep in
-      the state: after the first update ||F|| is {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.norm_F_plant_state') | sci }} at the state the plant reached but
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.norm_F_predicted_state') | sci }} at the predicted one (they differ by
-      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.state_prediction_error') | sci }}). So ||F|| stays near that level, and a few
-      GMRES iterations leave the command slightly off its bound while the bound is active. With more GMRES iterations per update the same run's minimum command is
+      (||F|| = {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.start_norm_F') | sci }}), with the deployment's first tensions on the bound, but each update predicts the state's
+      motion to first order (Euler, dx/dt = f at t) and solves for dU/dt by a few GMRES iterations: after the first update
+      ||F|| is {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.norm_F_plant_state') | sci }} at the state the plant reached (RK4) and
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.norm_F_predicted_state') | sci }} at the state the update predicted (they differ by
+      {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres.first_update.state_prediction_error') | sci }}): the prediction and the iteration count each leave a
+      residual of that size, and with it the command slightly off its bound while the bound is active. With more GMRES iterations per update the same run's minimum command is
       {% for x in result('results/tables/tether/deployment_deviation.json', 'summary.kmax_sweep') %}{{ x.min_tension | sci }} (k = {{ x.kmax }}){% if not loop.last %}, {% endif %}{% endfor %} (closed-loop cost {% for x in result('results/tables/tether/deployment_deviation.json', 'summary.kmax_sweep') %}{{ x.closed_loop_cost | sci }}{% if not loop.last %}, {% endif %}{% endfor %}): the remaining dip is the iteration count's, not the start's. Growing
       the horizon from zero instead ({{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.start') }}) the command dips to
       {{ result('results/tables/tether/deployment_deviation.json', 'summary.cgmres_other_start.min_tension') | sci }} with ||F|| up to
@@ -446,7 +446,7 @@ sections:
       {% if x.diverged %}no run ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
       {% if x.settling_time_orbits is none %}did not settle{% else %}settling {{ x.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ x.peak_abs_theta | sci }} rad, minimum
       commanded tension {{ x.min_tension | sci }}, ||F|| up to {{ x.max_norm_F | sci }}{% endif %}
-      [{% set o = x.other_start %}{% if o.diverged %}no run: {{ o.diverged }}{% else %}{% if o.settling_time_orbits is none %}did not settle{% else %}settling {{ o.settling_time_orbits | sci }} orbits{% endif %},
+      &nbsp;[{% set o = x.other_start %}{% if o.diverged %}no run: {{ o.diverged }}{% else %}{% if o.settling_time_orbits is none %}did not settle{% else %}settling {{ o.settling_time_orbits | sci }} orbits{% endif %},
       minimum command {{ o.min_tension | sci }}{% endif %}]{% if not loop.last %}; {% endif %}{% endfor %}.
       Over the {{ result('results/tables/tether/sensitivity.json', 'settled_runs') }} settings that settle from the continuation start the smallest command is
       {{ value('tether-sensitivity-tension-nonnegative') | sci }}. Where the continuation start breaks down or diverges (an
