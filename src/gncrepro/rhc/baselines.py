@@ -14,7 +14,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_bvp
 
 from gncrepro.lq.riccati import lqr
 from gncrepro.models.tether import dynamics, equilibrium_tension, jacobians, linearisation
@@ -149,6 +148,8 @@ def open_loop_optimum_bvp(
         ``t``, ``x`` (4, n), ``That`` (n,), ``cost`` (with the dummy term when ``bound``),
         ``physical_cost`` (without it), ``x_final``, ``success``, ``message``.
     """
+    from scipy.integrate import solve_bvp  # 0.9 s to import: only the study that needs it
+
     x0 = np.asarray(x0, dtype=float)
     wt = tether_weights(ocp)
 
