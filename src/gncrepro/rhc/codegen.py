@@ -34,7 +34,7 @@ from gncrepro.rhc import kernel
 __all__ = ["cache_dir", "compile_problem", "module_source", "problem_key"]
 
 #: Bumped when the generated text changes meaning (part of every module's hash).
-GENERATOR_VERSION = 4
+GENERATOR_VERSION = 5
 
 _BEGIN, _END = "# <problem>", "# </problem>"
 
@@ -68,6 +68,24 @@ def _tuple(items: list[str]) -> str:
     return "(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")"
 
 
+def _reciprocals(exprs: list) -> tuple[list, list]:
+    """``exprs`` with every negative integer power ``b^-n`` written ``r^n``, ``r = 1 / b`` one
+    new symbol per base: one division per base instead of one per occurrence (a division
+    costs several multiplications and sits on the recursions' critical path).  Returns the
+    rewritten expressions and the ``(r, 1 / b)`` definitions, to come first."""
+    bases: dict = {}
+
+    def is_recip(e):
+        return e.is_Pow and e.exp.is_Integer and e.exp < 0 and not e.base.is_Number
+
+    def to_power(e):
+        r = bases.setdefault(e.base, sp.Symbol(f"r{len(bases)}", real=True))
+        return r ** (-e.exp)
+
+    out = [sp.sympify(e).replace(is_recip, to_power) for e in exprs]
+    return out, [(r, sp.Pow(b, -1, evaluate=False)) for b, r in bases.items()]
+
+
 def _function(name, args, inputs, writes=(), returns=None, unpack=()) -> str:
     """Source of one inlined ``@njit`` function of a problem.
 
@@ -82,8 +100,9 @@ def _function(name, args, inputs, writes=(), returns=None, unpack=()) -> str:
     """
     pr = _Printer()
     rets = list(returns[0]) if returns else []
-    flat = [e for _, _, exprs in writes for e in exprs] + rets
+    flat, recips = _reciprocals([e for _, _, exprs in writes for e in exprs] + rets)
     subs, reduced = sp.cse(flat, symbols=sp.numbered_symbols("c"), optimizations="basic")
+    subs = recips + subs
     used = set().union(*(e.free_symbols for e in flat)) | set().union(
         *(v.free_symbols for _, v in subs)
     ) if flat else set()  # fmt: skip
