@@ -201,7 +201,7 @@ tether:
   # by the stabilized continuation in the horizon length; alpha unused) or grow (the horizon
   # grown from zero as T_f (1 - exp(-alpha t)), from the solution at T = 0)
   start: continuation
-  kmax_sweep: [10, 20]  # the deployment and retrieval runs again with these GMRES iterations
+  kmax_sweep: [10, 20]  # the deployment and retrieval runs again with these GMRES iterations (the largest: each sensitivity setting too)
   f_bound: 1.0e+6       # ||F|| above which a run stops as diverged
   # real-time vs optimal: a fixed-final-time manoeuvre of t_final, closed loop at each horizon
   # resolution N against the solve_bvp optimum. Kept to about 1/3 orbit: over a whole orbit the

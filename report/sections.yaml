@@ -449,7 +449,9 @@ sections:
       &nbsp;[{% set o = x.other_start %}{% if o.diverged %}no run: {{ o.diverged }}{% else %}{% if o.settling_time_orbits is none %}did not settle{% else %}settling {{ o.settling_time_orbits | sci }} orbits{% endif %},
       minimum command {{ o.min_tension | sci }}{% endif %}]{% if not loop.last %}; {% endif %}{% endfor %}.
       Over the {{ result('results/tables/tether/sensitivity.json', 'settled_runs') }} settings that settle from the continuation start the smallest command is
-      {{ value('tether-sensitivity-tension-nonnegative') | sci }}. Where the continuation start breaks down or diverges (an
+      {{ value('tether-sensitivity-tension-nonnegative') | sci }}{% if result('results/tables/tether/sensitivity.json', 'kmax_probe') %}; with
+      {{ result('results/tables/tether/sensitivity.json', 'kmax_probe') }} GMRES iterations per update instead of {{ result('results/tables/tether/sensitivity.json', 'settings.kmax') }} it is
+      {{ result('results/tables/tether/sensitivity.json', 'settled_min_tension_kmax_probe') | sci }}{% endif %}. Where the continuation start breaks down or diverges (an
       expensive tension with a long horizon: the optimum at the frozen initial state is not found, or the run leaves it),
       the bracketed results show how the horizon grown from zero fares there.</p>
       <p><b>The library on a linear-quadratic problem.</b> The same C/GMRES, given a lightly damped mode with a quadratic

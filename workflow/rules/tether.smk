@@ -143,6 +143,7 @@ rule tether_sensitivity:
         case=config["tether"]["deployment"],
         grid=config["tether"]["sensitivity"],
         cfg=TETHER_SOLVER_CFG,
+        kmax_probe=max(config["tether"]["kmax_sweep"], default=None),
     conda:
         "../envs/gncrepro.yaml"
     log:

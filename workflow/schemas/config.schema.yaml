@@ -327,7 +327,7 @@ properties:
         enum: [continuation, grow]
         default: continuation
       kmax_sweep:
-        description: GMRES iterations per update at which the deployment and retrieval runs are repeated, integers from 1 to 200
+        description: GMRES iterations per update at which the deployment and retrieval runs are repeated (the largest also for every sensitivity setting), integers from 1 to 200
         type: array
         items: {type: integer, minimum: 1, maximum: 200, description: "an integer from 1 to 200"}
         default: [10, 20]

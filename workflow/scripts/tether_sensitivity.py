@@ -13,5 +13,6 @@ with job_log(sm.log[0], "tether sensitivity"):
         g["R"],
         g["horizon"],
         progress=lambda msg: print(f"[sensitivity] {msg}", flush=True),
+        kmax_probe=sm.params.kmax_probe,
     )
     write_json(sm.output[0], table)

@@ -363,13 +363,15 @@ _SENSITIVITY_KEYS = (
 )
 
 
-def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) -> dict:
+def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None,
+                      kmax_probe: int | None = None) -> dict:  # fmt: skip
     """Settling time, peak |Theta| and minimum tension vs the tension weight and the horizon.
 
     Each pair ``(R, T_f)`` is a full receding-horizon run of ``case`` (deviation formulation,
-    the other settings from ``cfg``), started as the config says and (``other_start``) the
-    other way.  A run whose solver diverges is recorded with its error message instead of
-    numbers.
+    the other settings from ``cfg``), started as the config says, (``other_start``) the other
+    way and, if ``kmax_probe`` is given, (``kmax_probe``) as configured but with that many
+    GMRES iterations per update.  A run whose solver diverges is recorded with its error
+    message instead of numbers.
     """
     rows = []
     x0 = np.array([case["start"], 0.0, 0.0, 0.0])
@@ -382,6 +384,9 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
             c = {**cfg, "horizon": float(Tf)}
             row = {"R": float(R), "horizon": float(Tf), **_sensitivity_row(ocp, x0, c, start)}
             row["other_start"] = {"start": other, **_sensitivity_row(ocp, x0, c, other)}
+            if kmax_probe:
+                probe = _sensitivity_row(ocp, x0, {**c, "kmax": int(kmax_probe)}, start)
+                row["kmax_probe"] = {"kmax": int(kmax_probe), **probe}
             rows.append(row)
             if progress is not None:
                 progress(f"R = {R:g}, T_f = {Tf:g}: {rows[-1]}")
@@ -394,6 +399,15 @@ def sensitivity_study(case: dict, cfg: dict, R_values, horizons, progress=None) 
         "rows": rows,
         "settled_min_tension": min((r["min_tension"] for r in settled), default=None),
         "settled_runs": len(settled),
+        "kmax_probe": int(kmax_probe) if kmax_probe else None,
+        "settled_min_tension_kmax_probe": min(
+            (
+                r["kmax_probe"]["min_tension"]
+                for r in rows
+                if kmax_probe and r["kmax_probe"]["settling_time_orbits"] is not None
+            ),
+            default=None,
+        ),  # fmt: skip
     }
 
 
