@@ -106,7 +106,7 @@ def _function(name, args, inputs, writes=(), returns=None, unpack=()) -> str:
     used = set().union(*(e.free_symbols for e in flat)) | set().union(
         *(v.free_symbols for _, v in subs)
     ) if flat else set()  # fmt: skip
-    lines = ["@njit(cache=True, inline='always')", f"def {name}({', '.join(args)}):"]
+    lines = ["@njit(cache=True, inline='always', error_model='numpy')", f"def {name}({', '.join(args)}):"]
     for arg, syms in unpack:
         lines.append(f"    {_tuple([s.name for s in syms])[1:-1].rstrip(',')} = {arg}"
                      if len(syms) > 1 else f"    ({syms[0].name},) = {arg}")  # fmt: skip
@@ -154,12 +154,12 @@ def module_source(spec) -> str:
         f"PROJECT = {bool(spec.project)}",
         "",
         "",
-        "@njit(cache=True, inline='always')",
+        "@njit(cache=True, inline='always', error_model='numpy')",
         "def prob_load(x, xo):",
         f"    return {_tuple([f'x[xo + {i}]' for i in range(nx)])}",
         "",
         "",
-        "@njit(cache=True, inline='always')",
+        "@njit(cache=True, inline='always', error_model='numpy')",
         "def prob_store(xt, out, oo):",
         *[f"    out[oo + {i}] = xt[{i}]" for i in range(nx)],
         "",
@@ -177,7 +177,7 @@ def module_source(spec) -> str:
         _function("prob_phix", ["xt", "p"], in_p, returns=(list(spec.phix), None),
                   unpack=[("xt", xs)]),
         "",
-        "@njit(cache=True)",
+        "@njit(cache=True, error_model=\"numpy\")",
         "def prob_project(U, uo, n):",
     ]  # fmt: skip
     if spec.project:

@@ -72,7 +72,7 @@ def prob_project(U, uo, n):  # in place on U[uo : uo + n], only if PROJECT
 # </problem>
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def layout(N, kcap):
     """Offsets in the workspace: states along the horizon, f, costate, H_x, xdot, x + h xdot,
     an RK4 state and its four stages, F, F(x + h xdot), a residual, b, U + h v, the new dU/dt,
@@ -106,7 +106,7 @@ def layout(N, kcap):
             ocs, osn, og, oy, end)  # fmt: skip
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _zero(N):
     """0 as a run-time integer: a literal 0 passed to a jitted function makes numba compile a
     specialisation of its own, so offsets are never passed as literals."""
@@ -118,7 +118,7 @@ def memory_size(N, kcap):
     return 9 + NP + 2 * N * NW + int(layout.py_func(N, kcap)[-1])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def unpack(mem):
     """Views ``(cfg, p, U, Udot, ws)`` of ``mem``."""
     n = int(mem[7]) * NW
@@ -126,7 +126,7 @@ def unpack(mem):
     return mem[:9], mem[9:o], mem[o : o + n], mem[o + n : o + 2 * n], mem[o + 2 * n :]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def horizon_at(t, cfg):
     """``T(t)``: receding ``T_f (1 - exp(-alpha t))`` (``alpha <= 0``: ``T_f``), or
     ``max(t_f - t, 0)`` in the fixed-final-time mode."""
@@ -137,7 +137,7 @@ def horizon_at(t, cfg):
     return cfg[1] * (1.0 - math.exp(-cfg[2] * t))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def residual(U, uo, x, xo, T, N, p, ws, L, F, fo):
     """Stacked stationarity residual ``F[fo : fo + N NW]`` of the unknowns ``U[uo : ...]`` at
     the state ``x[xo : xo + NX]`` for horizon length ``T`` (``L``: :func:`layout`)."""
@@ -153,7 +153,7 @@ def residual(U, uo, x, xo, T, N, p, ws, L, F, fo):
         lt = prob_costate(ws, oxs + i * NX, U, uo + i * NW, lt, p, dtau, F, fo + i * NW)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def residual_into(mem, U, x, T, F):
     """:func:`residual` of ``U`` (any unknowns) at ``x`` into the array ``F`` (N NW,)."""
     cfg, p, _, _, ws = unpack(mem)
@@ -162,7 +162,7 @@ def residual_into(mem, U, x, T, F):
     residual(U, z, x, z, T, N, p, ws, layout(N, int(cfg[8])), F, z)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _matvec(U, ws, L, xh, xho, Th, N, p, h, src, Uh, Ft):
     """``Ft = (F(U + h v, xh, Th) - F(U, xh, Th)) / h`` for ``v = src`` (``F(U, xh, Th)`` is at
     ``ws[L[9] :]``; ``Uh`` is scratch)."""
@@ -177,7 +177,7 @@ def _matvec(U, ws, L, xh, xho, Th, N, p, h, src, Uh, Ft):
         Ft[i] = (Ft[i] - ws[oFxh + i]) * ih
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _gmres(U, ws, V, aux, L, xh, xho, Th, N, p, h, x0, kmax):
     """``kmax`` GMRES iterations (modified Gram-Schmidt, Givens rotations) on ``A v = b``
     (``b`` at ``ws[L[11] :]``, ``A`` by :func:`_matvec`) from ``x0``; the result at
@@ -253,7 +253,7 @@ def _gmres(U, ws, V, aux, L, xh, xho, Th, N, p, h, x0, kmax):
             ws[onew + i] += ym * V[m, i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _update(U, Udot, x, xo, t, dt, p, cfg, ws, V, aux, L):
     N = int(cfg[7])
     h = cfg[4]
@@ -286,7 +286,7 @@ def _update(U, Udot, x, xo, t, dt, p, cfg, ws, V, aux, L):
     return nf
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def update(mem, V, aux, x, t, dt):
     """One real-time update in place (``U``, ``Udot`` in ``mem``) at the state ``x``; returns
     ``||F||`` before it.  If that is NaN or above the bound nothing is changed (the caller
@@ -296,7 +296,7 @@ def update(mem, V, aux, x, t, dt):
     return _update(U, Udot, x, _zero(N), t, dt, p, cfg, ws, V, aux, layout(N, int(cfg[8])))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _plant_step(X, k, u, dt, p, plant, ws, L):
     """``X[k + 1]`` from ``X[k]``: classical RK4 of the problem's own ``f`` over ``dt`` with
     the input held at ``clip(plant[0] u_j, plant[1 + 2j], plant[2 + 2j])``."""
@@ -319,7 +319,7 @@ def _plant_step(X, k, u, dt, p, plant, ws, L):
         )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def closed_loop(mem, V, aux, X, Ucmd, NF, k0, k1, dt, plant):
     """Closed loop from step ``k0`` to ``k1``: record the commanded first input ``Ucmd[k]``,
     update (``||F||`` into ``NF[k]``), then one plant step.  Returns the first step whose
@@ -339,7 +339,7 @@ def closed_loop(mem, V, aux, X, Ucmd, NF, k0, k1, dt, plant):
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def continuation(mem, V, aux, U, x, T_target, steps, inner):
     """Stabilized continuation in the horizon length at the frozen state ``x``, from
     ``T = 1e-12`` (``U`` solved there) to ``T_target`` in ``steps`` steps, ``dU/dT`` by
