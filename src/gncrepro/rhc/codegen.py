@@ -36,6 +36,10 @@ __all__ = ["cache_dir", "compile_problem", "module_source", "problem_key"]
 #: Bumped when the generated text changes meaning (part of every module's hash).
 GENERATOR_VERSION = 5
 
+#: The decorator of the generated functions: inlined into the kernel, numpy's error model (a
+#: zero divisor gives inf or NaN, which the kernel's divergence check reports) as the kernel.
+_JIT_INLINE = "@njit(cache=True, inline='always', error_model='numpy')"
+
 _BEGIN, _END = "# <problem>", "# </problem>"
 
 
@@ -106,7 +110,7 @@ def _function(name, args, inputs, writes=(), returns=None, unpack=()) -> str:
     used = set().union(*(e.free_symbols for e in flat)) | set().union(
         *(v.free_symbols for _, v in subs)
     ) if flat else set()  # fmt: skip
-    lines = ["@njit(cache=True, inline='always', error_model='numpy')", f"def {name}({', '.join(args)}):"]
+    lines = [_JIT_INLINE, f"def {name}({', '.join(args)}):"]
     for arg, syms in unpack:
         lines.append(f"    {_tuple([s.name for s in syms])[1:-1].rstrip(',')} = {arg}"
                      if len(syms) > 1 else f"    ({syms[0].name},) = {arg}")  # fmt: skip
@@ -154,12 +158,12 @@ def module_source(spec) -> str:
         f"PROJECT = {bool(spec.project)}",
         "",
         "",
-        "@njit(cache=True, inline='always', error_model='numpy')",
+        _JIT_INLINE,
         "def prob_load(x, xo):",
         f"    return {_tuple([f'x[xo + {i}]' for i in range(nx)])}",
         "",
         "",
-        "@njit(cache=True, inline='always', error_model='numpy')",
+        _JIT_INLINE,
         "def prob_store(xt, out, oo):",
         *[f"    out[oo + {i}] = xt[{i}]" for i in range(nx)],
         "",
@@ -177,7 +181,7 @@ def module_source(spec) -> str:
         _function("prob_phix", ["xt", "p"], in_p, returns=(list(spec.phix), None),
                   unpack=[("xt", xs)]),
         "",
-        "@njit(cache=True, error_model=\"numpy\")",
+        "@njit(cache=True, error_model='numpy')",
         "def prob_project(U, uo, n):",
     ]  # fmt: skip
     if spec.project:
