@@ -21,7 +21,9 @@ the unknowns ``U`` and their rate ``Udot`` (N NW each) and the workspace ``ws``
 ``aux`` (2, N NW) as arrays of their own (the compiler then knows they do not overlap ``mem``):
 few arguments, so a call from Python is cheap.  Inside, every vector is addressed in its array
 by an offset (as C would use pointers): the loops make no views and touch no reference
-counts.
+counts.  Everything is compiled with numpy's error model: a zero divisor gives inf or NaN
+(no branch per division), which the divergence check (``||F||`` NaN or above the bound)
+reports.
 """
 
 import math
