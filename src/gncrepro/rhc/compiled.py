@@ -44,8 +44,8 @@ class CompiledCGMRES(CGMRES):
         o = 9 + p.size
         self._Uv = self.mem[o : o + n]
         self._Udv = self.mem[o + n : o + 2 * n]
-        self.V = np.zeros((min(kcap, n) + 1, n))  # the Krylov basis
-        self.aux = np.zeros((2, n))
+        self._u_now = self._Uv[: problem.nu]  # the input applied next (a view)
+        self.VA = np.zeros((min(kcap, n) + 3, n))  # the Krylov basis, then two scratch rows
         self.mod = mod
         self.kcap = kcap
         self._nu = problem.nu
@@ -76,8 +76,8 @@ class CompiledCGMRES(CGMRES):
         return F
 
     def update(self, x, t, dt):
-        u_now = self._Uv[: self._nu].copy()
-        nf = self._update(self.mem, self.V, self.aux, x, t, dt)
+        u_now = self._u_now.copy()
+        nf = self._update(self.mem, self.VA, x, t, dt)
         if not nf <= self._bound:
             raise CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self._bound:.1e})")
         return u_now, nf
@@ -90,7 +90,7 @@ class CompiledCGMRES(CGMRES):
         ``f`` with the input ``clip(limits[0] u, limits[1 + 2 j], limits[2 + 2 j])`` held
         (:meth:`gncrepro.rhc.simulate.InputPlant.limits`).  Returns the first step whose
         ``||F||`` is NaN or above the bound (``-1``: none)."""
-        return int(self.mod.closed_loop(self.mem, self.V, self.aux, X, Ucmd, NF, int(k0),
+        return int(self.mod.closed_loop(self.mem, self.VA, X, Ucmd, NF, int(k0),
                                         int(k1), float(dt), limits))  # fmt: skip
 
     def continuation_in_horizon(self, x, T_target, w_guess, steps=200, inner=60):
@@ -100,7 +100,7 @@ class CompiledCGMRES(CGMRES):
         guess = np.tile(np.asarray(w_guess, dtype=float), self.N)
         U, _ = self.newton(x, 1e-12, guess)
         U = np.ascontiguousarray(U)
-        self.mod.continuation(self.mem, self.V, self.aux, U, x, float(T_target), int(steps),
+        self.mod.continuation(self.mem, self.VA, U, x, float(T_target), int(steps),
                               int(inner))  # fmt: skip
         self.U = U
         self.Udot = np.zeros_like(U)

@@ -129,6 +129,14 @@ def unpack(mem):
 
 
 @njit(cache=True, error_model="numpy")
+def _split(VA):
+    """The Krylov basis ``V`` (all rows but the last two) and the scratch ``aux`` (the last
+    two) of the one array ``VA`` the entry points take."""
+    m = VA.shape[0] - 2
+    return VA[:m], VA[m:]
+
+
+@njit(cache=True, error_model="numpy")
 def horizon_at(t, cfg):
     """``T(t)``: receding ``T_f (1 - exp(-alpha t))`` (``alpha <= 0``: ``T_f``), or
     ``max(t_f - t, 0)`` in the fixed-final-time mode."""
@@ -289,12 +297,13 @@ def _update(U, Udot, x, xo, t, dt, p, cfg, ws, V, aux, L):
 
 
 @njit(cache=True, error_model="numpy")
-def update(mem, V, aux, x, t, dt):
+def update(mem, VA, x, t, dt):
     """One real-time update in place (``U``, ``Udot`` in ``mem``) at the state ``x``; returns
     ``||F||`` before it.  If that is NaN or above the bound nothing is changed (the caller
     raises)."""
     cfg, p, U, Udot, ws = unpack(mem)
     N = int(cfg[7])
+    V, aux = _split(VA)
     return _update(U, Udot, x, _zero(N), t, dt, p, cfg, ws, V, aux, layout(N, int(cfg[8])))
 
 
@@ -322,11 +331,12 @@ def _plant_step(X, k, u, dt, p, plant, ws, L):
 
 
 @njit(cache=True, error_model="numpy")
-def closed_loop(mem, V, aux, X, Ucmd, NF, k0, k1, dt, plant):
+def closed_loop(mem, VA, X, Ucmd, NF, k0, k1, dt, plant):
     """Closed loop from step ``k0`` to ``k1``: record the commanded first input ``Ucmd[k]``,
     update (``||F||`` into ``NF[k]``), then one plant step.  Returns the first step whose
     ``||F||`` is NaN or above the bound (``-1``: none)."""
     cfg, p, U, Udot, ws = unpack(mem)
+    V, aux = _split(VA)
     L = layout(int(cfg[7]), int(cfg[8]))
     nx = X.shape[1]
     Xf = X.reshape(X.shape[0] * nx)
@@ -342,12 +352,13 @@ def closed_loop(mem, V, aux, X, Ucmd, NF, k0, k1, dt, plant):
 
 
 @njit(cache=True, error_model="numpy")
-def continuation(mem, V, aux, U, x, T_target, steps, inner):
+def continuation(mem, VA, U, x, T_target, steps, inner):
     """Stabilized continuation in the horizon length at the frozen state ``x``, from
     ``T = 1e-12`` (``U`` solved there) to ``T_target`` in ``steps`` steps, ``dU/dT`` by
     ``inner`` GMRES iterations per step so that ``dF/dT = -(steps / T_target) F``; ``U`` in
     place (as :meth:`gncrepro.rhc.cgmres.CGMRES.continuation_in_horizon`)."""
     cfg, p, _, _, ws = unpack(mem)
+    V, aux = _split(VA)
     N = int(cfg[7])
     h = cfg[4]
     L = layout(N, int(cfg[8]))
