@@ -34,7 +34,7 @@ from gncrepro.rhc import kernel
 __all__ = ["cache_dir", "compile_problem", "module_source", "problem_key"]
 
 #: Bumped when the generated text changes meaning (part of every module's hash).
-GENERATOR_VERSION = 5
+GENERATOR_VERSION = 6
 
 #: The decorator of the generated functions: inlined into the kernel, numpy's error model (a
 #: zero divisor gives inf or NaN, which the kernel's divergence check reports) as the kernel.
@@ -135,10 +135,50 @@ def _function(name, args, inputs, writes=(), returns=None, unpack=()) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _shared_atoms(forward: list, backward: list, allowed: set) -> list:
+    """Expensive pieces (function calls such as sin or exp, and reciprocals ``1 / b``) that
+    the forward step and the costate step both evaluate at the same point and that depend on
+    the state, the inputs and the parameters only: the forward pass stores them per step and
+    the costate pass reads them instead of evaluating them again."""
+
+    def atoms(exprs):
+        out = set()
+        for e in exprs:
+            e = sp.sympify(e)
+            out |= {a for a in e.atoms(sp.Function) if isinstance(a, sp.Function)}
+            out |= {sp.Pow(a.base, -1) for a in e.atoms(sp.Pow)
+                    if a.exp.is_Integer and a.exp < 0 and not a.base.is_Number}  # fmt: skip
+        return {a for a in out if a.free_symbols <= allowed}
+
+    return sorted(atoms(forward) & atoms(backward), key=sp.default_sort_key)
+
+
+def _use_atoms(exprs: list, shared: list, names: list) -> list:
+    """``exprs`` with each shared atom replaced by its symbol (reciprocal powers ``b^-n`` by
+    ``q^n``)."""
+    fun = {a: q for a, q in zip(shared, names, strict=True) if not a.is_Pow}
+    rec = {a.base: q for a, q in zip(shared, names, strict=True) if a.is_Pow}
+
+    def is_rec(e):
+        return e.is_Pow and e.exp.is_Integer and e.exp < 0 and e.base in rec
+
+    out = []
+    for e in exprs:
+        e = sp.sympify(e).xreplace(fun)
+        out.append(e.replace(is_rec, lambda e: rec[e.base] ** (-e.exp)))
+    return out
+
+
 def module_source(spec) -> str:
     """The module text of a problem ``spec`` (:class:`gncrepro.rhc.ocp.ProblemSpec`)."""
     xs, ws, lams, ps = spec.x, spec.w, spec.lam, spec.p
     nx = len(xs)
+    allowed = set(xs) | set(ws) | set(ps)
+    shared = _shared_atoms(list(spec.f), list(spec.hw) + list(spec.hx), allowed)
+    qs = [sp.Symbol(f"q_{j}", real=True) for j in range(len(shared))]
+    back_hw = _use_atoms(list(spec.hw), shared, qs)
+    back_hx = _use_atoms(list(spec.hx), shared, qs)
+    in_q = {q: f"cq[co + {j}]" for j, q in enumerate(qs)}
     in_x = {s: f"x[xo + {i}]" for i, s in enumerate(xs)}
     in_w = {s: f"w[wo + {i}]" for i, s in enumerate(ws)}
     in_p = {s: f"p[{i}]" for i, s in enumerate(ps)}
@@ -156,6 +196,8 @@ def module_source(spec) -> str:
         f"NW = {len(ws)}",
         f"NP = {len(ps)}",
         f"PROJECT = {bool(spec.project)}",
+        f"NQ = {len(qs)}  # values the forward step stores for the costate step: "
+        + (", ".join(str(a) for a in shared) or "none"),
         "",
         "",
         _JIT_INLINE,
@@ -171,12 +213,14 @@ def module_source(spec) -> str:
         _function("prob_f", ["x", "xo", "w", "wo", "p", "out", "oo"], {**in_x, **in_w, **in_p},
                   writes=[("out", "oo + ", list(spec.f))]),
         "",
-        _function("prob_euler", ["xt", "w", "wo", "p", "dtau"], {**in_w, **in_p},
-                  returns=(list(spec.f), xt), unpack=[("xt", xs)]),
+        _function("prob_euler", ["xt", "w", "wo", "p", "dtau", "cq", "co"], {**in_w, **in_p},
+                  writes=[("cq", "co + ", shared)], returns=(list(spec.f), xt),
+                  unpack=[("xt", xs)]),
         "",
-        _function("prob_costate", ["x", "xo", "w", "wo", "lt", "p", "dtau", "hw", "ho"],
-                  {**in_x, **in_w, **in_p}, writes=[("hw", "ho + ", list(spec.hw))],
-                  returns=(list(spec.hx), lams), unpack=[("lt", lams)]),
+        _function("prob_costate",
+                  ["x", "xo", "w", "wo", "lt", "p", "dtau", "hw", "ho", "cq", "co"],
+                  {**in_x, **in_w, **in_p, **in_q}, writes=[("hw", "ho + ", back_hw)],
+                  returns=(back_hx, lams), unpack=[("lt", lams)]),
         "",
         _function("prob_phix", ["xt", "p"], in_p, returns=(list(spec.phix), None),
                   unpack=[("xt", xs)]),

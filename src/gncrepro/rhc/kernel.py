@@ -37,6 +37,7 @@ NU = 1  # physical inputs (the first NU unknowns of a step)
 NW = 1  # unknowns per horizon step (inputs, then multipliers / dummy inputs)
 NP = 0  # parameters
 PROJECT = False  # map dummy inputs and their multipliers to their minimising branch
+NQ = 0  # values the forward step stores per step for the costate step (shared sin, 1/x...)
 
 
 # Flat arrays addressed by offsets: the state is x[xo : xo + NX], the step's unknowns
@@ -53,13 +54,14 @@ def prob_f(x, xo, w, wo, p, out, oo):  # out[oo : oo + NX] = f(x, u; p)
     raise NotImplementedError
 
 
-def prob_euler(xt, w, wo, p, dtau):  # the tuple xt + dtau f(xt, u; p)
+def prob_euler(xt, w, wo, p, dtau, cq, co):
+    # the tuple xt + dtau f(xt, u; p); stores the NQ shared values at cq[co : co + NQ]
     raise NotImplementedError
 
 
-def prob_costate(x, xo, w, wo, lt, p, dtau, hw, ho):
+def prob_costate(x, xo, w, wo, lt, p, dtau, hw, ho, cq, co):
     # hw[ho : ho + NW] = the stationarity rows H_w(x, w, lam); returns lam + dtau H_x(x, w, lam)
-    # for the costate tuple lt = lam
+    # for the costate tuple lt = lam, reading the forward step's shared values at cq[co :]
     raise NotImplementedError
 
 
@@ -79,7 +81,8 @@ def layout(N, kcap):
     """Offsets in the workspace: states along the horizon, f, costate, H_x, xdot, x + h xdot,
     an RK4 state and its four stages, F, F(x + h xdot), a residual, b, U + h v, the new dU/dt,
     a plant input, the Krylov basis V, the Hessenberg matrix, Givens cosines and sines, the
-    rotated right-hand side, the small solution; the last entry is the size."""
+    rotated right-hand side, the small solution, the forward pass's shared values; the last
+    entry is the size."""
     n = N * NW
     k = min(kcap, n)
     oxs = N - N  # 0, typed as a run-time integer (see _zero)
@@ -103,9 +106,10 @@ def layout(N, kcap):
     osn = ocs + k
     og = osn + k
     oy = og + k + 1
-    end = oy + k + 1
+    oq = oy + k + 1
+    end = oq + N * NQ
     return (oxs, ofv, olam, ohx, oxdot, oxh, oxt, ok, oF, oFxh, oFt, ob, oUh, onew, ow, oV, oH,
-            ocs, osn, og, oy, end)  # fmt: skip
+            ocs, osn, og, oy, oq, end)  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
@@ -151,16 +155,17 @@ def horizon_at(t, cfg):
 def residual(U, uo, x, xo, T, N, p, ws, L, F, fo):
     """Stacked stationarity residual ``F[fo : fo + N NW]`` of the unknowns ``U[uo : ...]`` at
     the state ``x[xo : xo + NX]`` for horizon length ``T`` (``L``: :func:`layout`)."""
-    oxs = L[0]
+    oxs, oq = L[0], L[21]
     dtau = T / N
     xt = prob_load(x, xo)
     prob_store(xt, ws, oxs)
     for i in range(N):  # x_{i+1} = x_i + dtau f(x_i, u_i)
-        xt = prob_euler(xt, U, uo + i * NW, p, dtau)
+        xt = prob_euler(xt, U, uo + i * NW, p, dtau, ws, oq + i * NQ)
         prob_store(xt, ws, oxs + (i + 1) * NX)
     lt = prob_phix(xt, p)  # lam_N = phi_x(x_N)
     for i in range(N - 1, -1, -1):  # F_i = H_w(x_i, w_i, lam_{i+1}), lam_i = lam_{i+1} + dtau H_x
-        lt = prob_costate(ws, oxs + i * NX, U, uo + i * NW, lt, p, dtau, F, fo + i * NW)
+        lt = prob_costate(ws, oxs + i * NX, U, uo + i * NW, lt, p, dtau, F, fo + i * NW, ws,
+                          oq + i * NQ)  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
