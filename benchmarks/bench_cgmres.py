@@ -17,11 +17,12 @@ update:
   ``--repeats`` whole runs; the RK4 plant step included) and per call from Python
   (``CompiledCGMRES.update`` called once per step over the same run's states, total / updates,
   median of 7; ``per_update_call_reset_s``: the earlier method, one update repeated at the state
-  one orbit in with ``U`` and ``Udot`` reset before each call, which adds two copies);
+  one orbit in with ``U`` and ``Udot`` reset before each call, which adds two copies; wall
+  time, timeit);
 * ``numpy``: the numpy reference, per call (the first 200 updates of the run);
 * ``ipopt``: CasADi + IPOPT, single shooting over the same N inputs, warm-started from the
   previous update's solution and multipliers, tolerance 1e-8; each solve timed
-  (``perf_counter`` around the call; median over the run), run as the law of
+  (CPU time around the call; median over the run), run as the law of
   :func:`gncrepro.rhc.simulate.simulate_law` on the same plant;
 * ``sqp``: CasADi's ``sqpmethod`` with its ``qrqp`` QP solver, warm-started likewise.
 
@@ -53,6 +54,10 @@ from gncrepro.studies.tether import solver_settings, tether_problem  # noqa: E40
 
 ROOT = Path(__file__).resolve().parents[1]
 PLANT = InputPlant(low=0.0)
+#: The clock of every timing: the process's CPU time, robust on a machine shared with other
+#: work (it leaves out the time the process waits for a core); on a quiet machine it equals
+#: the wall time of these single-threaded loops.
+_clock = time.process_time
 
 
 def _run(solver, ocp, x0, n, dt):
@@ -60,9 +65,9 @@ def _run(solver, ocp, x0, n, dt):
     X = np.empty((n + 1, ocp.nx))
     X[0] = x0
     Uc, NF = np.empty((n, ocp.nu)), np.empty(n)
-    t0 = time.perf_counter()
+    t0 = _clock()
     bad = solver.closed_loop(X, Uc, NF, 0, n, dt, PLANT.limits(ocp.nu))
-    elapsed = time.perf_counter() - t0
+    elapsed = _clock() - t0
     assert bad < 0, "diverged"
     run = ClosedLoopRun(t=dt * np.arange(n + 1), x=X, u=Uc, residual_norm=NF,
                         start_residual_norm=0.0)  # fmt: skip
@@ -96,10 +101,10 @@ def bench_cgmres(ocp, cfg, N, x0, n, backend, repeats):
     for _ in range(reps):
         s.U, s.Udot = U0.copy(), Ud0.copy()
         upd, X = s.update, run.x
-        t0 = time.perf_counter()
+        t0 = _clock()
         for k in range(m):
             upd(X[k], k * dt, dt)
-        calls.append((time.perf_counter() - t0) / m)
+        calls.append((_clock() - t0) / m)
     out["per_update_call_s"] = statistics.median(calls)
     if backend == "numba":  # the earlier method: one update repeated at the state one orbit in
         k_mid = min(int(round(tm.ORBIT / dt)), n - 1)
@@ -180,9 +185,9 @@ def bench_casadi(ocp, cfg, N, x0, n, method):
 
     def law(k, x):
         Th = max(cfg["horizon"] * (1 - np.exp(-cfg["alpha"] * k * dt)), 1e-9)
-        t0 = time.perf_counter()
+        t0 = _clock()
         sol = solver(x0=state["w"], p=np.r_[x, Th], lbx=0.0, ubx=T_max, lam_x0=state["lam"])
-        times.append(time.perf_counter() - t0)
+        times.append(_clock() - t0)
         state["fails"] += not solver.stats()["success"]
         state["w"] = np.asarray(sol["x"]).ravel()
         state["lam"] = np.asarray(sol["lam_x"]).ravel()
@@ -202,15 +207,15 @@ def bench_casadi(ocp, cfg, N, x0, n, method):
 
 _COMPILE = """
 import sys, time
-t0 = time.perf_counter()
+t0 = time.process_time()
 from gncrepro.models.tether import tether_ocp
 from gncrepro.studies import tether as st
 import gncrepro.rhc.codegen as cg
-t1 = time.perf_counter()
+t1 = time.process_time()
 import os
 os.environ["GNCREPRO_CACHE_DIR"] = sys.argv[1]
 st.compile_problems()
-t2 = time.perf_counter()
+t2 = time.process_time()
 print(t1 - t0, t2 - t1)
 """
 
