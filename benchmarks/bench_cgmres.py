@@ -26,8 +26,9 @@ update:
   :func:`gncrepro.rhc.simulate.simulate_law` on the same plant;
 * ``sqp``: CasADi's ``sqpmethod`` with its ``qrqp`` QP solver, warm-started likewise.
 
-``specialised_before`` is the hand-written tether kernel this library replaced, measured by the
-same method before its removal (benchmarks/results/cgmres_specialised_before.json).
+``specialised_before`` is the hand-written tether kernel this library replaced, measured before
+its removal (benchmarks/results/cgmres_specialised_before.json: first by the earlier method,
+wall time on a quiet machine, then by this script's method, interleaved with the library's).
 ``compile`` times a new problem (the tether, both bound treatments) in fresh processes: cold
 (an empty cache directory) and cached (the same directory again).
 """
@@ -244,7 +245,8 @@ def main():
     x0 = np.array([cfg["deployment"]["start"], 0.0, 0.0, 0.0])
     n = int(round((args.orbits or cfg["orbits"]) * tm.ORBIT / cfg["dt"]))
     before = json.loads((ROOT / "benchmarks/results/cgmres_specialised_before.json").read_text())
-    old = {r["N"]: r for r in before["rows"]}
+    # the same clock and method as here (see that file)
+    old = {r["N"]: r for r in before["same_method_as_cgmres_json"]["rows"]}
     compile_times = bench_compile()
     print("compile", compile_times, flush=True)
     rows = []
