@@ -14,3 +14,4 @@ dependencies:
   - pyyaml>=6
   - jsonschema>=4.18
   - numba>=0.60
+  - sympy>=1.12
