@@ -82,6 +82,9 @@ def project(root, tmp_path_factory):
             weights=[1e-2, 1e-6],
             bootstrap={"samples": 100, "seed": 1},
         )
+        cfg["tether"]["kmax_sweep"] = [10]
+        cfg["rhc_lq"] = {"run": {"N": 20, "horizon": 2.0, "dt": 0.01, "t_final": 1.0, "kmax": 5},
+                         "limit": [[10, 1.0], [40, 2.0], [160, 4.0]]}  # fmt: skip
 
     _edit_config(dst, small)
     return dst
@@ -97,6 +100,7 @@ def test_dry_run_lists_every_rule(project):
     # Sections III and IV: 6 + 1 studies, 6 + 3 figures (gncrepro.studies.registry)
     assert jobs["study"] == 7 and jobs["plot_study"] == 9
     assert jobs["selection_study"] == 1 and jobs["plot_selection"] == 2
+    assert jobs["rhc_compile"] == 2 and jobs["rhc_lq_check"] == 1
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 2
     for rule in (
@@ -303,3 +307,33 @@ def test_deleted_figure_and_table_are_rebuilt(project):
 def test_lint_is_clean(project):
     proc = _snakemake(project, "--lint", check=False)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_kernel_template_edit_reruns_every_compiled_job(project):
+    # the generated problem modules are built from rhc/kernel.py (read by rhc/codegen.py): the
+    # rules list it among their inputs, so an edit reruns the compile job and every job that
+    # runs C/GMRES, and nothing else
+    mod = project / "src" / "gncrepro" / "rhc" / "kernel.py"
+    good = mod.read_text()
+    try:
+        mod.write_text(good + "\n# edited by the test\n")
+        jobs = _planned_jobs(project)
+    finally:
+        mod.write_text(good)
+    assert jobs == {
+        "rhc_compile": 2,
+        "rhc_lq_check": 1,
+        "tether_run": 4,
+        "tether_feedback": 1,
+        "tether_sensitivity": 1,
+        "tether_fixed_final_time": 1,
+        "tether_physics": 1,
+        "plot_tether": 1,
+        "plot_tether_feedback": 1,
+        "plot_tether_sensitivity": 1,
+        "plot_tether_fixed_final_time": 1,
+        "check": 1,
+        "report": 1,
+        "all": 1,
+    }
+    assert _planned_jobs(project) == {}  # restored: checksums match again

@@ -1,17 +1,47 @@
 # Kokubun, Anazawa & Fujii: tethered subsatellite, real-time optimal feedback (issue 5).
 
+# The compiled C/GMRES problems live in the checkout's results/cache (gncrepro.rhc.codegen):
+# rhc_compile fills it once, before the jobs that load it, so a cold build compiles each
+# problem once and parallel jobs never race to write it.
+os.environ.setdefault("GNCREPRO_CACHE_DIR", str(Path(workflow.basedir) / "results" / "cache"))
+
 # The settings every run shares (solver, weights, baselines); each study adds its own section,
 # so that editing one study's section reruns that study only.
 TETHER_SOLVER_CFG = {
     k: v
     for k, v in config["tether"].items()
     if k not in ("deployment", "retrieval", "formulations", "perturbation", "sensitivity",
-                 "fixed_final_time")
+                 "fixed_final_time", "kmax_sweep")
 }
+
+
+# the compiled problems a rule needs: the config's bound treatment (and the other one for the
+# runs that compare both), one compile job per treatment so that the two compile in parallel
+TETHER_BOUND = config["tether"]["bound"]
+COMPILED = "results/cache/tether_{bound}.json"
+
+
+rule rhc_compile:
+    input:
+        code=code("rhc_compile.py"),
+    output:
+        COMPILED,
+    wildcard_constraints:
+        bound="fb|dummy",
+    priority: 10  # on the critical path of every C/GMRES job
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/tether/rhc_compile_{bound}.log",
+    benchmark:
+        "results/benchmarks/rhc_compile/{bound}.tsv"
+    script:
+        "../scripts/rhc_compile.py"
 
 
 rule tether_run:
     input:
+        compiled=expand(COMPILED, bound=["fb", "dummy"]),
         code=code("tether_run.py"),
     output:
         "results/tables/tether/{case}_{formulation}.json",
@@ -21,6 +51,7 @@ rule tether_run:
     params:
         case=lambda wc: config["tether"][wc.case],
         cfg=TETHER_SOLVER_CFG,
+        kmax_sweep=config["tether"]["kmax_sweep"],
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -68,6 +99,7 @@ rule plot_tether:
 
 rule tether_feedback:
     input:
+        compiled=COMPILED.format(bound=TETHER_BOUND),
         code=code("tether_feedback.py"),
     output:
         "results/tables/tether/feedback.json",
@@ -103,6 +135,7 @@ rule plot_tether_feedback:
 
 rule tether_sensitivity:
     input:
+        compiled=COMPILED.format(bound=TETHER_BOUND),
         code=code("tether_sensitivity.py"),
     output:
         "results/tables/tether/sensitivity.json",
@@ -110,6 +143,7 @@ rule tether_sensitivity:
         case=config["tether"]["deployment"],
         grid=config["tether"]["sensitivity"],
         cfg=TETHER_SOLVER_CFG,
+        kmax_probe=max(config["tether"]["kmax_sweep"], default=None),
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -138,6 +172,7 @@ rule plot_tether_sensitivity:
 
 rule tether_fixed_final_time:
     input:
+        compiled=COMPILED.format(bound=TETHER_BOUND),
         code=code("tether_fixed_final_time.py"),
     output:
         "results/tables/tether/fixed_final_time.json",
@@ -170,6 +205,23 @@ rule plot_tether_fixed_final_time:
         "../scripts/plot_tether_fixed_final_time.py"
 
 
+rule rhc_lq_check:
+    input:
+        code=code("rhc_lq_check.py"),
+    output:
+        "results/tables/rhc/lq_check.json",
+    params:
+        cfg=config["rhc_lq"],
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/rhc/lq_check.log",
+    benchmark:
+        "results/benchmarks/rhc_lq_check.tsv"
+    script:
+        "../scripts/rhc_lq_check.py"
+
+
 TARGETS += expand(
     "results/tables/tether/{case}_{formulation}.json",
     case=("deployment", "retrieval"),
@@ -179,3 +231,4 @@ TARGETS += [
     f"results/tables/tether/{t}.json"
     for t in ("physics", "feedback", "sensitivity", "fixed_final_time")
 ]
+TARGETS += ["results/tables/rhc/lq_check.json"]
