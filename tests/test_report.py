@@ -1,16 +1,18 @@
 """Figures and report: byte-stable, self-contained, numbers from results."""
 
 import re
+from collections import Counter
 
 import numpy as np
 import pytest
 
+from gncrepro.claims import summarize
 from gncrepro.figures.root_locus import plot_root_locus
-from gncrepro.figures.style import save_svg
+from gncrepro.figures.style import apply_style, compact_svg, plt, save_svg
 from gncrepro.io import read_json, to_jsonable, write_json
 from gncrepro.linsys import log_sweep
 from gncrepro.models import modal_model
-from gncrepro.report import build_report, sci
+from gncrepro.report import MAX_REPORT_BYTES, build_report, inline_svg, sci
 from gncrepro.studies.root_locus import single_mode_root_locus
 
 
@@ -27,7 +29,55 @@ def test_svg_is_byte_stable(tmp_path, table):
     assert a.read_bytes() == b.read_bytes()
     text = a.read_text()
     assert "<dc:date>" not in text  # no date metadata
-    assert "<text" not in text  # text drawn as paths: no fonts needed at view time
+    # Text is SVG text in a font every platform has a close match for; no font is fetched.
+    assert "font-family: 'DejaVu Sans', 'Verdana', sans-serif" in text
+    assert "@font-face" not in text and "url(http" not in text
+
+
+def _resonance_figure(simplify: bool):
+    """Two modes at 0.1% damping on a 20000-point grid, the curve tagged ``id="curve"``."""
+    apply_style()
+    plt.rcParams["path.simplify"] = simplify
+    w = np.logspace(-1, 1, 20000)
+    g = sum(1 / np.abs(wi**2 - w**2 + 2j * 1e-3 * wi * w) for wi in (1.0, 3.0))
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.loglog(w, g, gid="curve")
+    return fig
+
+
+def _curve_vertices(path) -> np.ndarray:
+    d = re.search(r'<g id="curve">\s*<path d="([^"]*)"', path.read_text())[1]
+    return np.array([float(v) for v in re.findall(r"-?\d+(?:\.\d+)?", d)]).reshape(-1, 2)
+
+
+def test_decimation_keeps_the_peaks_of_a_lightly_damped_response(tmp_path):
+    save_svg(_resonance_figure(False), tmp_path / "full.svg")
+    save_svg(_resonance_figure(True), tmp_path / "simplified.svg")  # the style's setting
+    full = _curve_vertices(tmp_path / "full.svg")
+    simple = _curve_vertices(tmp_path / "simplified.svg")
+    assert len(simple) < 0.02 * len(full)
+    # Every vertex of the full curve lies within the threshold (0.05 pt) of the drawn polyline.
+    a, ab = simple[:-1], np.diff(simple, axis=0)
+    t = np.clip(((full[:, None] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0, 1)
+    gap = np.linalg.norm(a + t[..., None] * ab - full[:, None], axis=-1).min(axis=1)
+    assert gap.max() <= 0.05
+    # Both resonance peaks (smallest SVG y either side of w = sqrt(3)) are drawn vertices.
+    split = full[int(len(full) * (np.log10(np.sqrt(3)) + 1) / 2), 0]
+    for side in (full[:, 0] < split, full[:, 0] > split):
+        peak = full[side][np.argmin(full[side][:, 1])]
+        assert np.any(np.all(simple == peak, axis=1)), peak
+
+
+def test_compact_svg_rounds_positions_and_keeps_scales():
+    text = (
+        '<path d="M 70.844477 179.651534 \nL -0.001 3.5 \n" style="stroke-width: 0.123456"/>\n'
+        '  <use x="1.23456" y="7"/>'
+        '<g transform="translate(61.818047 190.2) scale(0.015625 -0.015625)">'
+    )
+    assert compact_svg(text) == (
+        '<path d="M 70.84 179.65 L 0 3.5" style="stroke-width: 0.123456"/>\n<use x="1.23" y="7"/>'
+        '<g transform="translate(61.82 190.2) scale(0.015625 -0.015625)">'
+    )
 
 
 def test_json_is_sorted_and_stable(tmp_path):
@@ -51,39 +101,33 @@ def _mini_results(tmp_path, table):
         "s\th:m:s\tmax_rss\n1.25\t0:00:01\t80.0\n"
     )
     save_svg(plot_root_locus([table]), tmp_path / "fig.svg")
-    checks = {
-        "claims": [
-            {
-                "id": "c1",
-                "paper": "backbone",
-                "equation": "Eq. 6",
-                "statement": "<b>s</b>",
-                "kind": "closed-form",
-                "reason": "r",
-                "reference": 0.0,
-                "tolerance": 1e-12,
-                "result": {"files": ["t.json"], "key": "k"},
-                "value": 3.5e-16,
-                "values": [3.5e-16],
-                "passed": True,
-                "enforced": True,
-                "verdict": "pass",
-                "error": None,
-            }
-        ],
-        "summary": {
-            k: {
-                "checks_passed": 1 if k == "backbone" else 0,
-                "checks_failed": 0,
-                "reproduced": 0,
-                "reproduced_under_reading": 0,
-                "not_reproduced": 0,
-                "errata": 0,
-            }
-            for k in ("backbone", "pole-assignment", "campbell-crawley", "tether")
-        },
+    c1 = {
+        "id": "c1",
+        "paper": "backbone",
+        "equation": "Eq. 6",
+        "statement": "<b>s</b>",
+        "kind": "closed-form",
+        "reason": "r",
+        "reference": 0.0,
+        "tolerance": 1e-12,
+        "result": {"files": ["t.json"], "key": "k"},
+        "value": 3.5e-16,
+        "values": [3.5e-16],
+        "passed": True,
+        "enforced": True,
+        "verdict": "pass",
+        "error": None,
     }
-    write_json(tmp_path / "checks.json", checks)
+    # Tether claims: two reproduced under a reading, one not reproduced, one check passed.
+    paper = {**c1, "paper": "tether", "kind": "paper", "enforced": False, "passed": True}
+    claims = [
+        c1,
+        {**paper, "id": "t1", "verdict": "reproduced under reading", "reading": "x"},
+        {**paper, "id": "t2", "verdict": "reproduced under reading", "reading": "y"},
+        {**paper, "id": "t3", "verdict": "not reproduced", "passed": False},
+        {**c1, "id": "t4", "paper": "tether"},
+    ]
+    write_json(tmp_path / "checks.json", {"claims": claims, "summary": summarize(claims)})
     write_json(
         tmp_path / "prov.json",
         {"git": {"commit": "abc", "dirty": False}, "config_hash": "h", "versions": {"numpy": "2"}},
@@ -98,6 +142,8 @@ def _mini_results(tmp_path, table):
         "    intro: \"<p>gain error {{ value('c1') | sci }}</p>\"\n"
         "    figures:\n      - id: fig\n        caption: \"cap {{ value('c1') | sci }}\"\n"
         "        code: [src/x.py]\n"
+        "  - id: tether\n    title: Tether\n    paper: tether\n    intro: <p>t</p>\n"
+        "    figures:\n      - id: fig2\n        caption: same figure again\n"
     )
 
 
@@ -108,7 +154,7 @@ def _build(tmp_path, root, **kw):
         checks=tmp_path / "checks.json",
         provenance=tmp_path / "prov.json",
         models=[tmp_path / "p.json"],
-        figures={"fig": tmp_path / "fig.svg"},
+        figures={"fig": tmp_path / "fig.svg", "fig2": tmp_path / "fig.svg"},
         benchmarks_dir=tmp_path / "results" / "benchmarks",
         title="T",
         root=tmp_path,
@@ -122,15 +168,56 @@ def test_report_is_deterministic_and_self_contained(tmp_path, root, table):
     assert a == b
     assert "report built" not in a
     assert "report built" in _build(tmp_path, root, timestamp="2026-01-01 00:00:00 UTC")
-    # Self-contained: images are data URIs, no scripts, no external resources.
-    assert re.findall(r'<img src="(\w+):', a) == ["data"]
+    # Self-contained: figures are inline SVG, no images, scripts or external resources.
+    assert a.count('<svg class="figure" role="img"') == 2 and "<img" not in a
     assert "<script" not in a and "<link" not in a and "@import" not in a
     assert not re.search(r'(src|href)="(https?:)?//', a)
     # Numbers come from the results; statements are escaped (autoescape on).
     assert "gain error 3.5e-16" in a and "cap 3.5e-16" in a
     assert "&lt;b&gt;s&lt;/b&gt;" in a
-    assert "All 1 enforced checks pass" in a
+    assert "All 2 enforced checks pass" in a
     assert "1.25" in a  # rule time from the benchmark file
+
+
+def test_inline_svg_ids_are_unique_across_the_page(tmp_path, root, table):
+    _mini_results(tmp_path, table)
+    page = _build(tmp_path, root)  # the same SVG file inlined twice
+    ids = Counter(re.findall(r'\sid="([^"]*)"', page))
+    assert ids and max(ids.values()) == 1, [i for i, n in ids.items() if n > 1]
+    refs = {m[1] for m in re.finditer(r'(?:href="#|url\(#)([^")]*)', page)}
+    assert refs <= set(ids)  # every reference resolves, within its own figure
+    assert any(i.startswith("fig-p") for i in ids) and any(i.startswith("fig2-p") for i in ids)
+    with pytest.raises(ValueError, match="undefined ids"):
+        inline_svg('<svg><use xlink:href="#nope"/></svg>', "f-", "x")
+
+
+def test_sections_open_with_their_verdict_counts(tmp_path, root, table):
+    _mini_results(tmp_path, table)
+    page = _build(tmp_path, root)
+    summary = read_json(tmp_path / "checks.json")["summary"]
+    for paper in ("backbone", "tether"):
+        section = page.split(f'<section id="{paper}">')[1].split("</section>")[0]
+        assert section.lstrip().startswith("<h2>")
+        line = section.split('<p class="verdicts"')[1].split("</p>")[0]
+        for key in ("reproduced", "reproduced_under_reading", "not_reproduced", "checks_passed"):
+            n = re.search(rf'data-count="{key}">(\d+) ', line)[1]
+            assert int(n) == summary[paper][key], (paper, key)
+    assert summary["tether"]["reproduced_under_reading"] == 2
+
+
+def test_plant_table_folds(tmp_path, root, table):
+    _mini_results(tmp_path, table)
+    page = _build(tmp_path, root)
+    folded = page.split('<details id="plants">')[1].split("</details>")[0]
+    assert "<summary><h3>Plants" in folded and "(1 plants, 1 modes)" in folded
+    assert "<code>p</code>" in folded and "a plant" in folded
+
+
+def test_report_refuses_to_exceed_its_size_bound(tmp_path, root, table):
+    _mini_results(tmp_path, table)
+    assert len(_build(tmp_path, root).encode()) < MAX_REPORT_BYTES
+    with pytest.raises(ValueError, match="over the bound of 10000 .*heaviest figures: fig"):
+        _build(tmp_path, root, max_bytes=10_000)
 
 
 def test_report_refuses_unknown_claim(tmp_path, root, table):

@@ -112,7 +112,7 @@ def test_full_run_builds_report_and_checks(project):
         "config hash",
         "not a git checkout",
         "single_mode_mixed",
-        "data:image/svg+xml;base64,",
+        '<svg class="figure" role="img"',
     ):
         assert needle in html, needle
     for plant in ("single_mode_position", "three_mode_dense", "two_mode_noncollocated"):
@@ -125,6 +125,33 @@ def test_full_run_builds_report_and_checks(project):
     )
     assert proc.returncode == 0, proc.stdout
     assert _planned_jobs(project) == {}  # no-op rebuild
+
+
+def test_report_is_light_with_unique_ids_and_section_counts(project):
+    """The built report: under its size bound, every id once, verdict counts from checks.json."""
+    from collections import Counter
+
+    from gncrepro.report import MAX_REPORT_BYTES
+
+    report = project / "report" / "index.html"
+    if not report.exists():  # run on its own, without the full-run test before it
+        _snakemake(project)
+    html = report.read_text()
+    assert len(html.encode()) < MAX_REPORT_BYTES
+    assert "<img" not in html and "data:image/svg" not in html  # inline SVG, not data URIs
+    ids = Counter(re.findall(r'\sid="([^"]*)"', html))
+    assert max(ids.values()) == 1, [i for i, n in ids.items() if n > 1]
+    assert {m[1] for m in re.finditer(r'(?:href="#|url\(#)([^")]*)', html)} <= set(ids)
+    # The sections of a paper together count exactly its claims in checks.json.
+    summary = yaml.safe_load((project / "results" / "checks.json").read_text())["summary"]
+    sections = yaml.safe_load((project / "report" / "sections.yaml").read_text())["sections"]
+    totals = {}
+    for sec in sections:
+        line = html.split(f'id="verdicts-{sec["id"]}"')[1].split("</p>")[0]
+        for key, n in re.findall(r'data-count="(\w+)">(\d+) ', line):
+            totals.setdefault(sec["paper"], Counter())[key] += int(n)
+    for paper, counts in totals.items():
+        assert {k: summary[paper][k] for k in counts} == dict(counts), paper
 
 
 def test_config_edit_reruns_exactly_the_affected_jobs(project):

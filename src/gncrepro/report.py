@@ -2,27 +2,37 @@
 
 The report reads only files: model JSONs, ``checks.json``, ``provenance.json``, figure SVGs,
 the ``benchmark:`` files of the rules, and the tracked texts in ``report/sections.yaml``.
-Figures are embedded as base64 SVG ``<img>`` tags; nothing is fetched at view time.  Section
-texts and captions are Jinja2 templates themselves, so every number they quote comes from the
-results (``{{ value('claim-id') | sci }}`` or ``{{ result('results/...json', 'a.b') | sci }}``),
-never from the text.
+Section texts and captions are Jinja2 templates themselves, so every number they quote comes
+from the results (``{{ value('claim-id') | sci }}`` or ``{{ result('results/...json', 'a.b') |
+sci }}``), never from the text.
+
+Figures are inlined as SVG markup (no scripts, nothing fetched at view time).  Inline SVGs share
+the page's id space, and matplotlib names its elements the same way in every figure
+(``figure_1``, ``axes_1``, clip paths and markers by a hash of their content), so
+:func:`inline_svg` gives every id a figure reference uses the figure's own prefix and drops the
+ids nothing references; an id used twice in one figure, or a reference to an id the figure does
+not define, is an error.  The page must stay under ``MAX_REPORT_BYTES``.
 """
 
 from __future__ import annotations
 
-import base64
 import math
+import re
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
 import jinja2
 import yaml
 
-from gncrepro.claims import PAPERS
+from gncrepro.claims import PAPERS, summarize
 from gncrepro.io import lookup, read_json
 from gncrepro.provenance import read_benchmarks
 
-__all__ = ["build_report", "sci"]
+__all__ = ["build_report", "inline_svg", "sci", "MAX_REPORT_BYTES"]
+
+#: The report is refused past this size (bytes of UTF-8): it has to open quickly in a browser.
+MAX_REPORT_BYTES = 4_000_000
 
 
 def sci(x: Any, digits: int = 2) -> str:
@@ -49,8 +59,53 @@ def sci(x: Any, digits: int = 2) -> str:
     return str(x)
 
 
-def _svg_data_uri(path: Path) -> str:
-    return "data:image/svg+xml;base64," + base64.b64encode(path.read_bytes()).decode("ascii")
+_SVG_ID = re.compile(r'\sid="([^"]*)"')
+_SVG_REF = re.compile(r'(href="#|url\(#)([^")]*)')
+_SVG_DROP = re.compile(r"<metadata>.*?</metadata>\s*|<style[^>]*>.*?</style>\s*", re.S)
+
+
+def inline_svg(text: str, prefix: str, label: str) -> str:
+    """An SVG document's markup for inlining in an HTML page, its ids made unique by ``prefix``.
+
+    Parameters
+    ----------
+    text : str
+        The SVG document (as matplotlib writes it).
+    prefix : str
+        Prepended to every id that the figure references (``href="#id"``, ``url(#id)``);
+        ids nothing references are dropped.  Distinct prefixes give disjoint ids.
+    label : str
+        The figure's accessible name (``aria-label`` of the ``<svg>``, with ``role="img"``).
+
+    Returns
+    -------
+    str
+        ``<svg ...>...</svg>``, without the XML prolog, the metadata and the document-wide
+        ``<style>`` (the page's stylesheet scopes it to ``svg.figure``).
+
+    Raises
+    ------
+    ValueError
+        If ``text`` has no ``<svg`` element, defines an id twice, or references an id it does
+        not define.
+    """
+    start = text.find("<svg")
+    if start < 0:
+        raise ValueError(f"inline_svg: no <svg> element in the figure for {prefix!r}")
+    svg = _SVG_DROP.sub("", text[start:])
+    defined = Counter(_SVG_ID.findall(svg))
+    referenced = {m.group(2) for m in _SVG_REF.finditer(svg)}
+    twice = sorted(i for i in referenced if defined[i] > 1)
+    missing = sorted(referenced - set(defined))
+    if twice or missing:
+        raise ValueError(
+            f"inline_svg: figure {prefix!r} defines {twice} more than once"
+            f" or references undefined ids {missing}"
+        )
+    svg = _SVG_ID.sub(lambda m: f' id="{prefix}{m[1]}"' if m[1] in referenced else "", svg)
+    svg = _SVG_REF.sub(lambda m: f"{m[1]}{prefix}{m[2]}", svg)
+    name = jinja2.utils.markupsafe.escape(label)
+    return svg.replace("<svg", f'<svg class="figure" role="img" aria-label="{name}"', 1).strip()
 
 
 def _scalar_if_single(v: Any) -> Any:
@@ -95,6 +150,7 @@ def build_report(
     title: str,
     timestamp: str | None = None,
     root: str | Path = ".",
+    max_bytes: int = MAX_REPORT_BYTES,
 ) -> str:
     """Render the report to an HTML string.
 
@@ -117,11 +173,19 @@ def build_report(
         Printed in the provenance section when given (the report is otherwise byte-stable).
     root : path
         Project root, for the relative code links.
+    max_bytes : int
+        Size bound of the page (UTF-8 bytes), ``MAX_REPORT_BYTES`` by default.
 
     Returns
     -------
     str
         The complete, self-contained HTML document.
+
+    Raises
+    ------
+    ValueError
+        If the page exceeds ``max_bytes`` (the figures are the weight: see
+        :mod:`gncrepro.figures.style`), or a figure cannot be inlined (:func:`inline_svg`).
     """
     env = _environment()
     checks_doc = read_json(checks)
@@ -135,7 +199,7 @@ def build_report(
     bench = read_benchmarks(benchmarks_dir)
     summary = checks_doc["summary"]
     page = env.from_string(Path(template).read_text())
-    return page.render(
+    html = page.render(
         title=title,
         papers=[{"key": k, "name": PAPERS[k], **summary[k]} for k in PAPERS],
         n_enforced=sum(c["enforced"] for c in checks_doc["claims"]),
@@ -150,6 +214,15 @@ def build_report(
         timestamp=timestamp,
         **helpers,
     )
+    size = len(html.encode("utf-8"))
+    if size > max_bytes:
+        heaviest = sorted(figures, key=lambda f: Path(figures[f]).stat().st_size)[-3:][::-1]
+        raise ValueError(
+            f"report: {size} bytes, over the bound of {max_bytes} (heaviest figures: "
+            + ", ".join(f"{f} {Path(figures[f]).stat().st_size}" for f in heaviest)
+            + ")"
+        )
+    return html
 
 
 def _environment() -> jinja2.Environment:
@@ -198,9 +271,10 @@ def _render_section(env, sec: dict, claims: list[dict], figures: dict, helpers: 
         figs.append(
             {
                 "id": fid,
-                "uri": _svg_data_uri(Path(figures[fid])),
+                "svg": jinja2.utils.markupsafe.Markup(
+                    inline_svg(Path(figures[fid]).read_text(), f"{fid}-", fig.get("alt", fid))
+                ),
                 "caption": render_text(fig["caption"]),
-                "alt": fig.get("alt", fid),
                 "code": fig.get("code", []),
             }
         )
@@ -213,6 +287,7 @@ def _render_section(env, sec: dict, claims: list[dict], figures: dict, helpers: 
         "intro": render_text(sec.get("intro", "")),
         "figures": figs,
         "claims": mine,
+        "verdicts": summarize(mine)[sec["paper"]] if sec.get("paper") in PAPERS else None,
         "show_models": sec.get("show_models", False),
     }
 
