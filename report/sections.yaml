@@ -578,12 +578,20 @@ sections:
       unstable). With the applied tension {{ result('results/tables/tether/feedback.json', 'perturbation.actuator_gain') | sci }} times the command the controller stays
       bounded but settles {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while
       the replay again diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
-      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>):
-      {% for x in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ x.R }}, T<sub>f</sub> = {{ x.horizon }}:
-      {% if x.diverged %}solver diverged ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
-      {% if x.settling_time_orbits is none %}did not settle{% else %}settling {{ x.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ x.peak_abs_theta | sci }} rad, minimum
-      commanded tension {{ x.min_tension | sci }}, ||F|| up to {{ x.max_norm_F | sci }}{% endif %}{% if not loop.last %}; {% endif %}{% endfor %}.
-      Negative commands come from the start-up transient; the plant cuts them off.</p>
+      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>):</p>
+      <table>
+      <tr><th>R</th><th>T<sub>f</sub></th><th>final length error</th><th>settling (orbits)</th><th>peak |&Theta;| (rad)</th>
+      <th>minimum commanded tension</th><th>||F|| up to</th></tr>
+      {% for x in result('results/tables/tether/sensitivity.json', 'rows') %}
+      <tr><td class="num">{{ x.R }}</td><td class="num">{{ x.horizon }}</td>
+      {% if x.diverged %}<td colspan="5">solver diverged ({{ x.diverged }})</td>{% else %}
+      <td class="num">{{ x.final_length_error | sci }}</td>
+      <td class="num">{% if x.settling_time_orbits is none %}did not settle{% else %}{{ x.settling_time_orbits | sci }}{% endif %}</td>
+      <td class="num">{{ x.peak_abs_theta | sci }}</td><td class="num">{{ x.min_tension | sci }}</td>
+      <td class="num">{{ x.max_norm_F | sci }}</td>{% endif %}</tr>
+      {% endfor %}
+      </table>
+      <p>Negative commands come from the start-up transient; the plant cuts them off.</p>
     figures:
       - id: tether_runs
         alt: "length, libration angle, length rate, tension and residual against orbits for deployment and retrieval"
