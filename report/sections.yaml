@@ -592,20 +592,35 @@ sections:
       unstable). With the applied tension {{ result('results/tables/tether/feedback.json', 'perturbation.actuator_gain') | sci }} times the command the controller stays
       bounded but settles {{ value('tether-feedback-actuator-error') | sci }} off target (it has no integral action), while
       the replay again diverges ({{ value('tether-replay-actuator-error') | sci }}).</p>
-      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>; each setting started from the
-      continuation optimum, and in brackets with the horizon grown from zero):
-      {% for x in result('results/tables/tether/sensitivity.json', 'rows') %}R = {{ x.R }}, T<sub>f</sub> = {{ x.horizon }}:
-      {% if x.diverged %}no run ({{ x.diverged }}){% else %}final length error {{ x.final_length_error | sci }},
-      {% if x.settling_time_orbits is none %}did not settle{% else %}settling {{ x.settling_time_orbits | sci }} orbits{% endif %}, peak |&Theta;| {{ x.peak_abs_theta | sci }} rad, minimum
-      commanded tension {{ x.min_tension | sci }}, ||F|| up to {{ x.max_norm_F | sci }}{% endif %}
-      &nbsp;[{% set o = x.other_start %}{% if o.diverged %}no run: {{ o.diverged }}{% else %}{% if o.settling_time_orbits is none %}did not settle{% else %}settling {{ o.settling_time_orbits | sci }} orbits{% endif %},
-      minimum command {{ o.min_tension | sci }}{% endif %}]{% if not loop.last %}; {% endif %}{% endfor %}.
-      Over the {{ result('results/tables/tether/sensitivity.json', 'settled_runs') }} settings that settle from the continuation start the smallest command is
-      {{ value('tether-sensitivity-tension-nonnegative') | sci }}{% if result('results/tables/tether/sensitivity.json', 'kmax_probe') %}; with
-      {{ result('results/tables/tether/sensitivity.json', 'kmax_probe') }} GMRES iterations per update instead of {{ result('results/tables/tether/sensitivity.json', 'settings.kmax') }} it is
-      {{ result('results/tables/tether/sensitivity.json', 'settled_min_tension_kmax_probe') | sci }}{% endif %}. Where the continuation start breaks down or diverges (an
-      expensive tension with a long horizon: the optimum at the frozen initial state is not found, or the run leaves it),
-      the bracketed results show how the horizon grown from zero fares there.</p>
+      {% set sens = 'results/tables/tether/sensitivity.json' %}
+      <p><b>Sensitivity</b> (deployment, tension weight R against horizon T<sub>f</sub>; each setting started from
+      the continuation optimum; the last columns: the same setting with the horizon grown from zero{% if result(sens, 'kmax_probe') %},
+      and from the continuation optimum with {{ result(sens, 'kmax_probe') }} GMRES iterations per update instead of
+      {{ result(sens, 'settings.kmax') }}{% endif %}):</p>
+      <table>
+      <tr><th>R</th><th>T<sub>f</sub></th><th>final length error</th><th>settling (orbits)</th><th>peak |&Theta;| (rad)</th>
+      <th>minimum commanded tension</th><th>||F|| up to</th><th>grown horizon: settling (orbits)</th>
+      <th>grown horizon: minimum command</th>{% if result(sens, 'kmax_probe') %}<th>{{ result(sens, 'kmax_probe') }} iterations: minimum command</th>{% endif %}</tr>
+      {% for x in result(sens, 'rows') %}
+      <tr><td class="num">{{ x.R }}</td><td class="num">{{ x.horizon }}</td>
+      {% if x.diverged %}<td colspan="5">no run ({{ x.diverged }})</td>{% else %}
+      <td class="num">{{ x.final_length_error | sci }}</td>
+      <td class="num">{% if x.settling_time_orbits is none %}did not settle{% else %}{{ x.settling_time_orbits | sci }}{% endif %}</td>
+      <td class="num">{{ x.peak_abs_theta | sci }}</td><td class="num">{{ x.min_tension | sci }}</td>
+      <td class="num">{{ x.max_norm_F | sci }}</td>{% endif %}
+      {% set o = x.other_start %}{% if o.diverged %}<td colspan="2">no run ({{ o.diverged }})</td>{% else %}
+      <td class="num">{% if o.settling_time_orbits is none %}did not settle{% else %}{{ o.settling_time_orbits | sci }}{% endif %}</td>
+      <td class="num">{{ o.min_tension | sci }}</td>{% endif %}
+      {% if result(sens, 'kmax_probe') %}{% set k = x.kmax_probe %}<td class="num">{% if k.diverged %}no run ({{ k.diverged }}){% else %}{{ k.min_tension | sci }}{% endif %}</td>{% endif %}</tr>
+      {% endfor %}
+      </table>
+      <p>Over the {{ result(sens, 'settled_runs') }} settings that settle from the continuation start the smallest command is
+      {{ value('tether-sensitivity-tension-nonnegative') | sci }}{% if result(sens, 'kmax_probe') %}; with
+      {{ result(sens, 'kmax_probe') }} GMRES iterations per update it is
+      {{ result(sens, 'settled_min_tension_kmax_probe') | sci }}{% endif %}. Negative commands come from the start-up
+      transient; the plant cuts them off. Where the continuation start breaks down or diverges (an expensive tension with a
+      long horizon: the optimum at the frozen initial state is not found, or the run leaves it), the grown-horizon columns
+      show how the horizon grown from zero fares there.</p>
       <p><b>The library on a linear-quadratic problem.</b> The same C/GMRES, given a lightly damped mode with a quadratic
       cost (config <code>rhc_lq</code>, no bounds: one unknown per step), converges (dense Newton from the real-time
       iterate) to the discrete Riccati recursion's optimum of the same Euler-discretised problem to
