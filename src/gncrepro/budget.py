@@ -252,31 +252,40 @@ def _tether(cfg: dict) -> list[Estimate]:
     t = cfg["tether"]
     steps = float(t["orbits"]) * 2 * math.pi / float(t["dt"])
     step = COSTS["cgmres_numpy_step"] if t.get("backend") == "numpy" else COSTS["cgmres_step"]
-    per = step * int(t["N"]) * (int(t["kmax"]) + 2) + COSTS["cgmres_fixed"]
+
+    def run(kmax: int) -> float:  # one closed loop
+        return steps * (step * int(t["N"]) * (int(kmax) + 2) + COSTS["cgmres_fixed"])
+
+    k = int(t["kmax"])
+    sweep = [int(x) for x in t.get("kmax_sweep", [])]
     stored = steps / max(int(t["store_every"]), 1)
     mem = stored * (8 + int(t["N"]) * 3) * 8 / 1e9
-    runs = {
-        "tether_run": 1,
-        "tether_sensitivity": len(t["sensitivity"]["R"]) * len(t["sensitivity"]["horizon"]),
-        "tether_feedback": 3,
+    n_set = len(t["sensitivity"]["R"]) * len(t["sensitivity"]["horizon"])
+    jobs = {
+        # both starts, then each kmax of the sweep
+        "tether_run": 2 * run(k) + sum(run(x) for x in sweep),
+        "tether_sensitivity": n_set * (2 * run(k) + (run(max(sweep)) if sweep else 0.0)),
+        "tether_feedback": 3 * run(k),
     }
     fields = ("tether.orbits", "tether.dt", "tether.N", "tether.kmax", "tether.store_every")
+    extra = {
+        "tether_run": ("tether.kmax_sweep",),
+        "tether_sensitivity": ("tether.sensitivity", "tether.kmax_sweep"),
+    }
     out = [
         Estimate(
             job,
-            fields + (("tether.sensitivity",) if job == "tether_sensitivity" else ()),
-            k * steps * per,
-            k * mem,
-            f"{k} closed loop(s) of {steps:.3g} control updates, N = {t['N']}",
+            fields + extra.get(job, ()),
+            secs,
+            mem * (1 + len(sweep)),
+            f"closed loops of {steps:.3g} control updates each, N = {t['N']}, kmax = {k}",
         )
-        for job, k in runs.items()
+        for job, secs in jobs.items()
     ]
     ff = t["fixed_final_time"]
     steps_f = float(ff["t_final"]) / float(t["dt"])
     secs = sum(
-        steps_f * (COSTS["cgmres_step"] * n * (int(t["kmax"]) + 2) + COSTS["cgmres_fixed"])
-        + 2e-6 * n**3
-        for n in ff["N"]
+        steps_f * (step * n * (k + 2) + COSTS["cgmres_fixed"]) + 2e-6 * n**3 for n in ff["N"]
     )
     out.append(
         Estimate(
@@ -287,6 +296,22 @@ def _tether(cfg: dict) -> list[Estimate]:
             f"closed loops at N = {ff['N']}",
         )
     )
+    lq = cfg.get("rhc_lq")
+    if lq:
+        r = lq["run"]
+        lq_steps = float(r["t_final"]) / float(r["dt"])
+        secs = lq_steps * (step * int(r["N"]) * (int(r["kmax"]) + 2) + COSTS["cgmres_fixed"])
+        secs += sum(COSTS["dense_n3"] * (4 * int(n)) ** 3 * 10 for n, _ in lq["limit"])
+        out.append(
+            Estimate(
+                "rhc_lq_check",
+                ("rhc_lq.run", "rhc_lq.limit"),
+                secs,
+                1e-3,
+                f"{lq_steps:.3g} updates and Newton solves at N = "
+                f"{[int(n) for n, _ in lq['limit']]}",
+            )
+        )
     return out
 
 
