@@ -226,7 +226,7 @@ tether:
   N: 20                 # horizon steps
   horizon: 2.0          # final horizon length T_f (dimensionless time)
   alpha: 1.0            # horizon growth T(t) = T_f (1 - exp(-alpha t))
-  kmax: 5               # GMRES iterations per update
+  kmax: 10              # GMRES iterations per update (5 leaves a start-up tension dip to -5e-3; see kmax_sweep)
   zeta_factor: 1.0      # zeta = zeta_factor / dt
   store_every: 10       # steps between stored samples
   weights: {S_f: [10.0, 10.0, 10.0, 10.0], Q: [1.0, 1.0, 1.0, 1.0], R: 1.0, T_max: 10.0, r_v: 0.01}  # r_v: dummy input only
@@ -239,7 +239,7 @@ tether:
   # by the stabilized continuation in the horizon length; alpha unused) or grow (the horizon
   # grown from zero as T_f (1 - exp(-alpha t)), from the solution at T = 0)
   start: continuation
-  kmax_sweep: [10, 20]  # the deployment and retrieval runs again with these GMRES iterations (the largest: each sensitivity setting too)
+  kmax_sweep: [5, 20]   # the deployment and retrieval runs again with these GMRES iterations (the largest: each sensitivity setting too)
   f_bound: 1.0e+6       # ||F|| above which a run stops as diverged
   # real-time vs optimal: a fixed-final-time manoeuvre of t_final, closed loop at each horizon
   # resolution N against the solve_bvp optimum. Kept to about 1/3 orbit: over a whole orbit the

@@ -463,7 +463,7 @@ properties:
       N: {type: integer, minimum: 1, maximum: 500, default: 20, description: "horizon steps, an integer from 1 to 500"}
       horizon: {type: number, exclusiveMinimum: 0, default: 2.0, description: "final horizon length, a number > 0"}
       alpha: {type: number, default: 1.0, description: "horizon growth rate (<= 0: fixed horizon), a number"}
-      kmax: {type: integer, minimum: 1, maximum: 200, default: 5, description: "GMRES iterations per update, an integer from 1 to 200"}
+      kmax: {type: integer, minimum: 1, maximum: 200, default: 10, description: "GMRES iterations per update, an integer from 1 to 200"}
       zeta_factor: {type: number, exclusiveMinimum: 0, default: 1.0, description: "zeta * dt, a number > 0"}
       store_every: {type: integer, minimum: 1, default: 10, description: "steps between stored samples, an integer >= 1"}
       weights:
@@ -495,7 +495,7 @@ properties:
         description: GMRES iterations per update at which the deployment and retrieval runs are repeated (the largest also for every sensitivity setting), integers from 1 to 200
         type: array
         items: {type: integer, minimum: 1, maximum: 200, description: "an integer from 1 to 200"}
-        default: [10, 20]
+        default: [5, 20]
       f_bound:
         description: "||F|| above which a run stops as diverged, a number > 0"
         type: number
