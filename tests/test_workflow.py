@@ -93,22 +93,24 @@ def project(root, tmp_path_factory):
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
     assert jobs["model"] == 12
-    assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
+    assert jobs["tether_run"] == 2 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
     # Sections III and IV: 6 + 1 studies, 6 + 3 figures (gncrepro.studies.registry)
-    assert jobs["study"] == 7 and jobs["plot_study"] == 9
-    assert jobs["selection_study"] == 1 and jobs["plot_selection"] == 2
+    assert jobs["study"] == 7
+    # one figure job per study (its figures draw the same table with the same module)
+    assert sum(v for k, v in jobs.items() if k.startswith(("plot_asymptotes_", "plot_lqg_"))) == 7
+    assert jobs["plot_lqg_bode"] == 1
+    assert jobs["selection_study"] == 1 and jobs["plot_selection"] == 1
     assert jobs["rhc_compile"] == 2 and jobs["rhc_lq_check"] == 1
-    assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
-    assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 2
+    assert jobs["root_locus"] == 1 and jobs["riccati_check"] == 1  # one job over the plants
+    assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 1
     for rule in (
         "check",
         "report",
         "provenance",
         "plot_root_locus",
-        "plot_root_locus_rates",
         "plot_riccati_check",
     ):
         assert jobs[rule] == 1, rule
@@ -171,9 +173,8 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     jobs = _planned_jobs(project)
     # provenance records the config hash, so it (and the report) legitimately rerun.
     assert jobs == {
-        "root_locus": 3,
+        "root_locus": 1,
         "plot_root_locus": 1,
-        "plot_root_locus_rates": 1,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -185,7 +186,8 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     assert _planned_jobs(project) == {
         "model": 1,
         "study": 2,
-        "plot_study": 2,
+        "plot_asymptotes_multimode": 1,
+        "plot_asymptotes_hankel": 1,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -237,9 +239,11 @@ def test_module_edit_reruns_its_dependants(project):
     # Riccati and Section III figures; no study, model or check job imports it.
     assert jobs == {
         "plot_root_locus": 1,
-        "plot_root_locus_rates": 1,
         "plot_riccati_check": 1,
-        "plot_study": 6,
+        **{
+            f"plot_asymptotes_{s}": 1
+            for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
+        },
         "report": 1,
         "all": 1,
     }
@@ -326,7 +330,7 @@ def test_deleted_figure_and_table_are_rebuilt(project):
     fig.unlink()
     table.unlink()
     jobs = _planned_jobs(project)
-    assert jobs.get("plot_study") == 1 and jobs.get("tether_physics") == 1, jobs
+    assert jobs.get("plot_lqg_bode") == 1 and jobs.get("tether_physics") == 1, jobs
     _snakemake(project)
     assert fig.is_file() and table.is_file()
 
@@ -350,7 +354,7 @@ def test_kernel_template_edit_reruns_every_compiled_job(project):
     assert jobs == {
         "rhc_compile": 2,
         "rhc_lq_check": 1,
-        "tether_run": 4,
+        "tether_run": 2,
         "tether_feedback": 1,
         "tether_sensitivity": 1,
         "tether_fixed_final_time": 1,

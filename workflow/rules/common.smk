@@ -40,9 +40,5 @@ def study_code(wc):
     return sorted({*code("study.py"), *module_deps(runner)})
 
 
-def study_figure_code(wc):
-    return sorted({*code("plot_study.py"), *module_deps(f"gncrepro.figures.{wc.area}")})
-
-
 wildcard_constraints:
     plant="|".join(PLANTS),

@@ -1,12 +1,16 @@
-# Riccati layer checks and the single-mode LQR root locus.
+# Riccati layer checks and the single-mode LQR root locus.  One job per study over all its
+# plants (the jobs are short: one process instead of three saves the start-up and imports).
+
+RC_PLANTS = config["riccati_check"]["plants"]
+RL_PLANTS = config["root_locus"]["plants"]
 
 
 rule riccati_check:
     input:
-        model="results/models/{plant}.json",
+        models=expand("results/models/{plant}.json", plant=RC_PLANTS),
         code=code("riccati_check.py"),
     output:
-        "results/tables/riccati_check/{plant}.json",
+        expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS),
     params:
         zeta=config["riccati_check"]["zeta"],
         weight=config["riccati_check"]["weight"],
@@ -14,19 +18,16 @@ rule riccati_check:
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/riccati_check/{plant}.log",
+        "results/logs/riccati_check.log",
     benchmark:
-        "results/benchmarks/riccati_check/{plant}.tsv"
+        "results/benchmarks/riccati_check.tsv"
     script:
         "../scripts/riccati_check.py"
 
 
 rule plot_riccati_check:
     input:
-        tables=expand(
-            "results/tables/riccati_check/{plant}.json",
-            plant=config["riccati_check"]["plants"],
-        ),
+        tables=expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS),
         code=code("plot_riccati_check.py"),
     output:
         "results/figures/riccati_accuracy.svg",
@@ -42,31 +43,30 @@ rule plot_riccati_check:
 
 rule root_locus:
     input:
-        model="results/models/{plant}.json",
+        models=expand("results/models/{plant}.json", plant=RL_PLANTS),
         code=code("root_locus.py"),
     output:
-        "results/tables/root_locus/{plant}.json",
+        expand("results/tables/root_locus/{plant}.json", plant=RL_PLANTS),
     params:
         zeta=config["root_locus"]["zeta"],
         rho=config["root_locus"]["rho"],
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/root_locus/{plant}.log",
+        "results/logs/root_locus.log",
     benchmark:
-        "results/benchmarks/root_locus/{plant}.tsv"
+        "results/benchmarks/root_locus.tsv"
     script:
         "../scripts/root_locus.py"
 
 
 rule plot_root_locus:
     input:
-        tables=expand(
-            "results/tables/root_locus/{plant}.json", plant=config["root_locus"]["plants"]
-        ),
+        tables=expand("results/tables/root_locus/{plant}.json", plant=RL_PLANTS),
         code=code("plot_root_locus.py"),
     output:
-        "results/figures/root_locus.svg",
+        locus="results/figures/root_locus.svg",
+        rates="results/figures/root_locus_rates.svg",
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -77,23 +77,5 @@ rule plot_root_locus:
         "../scripts/plot_root_locus.py"
 
 
-rule plot_root_locus_rates:
-    input:
-        tables=expand(
-            "results/tables/root_locus/{plant}.json", plant=config["root_locus"]["plants"]
-        ),
-        code=code("plot_root_locus_rates.py"),
-    output:
-        "results/figures/root_locus_rates.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_root_locus_rates.log",
-    benchmark:
-        "results/benchmarks/plot_root_locus_rates.tsv"
-    script:
-        "../scripts/plot_root_locus_rates.py"
-
-
-TARGETS += expand("results/tables/riccati_check/{plant}.json", plant=config["riccati_check"]["plants"])
-TARGETS += expand("results/tables/root_locus/{plant}.json", plant=config["root_locus"]["plants"])
+TARGETS += expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS)
+TARGETS += expand("results/tables/root_locus/{plant}.json", plant=RL_PLANTS)

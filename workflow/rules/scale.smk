@@ -2,8 +2,8 @@
 
 SC = config["scale"]
 SC_FAMILIES = sorted(SC["families"])
-# figure -> the files it reads besides the tables (the design-cost panel reads the timings)
-SC_FIGURES = {"asymptotes": [], "design": ["timings"]}
+# the figures, drawn by one job from the tables (and, the design-cost panel, the timings)
+SC_FIGURES = ("asymptotes", "design")
 
 
 rule scale_study:
@@ -33,24 +33,18 @@ rule scale_study:
 rule plot_scale:
     input:
         tables=expand("results/tables/scale/{family}.json", family=SC_FAMILIES),
-        timings=lambda wc: (
-            expand("results/timings/scale/{family}.json", family=SC_FAMILIES)
-            if "timings" in SC_FIGURES[wc.figure]
-            else []
-        ),
+        timings=expand("results/timings/scale/{family}.json", family=SC_FAMILIES),
         code=code("plot_scale.py"),
     output:
-        "results/figures/scale_{figure}.svg",
-    wildcard_constraints:
-        figure="|".join(SC_FIGURES),
+        [f"results/figures/scale_{f}.svg" for f in SC_FIGURES],
     params:
-        figure=lambda wc: wc.figure,
+        figures=list(SC_FIGURES),
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/plot_scale/{figure}.log",
+        "results/logs/plot_scale.log",
     benchmark:
-        "results/benchmarks/plot_scale/{figure}.tsv"
+        "results/benchmarks/plot_scale.tsv"
     script:
         "../scripts/plot_scale.py"
 

@@ -25,17 +25,15 @@ rule plot_selection:
         table="results/tables/selection/study.json",
         code=code("plot_selection.py"),
     output:
-        "results/figures/selection_{figure}.svg",
-    wildcard_constraints:
-        figure="|".join(SEL_FIGURES),
+        [f"results/figures/selection_{f}.svg" for f in SEL_FIGURES],
     params:
-        figure=lambda wc: wc.figure,
+        figures=list(SEL_FIGURES),
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/plot_selection/{figure}.log",
+        "results/logs/plot_selection.log",
     benchmark:
-        "results/benchmarks/plot_selection/{figure}.tsv"
+        "results/benchmarks/plot_selection.tsv"
     script:
         "../scripts/plot_selection.py"
 

@@ -25,26 +25,29 @@ rule study:
         "../scripts/study.py"
 
 
-rule plot_study:
-    input:
-        table=lambda wc: f"results/tables/{wc.area}/{registry.figures(wc.area)[wc.figure]}.json",
-        code=study_figure_code,
-    output:
-        "results/figures/{area}_{figure}.svg",
-    wildcard_constraints:
-        area="|".join(STUDY_AREAS),
-        figure="|".join(f for s in registry.STUDIES for f in s.figures),
-    params:
-        area=lambda wc: wc.area,
-        figure=lambda wc: wc.figure,
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_study/{area}/{figure}.log",
-    benchmark:
-        "results/benchmarks/plot_study/{area}/{figure}.tsv"
-    script:
-        "../scripts/plot_study.py"
+# One figure job per study: its figures draw the same table with the same module, so they
+# always rebuild together anyway; one process saves the start-up and imports of the others.
+for _s in registry.STUDIES:
+
+    rule:
+        name:
+            f"plot_{_s.area}_{_s.name}"
+        input:
+            table=f"results/tables/{_s.area}/{_s.name}.json",
+            code=sorted({*code("plot_study.py"), *module_deps(f"gncrepro.figures.{_s.area}")}),
+        output:
+            [f"results/figures/{_s.area}_{f}.svg" for f in _s.figures],
+        params:
+            area=_s.area,
+            figures=list(_s.figures),
+        conda:
+            "../envs/gncrepro.yaml"
+        log:
+            f"results/logs/plot_study/{_s.area}_{_s.name}.log",
+        benchmark:
+            f"results/benchmarks/plot_study/{_s.area}_{_s.name}.tsv"
+        script:
+            "../scripts/plot_study.py"
 
 
 TARGETS += [f"results/tables/{s.area}/{s.name}.json" for s in registry.STUDIES]

@@ -39,25 +39,31 @@ rule rhc_compile:
         "../scripts/rhc_compile.py"
 
 
+# One job per manoeuvre, both formulations (the config's formulations apply to both
+# manoeuvres, so an edit never concerns one formulation of one manoeuvre alone; one process
+# saves the start-up, imports and kernel loading of the other).
+TETHER_FORMULATIONS = config["tether"]["formulations"]
+
+
 rule tether_run:
     input:
         compiled=expand(COMPILED, bound=["fb", "dummy"]),
         code=code("tether_run.py"),
     output:
-        "results/tables/tether/{case}_{formulation}.json",
+        expand("results/tables/tether/{{case}}_{formulation}.json", formulation=TETHER_FORMULATIONS),
     wildcard_constraints:
         case="deployment|retrieval",
-        formulation="deviation|eq3",
     params:
         case=lambda wc: config["tether"][wc.case],
+        formulations=TETHER_FORMULATIONS,
         cfg=TETHER_SOLVER_CFG,
         kmax_sweep=config["tether"]["kmax_sweep"],
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/tether/{case}_{formulation}.log",
+        "results/logs/tether/{case}.log",
     benchmark:
-        "results/benchmarks/tether_run/{case}_{formulation}.tsv"
+        "results/benchmarks/tether_run/{case}.tsv"
     script:
         "../scripts/tether_run.py"
 

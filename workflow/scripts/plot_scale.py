@@ -1,4 +1,4 @@
-"""One scale-study figure (which one: params.figure)."""
+"""The scale study's figures (params.figures), from the tables and the timings."""
 
 from pathlib import Path
 
@@ -8,7 +8,8 @@ from gncrepro.io import read_json
 from gncrepro.joblog import job_log
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
-with job_log(sm.log[0], f"plot_scale {sm.params.figure}"):
+with job_log(sm.log[0], "plot_scale"):
     tables = {Path(f).stem: read_json(f) for f in sm.input.tables}
     timings = {Path(f).stem: read_json(f) for f in sm.input.timings}
-    save_svg(FIGURES[sm.params.figure](tables, timings), sm.output[0])
+    for figure, out in zip(sm.params.figures, sm.output, strict=True):
+        save_svg(FIGURES[figure](tables, timings), out)
