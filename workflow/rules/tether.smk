@@ -231,7 +231,7 @@ rule rhc_lq_check:
 TARGETS += expand(
     "results/tables/tether/{case}_{formulation}.json",
     case=("deployment", "retrieval"),
-    formulation=("deviation", "eq3"),
+    formulation=TETHER_FORMULATIONS,
 )
 TARGETS += [
     f"results/tables/tether/{t}.json"
