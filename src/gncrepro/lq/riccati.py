@@ -109,7 +109,8 @@ class RiccatiInfo:
     residual_over_p : float
         ``||Res||_F / ||P||_F`` (the form in DESIGN.md; inflated when ``P -> 0``).
     residual_schur : float
-        Normalised residual of the Schur solution before the Newton step.
+        Normalised residual of the initial solution before refinement (in the balanced
+        coordinates of the solve).
     newton_steps : int
         Number of Newton refinement steps kept (0 to ``NEWTON_STEPS``).
     method : str
@@ -167,7 +168,10 @@ def _as_matrix(name: str, M) -> np.ndarray:
 
 
 def _check_symmetric(name: str, M: np.ndarray, rtol: float = 1e-12) -> None:
-    if not np.allclose(M, M.T, rtol=rtol, atol=1e-14 * max(1.0, np.abs(M).max())):
+    """``|M - M^T| <= 1e-14 max(1, max|M|) + rtol |M^T|`` entry by entry (``np.allclose``'s
+    test, written out: it is on the path of every small solve)."""
+    absm = np.abs(M)
+    if np.any(np.abs(M - M.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T):
         raise ValueError(f"{name} must be symmetric")
 
 
@@ -406,9 +410,9 @@ def care(
             failures.append(f"{meth}: {exc}")
             continue
         P0b = 0.5 * (P0b + P0b.T)
-        Pb, steps, _, _, _, corr = _refine(Ab, Bsb, Qb, P0b)
+        Pb, steps, r0b, _, _, corr = _refine(Ab, Bsb, Qb, P0b)
         P = Pb * dd
-        _, r_init, _ = _residual_matrix(A, Bs, Q, P0b * dd)
+        r_init = r0b  # the initial solution's residual, in the balanced coordinates
         _, res, res_p = _residual_matrix(A, Bs, Q, P)
         info, margin = _info(A, Bs, P, res, res_p, r_init, steps, meth, corr)
         problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
