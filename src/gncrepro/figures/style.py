@@ -90,10 +90,23 @@ def compact_svg(text: str) -> str:
     return re.sub(r"\n +<", "\n<", text)
 
 
+def _lean_log_ticks(fig) -> None:
+    """Minor ticks of every log axis at 2 and 5 times each power of ten (matplotlib's default
+    puts eight per decade; with the dozens of log axes of a Bode figure their tick objects and
+    layout took half of its drawing time, 2.7 s -> 1.7 s here, and the eye reads 2 and 5)."""
+    from matplotlib.ticker import LogLocator
+
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() == "log":
+                axis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0), numticks=12))
+
+
 def save_svg(fig, path: str | Path) -> None:
     """Save ``fig`` as a compact, byte-stable SVG and close it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    _lean_log_ticks(fig)
     buf = io.StringIO()
     fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
     plt.close(fig)
