@@ -1,36 +1,27 @@
 """LQR pole assignment with a nonnegative-definite state weight, for multi-input systems.
 
-Method (pole shifting in the spirit of Solheim 1972 and the pole-shifting work after it):
-move one real eigenvalue, or one complex pair / two real eigenvalues together, at a time.
-For the current closed loop ``A_k`` take a real basis ``W`` (n x d, d = 1 or 2, orthonormal)
-of the *left* invariant subspace of the eigenvalues to move, so ``W^T A_k = Lam W^T``.  With
-``G = B R^-1 B^T`` and ``G~ = W^T G W``, a weight ``Q_k = W Q~ W^T`` gives the Riccati solution
-``P_k = W P~ W^T`` where ``P~`` solves the d x d equation
+:func:`lqr_pole_assignment` returns a weight ``Q >= 0`` whose LQR closed-loop poles (``u = -K
+x``, ``K = R^-1 B^T P``, python-control's convention) are the requested ones, or refuses:
 
-    Lam^T P~ + P~ Lam + Q~ - P~ G~ P~ = 0,
+1. **Certificates first** (:mod:`gncrepro.lq.poles_feasibility`), before any search: a target
+   with ``Re >= 0``; an uncontrollable eigenvalue of ``A`` that is not a target (or is
+   unstable); the return-difference condition ``|Delta_cl(jw)| >= |Delta_ol(jw)|`` violated,
+   with the frequency and the ratio.  Each raises :class:`InfeasiblePolesError` carrying
+   ``certificate``.
+2. **Fast path**: step-wise pole shifting (:mod:`gncrepro.lq.poles_stepwise`), exact when every
+   one of its 2x2 steps succeeds; for one input the closed-form spectral factor, which is
+   complete.
+3. **Complete method** otherwise (:mod:`gncrepro.lq.poles_newton`): damped Newton in
+   ``Q = L L^T`` on assignment-free residuals, with the return-difference boundary built in
+   exactly when the request touches it, from a fixed sequence of starts.  If no start
+   converges: :class:`PoleAssignmentNotFound` (no certificate known), saying what was tried.
+4. **Criterion**: with several inputs many weights give the same poles; the one returned is
+   refined to a local minimum of ``||K||_F`` along that set (``criterion="least_gain"``).
+5. **Verification**: an independent Riccati solve (:func:`gncrepro.lq.riccati.lqr`) of the
+   returned ``Q``; its poles must match the targets to ``pole_tol`` or
+   :class:`VerificationError` is raised.  No indefinite or unverified weight is ever returned.
 
-and only the chosen eigenvalues move, to ``eig(Lam - G~ P~)``; every other eigenvalue keeps its
-right eigenvector.  Since ``P1 + P2`` solves the Riccati equation of ``(A, Q1 + Q2)`` whenever
-``P1`` solves it for ``(A, Q1)`` and ``P2`` for ``(A - G P1, Q2)``, the steps add up:
-``Q = sum Q_k >= 0`` (each ``Q~ >= 0``: its eigenvalues are controlled step by step) and
-``P = sum P_k`` is the stabilizing solution for ``(A, Q)`` once all poles are stable.
-
-The d x d inverse problems:
-
-* d = 1, real ``lam -> mu``: ``P~ = (lam - mu) / g``, ``Q~ = (mu^2 - lam^2) / g`` with
-  ``g = w^T G w``; feasible iff ``mu <= -|lam|`` (and ``g > 0``).
-* d = 2: ``P~`` symmetric with ``tr(G~ P~) = tr(Lam) - (mu1 + mu2)`` and
-  ``det(Lam - G~ P~) = mu1 mu2`` (a conic in the three entries of ``P~``); among its points
-  with ``Q~ >= 0`` the one with the smallest gain increment ``||R^-1 B^T W P~||_F`` is chosen
-  (a search over the conic followed by a local refinement).
-
-Feasibility: for any ``Q >= 0`` the return difference satisfies ``|det(I + L(jw))| >= 1``, so
-``|Delta_cl(jw)| >= |Delta_ol(jw)|`` at every frequency (at ``w = 0``: the product of the
-closed-loop pole magnitudes is at least the open-loop one).  Targets failing it are refused
-before any work; targets that pass it but that the step-wise method cannot reach are refused
-with the step that failed.  No indefinite ``Q`` is ever returned.
-
-Sign convention: ``u = -K x``, ``K = R^-1 B^T P`` (python-control's).
+Margins of the result: :mod:`gncrepro.lq.margins`.
 """
 
 from __future__ import annotations
@@ -38,36 +29,46 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg as sla
-from scipy.optimize import minimize_scalar
+from scipy.optimize import linear_sum_assignment
 
+from gncrepro.lq.poles_feasibility import (
+    InfeasiblePolesError,
+    PoleAssignmentError,
+    PoleAssignmentNotFound,
+    ReturnDifference,
+    VerificationError,
+    return_difference_check,
+    touching_constraints,
+    uncontrollable_eigenvalues,
+)
+from gncrepro.lq.poles_gain import least_gain_on_fibre
+from gncrepro.lq.poles_newton import newton_weight
+from gncrepro.lq.poles_stepwise import (
+    StepwiseFailure,
+    single_input_spectral_factor,
+    stepwise_weight,
+)
 from gncrepro.lq.riccati import RiccatiError, lqr
 
 __all__ = [
     "PoleAssignmentError",
     "InfeasiblePolesError",
+    "PoleAssignmentNotFound",
     "VerificationError",
-    "single_input_spectral_factor",
     "PoleAssignmentInfo",
     "lqr_pole_assignment",
     "return_difference_check",
-    "margins",
+    "single_input_spectral_factor",
+    "CRITERIA",
+    "METHODS",
 ]
 
-
-_BIG = 1e300  # objective value of an infeasible point in the local searches
-
-
-class PoleAssignmentError(ValueError):
-    """Base class: no valid ``Q >= 0`` is returned for the requested poles."""
-
-
-class InfeasiblePolesError(PoleAssignmentError):
-    """The requested poles cannot be the LQR poles of any (or of the method's) ``Q >= 0``."""
-
-
-class VerificationError(PoleAssignmentError):
-    """A weight was built but its independent check (Riccati solve, pole error) failed."""
+#: Selection among the weights with the same poles: ``"least_gain"`` (local minimum of
+#: ``||K||_F``) or ``None`` (the first weight found).
+CRITERIA = ("least_gain", None)
+#: ``"auto"``: step-wise fast path, then the complete method; ``"newton"``: the complete method
+#: only; ``"stepwise"``: the fast path only (incomplete: for comparison).
+METHODS = ("auto", "newton", "stepwise")
 
 
 @dataclass
@@ -77,33 +78,71 @@ class PoleAssignmentInfo:
     Attributes
     ----------
     poles : ndarray of complex, shape (n,)
-        Achieved closed-loop poles ``eig(A - B K)`` with ``K`` from an independent Riccati
-        solve of the returned ``Q`` (matched to the targets).
+        Achieved closed-loop poles ``eig(A - B K)`` with ``K`` from the independent Riccati
+        solve of the returned ``Q``, in the order of the targets.
     pole_error : float
         ``max_i |achieved_i - target_i| / max(1, |target_i|)``.
     min_eig_q : float
         Smallest eigenvalue of ``Q``.
-    gain_mismatch : float
-        ``||K_steps - K_riccati|| / ||K_riccati||`` between the gain accumulated by the steps
-        and the gain of :func:`gncrepro.lq.riccati.lqr` for ``Q``.
-    steps : list of dict
-        One per shift: the eigenvalues moved, their targets, ``eig(Q~)``.
     method : str
-        ``"pole shifting"``, or ``"spectral factor"`` when a single-input request fell back to
-        the closed form of :func:`single_input_spectral_factor`.
+        ``"stepwise"``, ``"spectral factor"`` (one input) or ``"newton"``.
+    criterion : str or None
+        How the weight was chosen among those with the same poles.
+    gain_norm : float
+        ``||K||_F`` of the returned weight.
+    gain_norm_first : float
+        ``||K||_F`` of the first weight found, before the criterion's refinement.
+    refinement : dict
+        The refinement's steps and why it stopped (empty without one).
+    return_difference : ReturnDifference
+        The checked condition (minimum ratio, where, ``c_inf``).
+    constraints : list of str
+        Frequencies where the ratio touches 1 (directions built into ``Q`` exactly).
+    stepwise_failure : str or None
+        Why the fast path did not apply (``None`` if it did).
+    tried : list of dict
+        The Newton method's starts (empty when the fast path applied).
+    trace : list of dict
+        Along the Newton iteration: ``residual`` and ``eig_q`` (the eigenvalues of ``Q``).
+    steps : list of dict
+        The step-wise method's shifts (when it applied).
+    gain_mismatch : float or None
+        Step-wise path: ``||K_steps - K_riccati|| / ||K_riccati||`` (the summed Riccati
+        solutions against the independent solve).
     """
 
     poles: np.ndarray
     pole_error: float
     min_eig_q: float
-    gain_mismatch: float
+    method: str
+    criterion: str | None
+    gain_norm: float
+    gain_norm_first: float
+    refinement: dict = field(default_factory=dict)
+    return_difference: ReturnDifference | None = None
+    constraints: list = field(default_factory=list)
+    stepwise_failure: str | None = None
+    tried: list = field(default_factory=list)
+    trace: list = field(default_factory=list)
     steps: list = field(default_factory=list)
-    method: str = "pole shifting"
+    gain_mismatch: float | None = None
 
 
-# --------------------------------------------------------------------------------------------
-# Input checks and feasibility
-# --------------------------------------------------------------------------------------------
+def _canonical_targets(p, scale):
+    """Reals with zero imaginary part, pairs as exact conjugates; ValueError if not closed."""
+    tol = 1e-10 * scale
+    p = np.where(np.abs(p.imag) <= tol, p.real + 0j, p)
+    up, down = p[p.imag > 0], np.conj(p[p.imag < 0])
+    if up.size != down.size:
+        raise ValueError("poles must be closed under complex conjugation (pairs for complex ones)")
+    if up.size:
+        i, j = linear_sum_assignment(np.abs(up[:, None] - down[None, :]))
+        if np.max(np.abs(up[i] - down[j])) > 1e-8 * scale:
+            raise ValueError(
+                "poles must be closed under complex conjugation (pairs for complex ones)"
+            )
+    real = p[p.imag == 0].real
+    return np.concatenate([real + 0j, up, np.conj(up)])
 
 
 def _check_inputs(A, B, poles, R):
@@ -116,6 +155,8 @@ def _check_inputs(A, B, poles, R):
         B = B[:, None]
     if B.ndim != 2 or B.shape[0] != n:
         raise ValueError(f"B must have shape ({n}, m), got {B.shape}")
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        raise ValueError("A and B must be finite")
     m = B.shape[1]
     R = np.eye(m) if R is None else np.atleast_2d(np.array(R, dtype=float))
     if R.shape != (m, m):
@@ -125,291 +166,56 @@ def _check_inputs(A, B, poles, R):
     p = np.array(poles, dtype=complex).ravel()
     if p.size != n:
         raise ValueError(f"poles must have {n} entries (one per state), got {p.size}")
+    if not np.all(np.isfinite(p)):
+        raise ValueError("poles must be finite")
     scale = max(1.0, np.abs(p).max())
-    if np.any(p.real >= 0):
+    return A, B, 0.5 * (R + R.T), p, _canonical_targets(p, scale)
+
+
+def _certify(A, B, targets):
+    """Raise InfeasiblePolesError with a certificate, or return the return-difference check."""
+    bad = targets[targets.real >= 0]
+    if bad.size:
         raise InfeasiblePolesError(
-            f"poles must have negative real parts (an LQR closed loop is stable), got "
-            f"{p[p.real >= 0]}"
+            f"poles must have negative real parts (an LQR closed loop is stable), got {bad}",
+            {"kind": "unstable target", "poles": bad},
         )
-    tol = 1e-10 * scale
-    p = np.where(np.abs(p.imag) <= tol, p.real + 0j, p)
-    cplx = p[p.imag > 0]
-    if sorted(np.round(cplx, 8), key=lambda z: (z.real, z.imag)) != sorted(
-        np.round(np.conj(p[p.imag < 0]), 8), key=lambda z: (z.real, z.imag)
-    ):
-        raise ValueError("poles must be closed under complex conjugation (pairs for complex ones)")
-    return A, B, 0.5 * (R + R.T), p
-
-
-def return_difference_check(A, B, poles, n_freq: int = 400) -> tuple[bool, float, float]:
-    """Necessary condition for LQR poles: ``|Delta_cl(jw)| >= |Delta_ol(jw)|`` for all ``w``.
-
-    Parameters
-    ----------
-    A : array_like, shape (n, n)
-    B : array_like, shape (n, m)
-        Unused except for documentation symmetry (the condition does not depend on B).
-    poles : array_like, shape (n,)
-    n_freq : int
-        Logarithmic frequency grid size (plus ``w = 0``), spanning the poles' magnitudes.
-
-    Returns
-    -------
-    ok : bool
-    worst_ratio : float
-        ``min_w |Delta_cl(jw)| / |Delta_ol(jw)|`` (must be >= 1 up to rounding).
-    worst_w : float
-        Where the minimum is attained (rad/s).
-    """
-    ev = np.linalg.eigvals(np.asarray(A, dtype=float))
-    p = np.asarray(poles, dtype=complex)
-    mags = np.abs(np.concatenate([ev, p]))
-    mags = mags[mags > 0]
-    lo = mags.min() / 100 if mags.size else 1e-3
-    hi = mags.max() * 100 if mags.size else 1e3
-    w = np.concatenate([[0.0], np.logspace(np.log10(lo), np.log10(hi), n_freq)])
-    s = 1j * w
-    # log-magnitudes to avoid overflow for large n
-    log_cl = np.sum(np.log(np.abs(s[:, None] - p[None, :])), axis=1)
-    with np.errstate(divide="ignore"):
-        log_ol = np.sum(np.log(np.abs(s[:, None] - ev[None, :])), axis=1)
-    ratio = np.exp(np.clip(log_cl - log_ol, -700, 700))
-    k = int(np.argmin(ratio))
-    return bool(ratio[k] >= 1 - 1e-9), float(ratio[k]), float(w[k])
-
-
-# --------------------------------------------------------------------------------------------
-# The small inverse problems
-# --------------------------------------------------------------------------------------------
-
-
-def _shift_real(lam: float, mu: float, g: float) -> tuple[np.ndarray, np.ndarray]:
-    if mu > -abs(lam) + 1e-12 * max(1.0, abs(lam)):
-        raise InfeasiblePolesError(
-            f"the step-wise method moves a real eigenvalue {lam:.6g} alone, which a nonnegative "
-            f"weight can only send to mu <= -|lam| = {-abs(lam):.6g}; target {mu:.6g}"
-        )
-    if g <= 0:
-        raise InfeasiblePolesError(f"eigenvalue {lam:.6g} is uncontrollable; it cannot move")
-    return np.array([[(lam - mu) / g]]), np.array([[max(mu * mu - lam * lam, 0.0) / g]])
-
-
-def _adj(M):
-    return np.array([[M[1, 1], -M[0, 1]], [-M[1, 0], M[0, 0]]])
-
-
-def _sym(v):
-    return np.array([[v[0], v[1]], [v[1], v[2]]])
-
-
-def _shift_pair_rank1(Lam, g, mu):
-    """2x2 inverse LQR with a rank-one ``G~ = g g^T`` (one effective input): spectral factor.
-
-    With ``Delta(s) = s^2 + a1 s + a0`` (open) and ``Delta_cl(s) = s^2 + c1 s + c0``, the LQR
-    identity ``Delta_cl(s) Delta_cl(-s) = Delta(s) Delta(-s) + N(s) N(-s)`` with
-    ``N(s) = h^T adj(sI - Lam) g = n1 s + n0`` needs ``n0^2 = c0^2 - a0^2 >= 0`` and
-    ``n1^2 = c1^2 - 2 c0 - a1^2 + 2 a0 >= 0``; then ``Q~ = h h^T``, where ``h`` solves
-    ``h^T g = n1``, ``h^T (Lam - tr(Lam) I) g = n0`` (``adj(sI - Lam) = sI + Lam - tr(Lam) I``).
-    """
-    a1, a0 = -np.trace(Lam), np.linalg.det(Lam)
-    c1, c0 = -(mu[0] + mu[1]).real, (mu[0] * mu[1]).real
-    n0sq = c0 * c0 - a0 * a0
-    n1sq = c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0
-    scale = max(1.0, abs(c0), c1 * c1)
-    if n0sq < -1e-12 * scale or n1sq < -1e-12 * scale:
-        raise InfeasiblePolesError(
-            f"no nonnegative weight moves {np.linalg.eigvals(Lam)} to {mu} with one effective "
-            f"input: the spectral condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
-            f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0"
-        )
-    n0, n1 = np.sqrt(max(n0sq, 0.0)), np.sqrt(max(n1sq, 0.0))
-    Mh = np.vstack([g, (Lam - np.trace(Lam) * np.eye(2)) @ g])
-    if abs(np.linalg.det(Mh)) <= 1e-12 * np.linalg.norm(Mh) ** 2:
-        raise InfeasiblePolesError(f"eigenvalues {np.linalg.eigvals(Lam)} are not controllable")
-    h = np.linalg.solve(Mh, np.array([n1, n0]))
-    Qt = np.outer(h, h)
-    _, Pt, _ = lqr(Lam, g[:, None], Qt, 1.0)
-    return Pt, Qt
-
-
-def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 2048):
-    """2x2 inverse LQR: P~ sym with eig(Lam - Gt P~) = mu, Q~ >= 0, least gain increment.
-
-    The symmetric ``P~`` (three entries) must satisfy ``tr(Gt P~) = tr(Lam) - (mu1 + mu2)``
-    (a plane) and ``det(Lam - Gt P~) = mu1 mu2`` (a quadric): a conic, swept by the lines
-    through one point of the plane at angles ``phi`` in ``[0, pi)`` (each line meets it in up
-    to two points).  On the grid, the feasible points (``Q~ >= 0``) with the least
-    ``||R^-1 B^T W P~||_F`` are refined locally; when no grid point is feasible (a feasible arc
-    narrower than the grid, as when ``Gt`` is nearly rank one), the most nearly feasible point
-    is refined by maximising ``min eig(Q~) / ||Q~||`` first.
-    """
-    wg, vg = np.linalg.eigh(0.5 * (Gt + Gt.T))
-    if wg[1] > 0 and wg[0] <= 1e-10 * wg[1]:
-        return _shift_pair_rank1(Lam, np.sqrt(wg[1]) * vg[:, 1], mu)
-    tau = np.trace(Lam) - (mu[0] + mu[1]).real
-    delta = (mu[0] * mu[1]).real
-    a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
-    if np.linalg.norm(a) <= 1e-14 * max(1.0, np.abs(Lam).max()):
-        raise InfeasiblePolesError(
-            f"eigenvalues {np.linalg.eigvals(Lam)} are uncontrollable; they cannot move"
-        )
-    p0 = tau * a / (a @ a)
-    _, _, vt = np.linalg.svd(a[None, :])
-    E1, E2 = _sym(vt[1]), _sym(vt[2])
-    M0 = Lam - Gt @ _sym(p0)
-    D1, D2 = -Gt @ E1, -Gt @ E2
-    c0 = np.linalg.det(M0) - delta
-    P0 = _sym(p0)
-
-    def points(phi):
-        """Conic points on the line at angle(s) phi: array (len(phi), 2, 2, 2) and validity."""
-        phi = np.atleast_1d(phi)
-        c, s_ = np.cos(phi)[:, None, None], np.sin(phi)[:, None, None]
-        D = c * D1 + s_ * D2
-        c2 = D[:, 0, 0] * D[:, 1, 1] - D[:, 0, 1] * D[:, 1, 0]
-        adj = np.array([[M0[1, 1], -M0[0, 1]], [-M0[1, 0], M0[0, 0]]])
-        c1 = np.einsum("ij,kji->k", adj, D)
-        disc = c1 * c1 - 4 * c2 * c0
-        lin = np.abs(c2) <= 1e-14 * (np.abs(c1) + abs(c0) + 1e-300)
-        sq = np.sqrt(np.maximum(disc, 0.0))
-        q = -0.5 * (c1 + np.copysign(sq, c1))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            r1 = np.where(lin, -c0 / c1, q / c2)
-            r2 = np.where(lin, np.nan, c0 / q)
-        ok = np.stack([(disc >= 0) | lin, (disc >= 0) & ~lin], axis=1)
-        ok &= np.isfinite(np.stack([r1, r2], axis=1))
-        r = np.stack([r1, r2], axis=1)
-        Dsym = c * E1 + s_ * E2
-        Pt = P0[None, None] + r[:, :, None, None] * Dsym[:, None]
-        return np.nan_to_num(Pt), ok & np.isfinite(r)
-
-    def evaluate(Pt):
-        Qt = Pt @ Gt @ Pt - Lam.T @ Pt - Pt @ Lam
-        Qt = 0.5 * (Qt + np.swapaxes(Qt, -1, -2))
-        qmin = np.linalg.eigvalsh(Qt)[..., 0]
-        qn = qmin / np.maximum(np.linalg.norm(Qt, axis=(-2, -1)), 1e-300)
-        cost = np.linalg.norm(BtW @ Pt, axis=(-2, -1))
-        return Qt, qn, cost
-
-    feas_tol = 1e-12
-    phis = np.linspace(0.0, np.pi, n_angles, endpoint=False)
-    Pt, ok = points(phis)
-    _, qn, cost = evaluate(Pt)
-    qn = np.where(ok, qn, -np.inf)
-    step = np.pi / n_angles
-
-    def branch_value(phi, k, which):
-        P, o = points(phi)
-        if not o[0, k]:
-            return _BIG
-        _, q, c = evaluate(P[0, k])
-        if which == "qn":
-            return -q
-        return c if q >= -feas_tol else _BIG
-
-    feasible = qn >= -feas_tol
-    if feasible.any():
-        j, k = np.unravel_index(np.argmin(np.where(feasible, cost, np.inf)), cost.shape)
-        phi0 = phis[j]
-    else:
-        j, k = np.unravel_index(np.argmax(qn), qn.shape)
-        res = minimize_scalar(
-            branch_value,
-            bounds=(phis[j] - step, phis[j] + step),
-            args=(k, "qn"),
-            method="bounded",
-            options={"xatol": 1e-13},
-        )
-        if res.fun >= _BIG or -res.fun < -feas_tol:
+    scale = max(1.0, np.abs(targets).max())
+    for lam in uncontrollable_eigenvalues(A, B):
+        if lam.real >= 0:
             raise InfeasiblePolesError(
-                f"the step-wise method finds no nonnegative weight moving the pair "
-                f"{np.linalg.eigvals(Lam)} to {mu} (best min eig(Q~)/||Q~|| = "
-                f"{-res.fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
+                f"(A, B) is not stabilizable: the eigenvalue {lam:.6g} is uncontrollable",
+                {"kind": "not stabilizable", "eigenvalue": lam},
             )
-        phi0 = res.x
-    res = minimize_scalar(
-        branch_value,
-        bounds=(phi0 - step, phi0 + step),
-        args=(k, "cost"),
-        method="bounded",
-        options={"xatol": 1e-12},
-    )
-    phi_best = res.x if res.fun < _BIG and res.fun <= branch_value(phi0, k, "cost") else phi0
-    P, _ = points(phi_best)
-    Pt = P[0, k]
-    Qt, _, _ = evaluate(Pt)
-    # Clip rounding-level negative eigenvalues of Q~ (|lambda| <= 1e-12 ||Q~||) to zero.
-    wq, vq = np.linalg.eigh(Qt)
-    return Pt, (vq * np.maximum(wq, 0.0)) @ vq.T
+        if np.min(np.abs(targets - lam)) > 1e-8 * scale:
+            raise InfeasiblePolesError(
+                f"the eigenvalue {lam:.6g} of A is uncontrollable, so every closed loop keeps "
+                "it, and it is not among the targets",
+                {"kind": "uncontrollable eigenvalue", "eigenvalue": lam},
+            )
+    rd = return_difference_check(A, B, targets)
+    if not rd.ok:
+        where = "w -> inf" if np.isinf(rd.omega) else f"w = {rd.omega:.6g} rad/s"
+        raise InfeasiblePolesError(
+            "return-difference condition fails: |Delta_cl(jw)| / |Delta_ol(jw)| = "
+            f"{rd.ratio:.6g} < 1 at {where}, so no Q >= 0 gives these poles (every LQR has "
+            f"|det(I + L(jw))| >= 1; sum Re p^2 - sum Re lambda^2 = {rd.c_inf:.4g} must be "
+            ">= 0)",
+            {"kind": "return difference", "omega": rd.omega, "ratio": rd.ratio, "c_inf": rd.c_inf},
+        )
+    return rd
 
 
-# --------------------------------------------------------------------------------------------
-# Planning which eigenvalues move to which targets
-# --------------------------------------------------------------------------------------------
-
-
-def _split(values, tol):
-    real = sorted([v.real for v in values if abs(v.imag) <= tol], key=abs)
-    pairs = sorted([v for v in values if v.imag > tol], key=abs)
-    return real, pairs
-
-
-def _plan(ev, targets, tol):
-    """Blocks ``(eigs, targets)`` with 1 or 2 eigenvalues each (complex as conj pairs)."""
-    er, ec = _split(ev, tol)
-    tr, tc = _split(targets, tol)
-    blocks = []
-    # complex targets <-> complex eigen pairs, by magnitude order
-    k = min(len(tc), len(ec))
-    for e, t in zip(ec[:k], tc[:k], strict=True):
-        blocks.append(([e, np.conj(e)], [t, np.conj(t)]))
-    tc, ec = tc[k:], ec[k:]
-    # leftover complex targets take the two real eigenvalues of largest magnitude
-    for t in tc:
-        if len(er) < 2:
-            raise InfeasiblePolesError("not enough real eigenvalues to form a complex target pair")
-        e2 = [er.pop(), er.pop()]
-        blocks.append(([complex(e2[0]), complex(e2[1])], [t, np.conj(t)]))
-    # leftover complex eigen pairs go to the two real targets of largest magnitude
-    for e in ec:
-        if len(tr) < 2:
-            raise InfeasiblePolesError("not enough real targets for a complex eigenvalue pair")
-        t2 = [tr.pop(), tr.pop()]
-        blocks.append(([e, np.conj(e)], [complex(t2[0]), complex(t2[1])]))
-    # reals <-> reals, sorted by magnitude (the order that best satisfies mu <= -|lam|)
-    for e, t in zip(er, tr, strict=True):
-        blocks.append(([complex(e)], [complex(t)]))
-    return blocks
-
-
-def _left_basis(Ak, eigs, tol):
-    """Orthonormal real basis W of the left invariant subspace of ``eigs`` and Lam = W^T Ak W."""
-    ev, U = sla.eig(Ak.T)
-    cols = []
-    used = set()
-    for e in eigs:
-        if e.imag < -tol:
-            continue  # represented by its conjugate
-        d = np.abs(ev - e)
-        d[list(used)] = np.inf
-        j = int(np.argmin(d))
-        used.add(j)
-        u = U[:, j]
-        if abs(e.imag) > tol:
-            cols += [u.real, u.imag]
-        else:
-            cols.append(np.real_if_close(u * np.exp(-1j * np.angle(u[np.argmax(np.abs(u))]))).real)
-    W, _ = np.linalg.qr(np.column_stack(cols))
-    Lam = W.T @ Ak @ W
-    return W, Lam, ev[list(used)]
-
-
-# --------------------------------------------------------------------------------------------
-# Public API
-# --------------------------------------------------------------------------------------------
-
-
-def lqr_pole_assignment(A, B, poles, R=None, *, pole_tol: float = 1e-8):
+def lqr_pole_assignment(
+    A,
+    B,
+    poles,
+    R=None,
+    *,
+    pole_tol: float = 1e-8,
+    criterion: str | None = "least_gain",
+    method: str = "auto",
+):
     """Weight ``Q >= 0`` whose LQR closed-loop poles are ``poles``, and its gain.
 
     Parameters
@@ -418,17 +224,23 @@ def lqr_pole_assignment(A, B, poles, R=None, *, pole_tol: float = 1e-8):
     B : array_like, shape (n, m)
         Any number of inputs.
     poles : array_like, shape (n,)
-        Targets, real or in complex-conjugate pairs, all with negative real parts.
+        Targets, real or in complex-conjugate pairs, with negative real parts.
     R : array_like, shape (m, m), optional
         Input weight (default identity), symmetric positive definite.
     pole_tol : float
-        Bound on the relative pole error verified at the end (see ``info.pole_error``).
+        Bound on the relative pole error verified at the end (``info.pole_error``).
+    criterion : {"least_gain", None}
+        Among the weights with these poles: a local minimum of ``||K||_F`` (default), or the
+        first one found.
+    method : {"auto", "newton", "stepwise"}
+        ``"auto"`` (default): the step-wise fast path, then the complete Newton method;
+        ``"newton"``: the complete method only; ``"stepwise"``: the fast path only, which is
+        incomplete (a failure raises :class:`PoleAssignmentNotFound`; for comparisons).
 
     Returns
     -------
     Q : ndarray, shape (n, n)
-        Symmetric, nonnegative definite up to rounding (each step's ``Q~`` is built from a
-        nonnegative spectrum; the sum's smallest eigenvalue is about -1e-16 ||Q|| at worst).
+        Symmetric, nonnegative definite (up to rounding, ~1e-16 ||Q||).
     K : ndarray, shape (m, n)
         LQR gain ``R^-1 B^T P`` for ``(A, B, Q, R)``, ``u = -K x``, from an independent
         Riccati solve of the returned ``Q``.
@@ -437,270 +249,129 @@ def lqr_pole_assignment(A, B, poles, R=None, *, pole_tol: float = 1e-8):
     Raises
     ------
     InfeasiblePolesError
-        When the return-difference condition fails (no ``Q >= 0`` can give these poles), or
-        when a step of the method finds no nonnegative weight (for one input the closed-form
-        spectral factor is tried first, which is complete).  The message says which
-        condition failed.
+        With a certificate (``exc.certificate``): unstable target, uncontrollable eigenvalue
+        not among the targets, or the return-difference condition violated (frequency and
+        ratio in the message).
+    PoleAssignmentNotFound
+        No weight found and no certificate known; says what was tried.  Also for repeated
+        targets that the step-wise method cannot place (the Newton residual needs distinct
+        targets).
     VerificationError
-        When the weight built fails its independent Riccati check or misses the targets by
-        more than ``pole_tol``.
+        The weight built failed its independent Riccati check (a subclass of
+        :class:`PoleAssignmentNotFound`).
     ValueError
-        For malformed arguments.
+        Malformed arguments (shapes, ``R`` not positive definite, targets not conjugate).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> A = np.array([[0.0, 1.0], [-1.0, -0.02]]); B = np.array([[0.0], [1.0]])
+    >>> Q, K, info = lqr_pole_assignment(A, B, [-0.3 + 1j, -0.3 - 1j])
+    >>> bool(info.pole_error < 1e-10), info.method
+    (True, 'stepwise')
     """
-    A, B, R, targets = _check_inputs(A, B, poles, R)
-    ok, ratio, wbad = return_difference_check(A, B, targets)
-    if not ok:
-        raise InfeasiblePolesError(
-            "return-difference condition fails: |Delta_cl(jw)| / |Delta_ol(jw)| = "
-            f"{ratio:.4g} < 1 at w = {wbad:.4g} rad/s, so no Q >= 0 gives these poles "
-            "(at w = 0 the product of closed-loop pole magnitudes must be at least the "
-            "open-loop one)"
-        )
+    if criterion not in CRITERIA:
+        raise ValueError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if not pole_tol > 0:
+        raise ValueError(f"pole_tol must be > 0, got {pole_tol!r}")
+    A, B, R, order, targets = _check_inputs(A, B, poles, R)
+    rd = _certify(A, B, targets)
     Rinv = np.linalg.inv(R)
-    try:
-        Qtot, Ptot, steps = _pole_shifting(A, B, Rinv, targets)
-        return _verified(A, B, R, Rinv, targets, Qtot, Ptot, steps, "pole shifting", pole_tol)
-    except PoleAssignmentError as exc:
-        if B.shape[1] != 1:
-            raise
-        # One input: Kalman's criterion is complete; the spectral factor is the fallback.
-        Qtot, _ = single_input_spectral_factor(A, B / np.sqrt(R[0, 0]), targets)
-        steps = [{"fallback_reason": str(exc)}]
-        return _verified(A, B, R, Rinv, targets, Qtot, None, steps, "spectral factor", pole_tol)
+    n, m = B.shape
+    X, where = touching_constraints(A, B, rd, targets)
+    info = {"return_difference": rd, "constraints": where}
+    Q, P = None, None
+    if method != "newton":
+        try:
+            Q, P, steps = stepwise_weight(A, B, Rinv, targets)
+            info.update(method="stepwise", steps=steps)
+        except StepwiseFailure as exc:
+            info["stepwise_failure"] = str(exc)
+        if Q is not None and _pole_error(A, B, R, Q, targets) > pole_tol:
+            info["stepwise_failure"] = "the step-wise weight missed the targets"
+            Q, P = None, None
+        if Q is None and method == "stepwise":
+            raise PoleAssignmentNotFound(
+                f"the step-wise method failed: {info['stepwise_failure']}",
+                [{"start": "stepwise", "failure": info["stepwise_failure"]}],
+            )
+    if Q is None and m == 1:
+        Q, _ = single_input_spectral_factor(A, B / np.sqrt(R[0, 0]), targets)
+        info["method"] = "spectral factor"
+    elif Q is None:
+        sep = np.abs(targets[:, None] - targets[None, :])
+        np.fill_diagonal(sep, np.inf)
+        if sep.min() <= 1e-8 * max(1.0, np.abs(targets).max()):
+            raise PoleAssignmentNotFound(
+                "repeated targets: the step-wise method failed ("
+                f"{info['stepwise_failure']}) and the Newton method needs distinct targets",
+                [{"start": "stepwise", "failure": info["stepwise_failure"]}],
+            )
+        res = newton_weight(A, B, Rinv, targets, X=X, constraints=where)
+        Q = res.Q
+        info.update(method="newton", tried=res.tried, trace=res.trace)
+    gain_first = float(np.linalg.norm(Rinv @ B.T @ _riccati_p(A, B, Q, R)))
+    if criterion == "least_gain" and m > 1:
+        Q, ref = least_gain_on_fibre(A, B, Rinv, targets, Q, X=X)
+        info["refinement"] = ref
+    return _verified(A, B, R, Rinv, order, targets, Q, P, criterion, gain_first, info, pole_tol)
 
 
-def _verified(A, B, R, Rinv, targets, Qtot, Ptot, steps, method, pole_tol):
-    """Independent Riccati solve of the weight built; raise unless the poles are placed."""
-    Qtot = 0.5 * (Qtot + Qtot.T)
+def _riccati_p(A, B, Q, R):
     try:
-        K, _, _ = lqr(A, B, Qtot, R)
+        _, P, _ = lqr(A, B, 0.5 * (Q + Q.T), R)
     except RiccatiError as exc:
         raise VerificationError(f"the weight built could not be verified: {exc}") from exc
-    K_steps = K if Ptot is None else Rinv @ B.T @ Ptot
-    achieved = np.linalg.eigvals(A - B @ K)
-    err = _matched_error(achieved, targets)
-    info = PoleAssignmentInfo(
-        poles=_match(achieved, targets),
-        pole_error=err,
-        min_eig_q=float(np.linalg.eigvalsh(Qtot).min()),
-        gain_mismatch=float(np.linalg.norm(K_steps - K) / max(np.linalg.norm(K), 1e-300)),
-        steps=steps,
-        method=method,
-    )
+    return P
+
+
+def _pole_error(A, B, R, Q, targets):
+    K = np.linalg.solve(R, B.T @ _riccati_p(A, B, Q, R))
+    return _matched(np.linalg.eigvals(A - B @ K), targets)[1]
+
+
+def _verified(A, B, R, Rinv, order, targets, Q, P, criterion, gain_first, info, pole_tol):
+    """Independent Riccati solve of the weight built; raise unless the poles are placed."""
+    Q = 0.5 * (Q + Q.T)
+    Pv = _riccati_p(A, B, Q, R)
+    K = Rinv @ B.T @ Pv
+    achieved, err = _matched(np.linalg.eigvals(A - B @ K), order)
     if err > pole_tol:
         raise VerificationError(
-            f"the weight ({method}) places the poles only to {err:.2e} relative (bound "
-            f"{pole_tol:.1e}); the targets are ill-conditioned for this method"
+            f"the weight ({info.get('method')}) places the poles only to {err:.2e} relative "
+            f"(bound {pole_tol:.1e}); the targets are ill-conditioned for this method",
+            [{"start": info.get("method"), "pole_error": err}],
         )
-    return Qtot, K, info
+    mismatch = None
+    if P is not None and info.get("method") == "stepwise" and not info.get("refinement"):
+        Ks = Rinv @ B.T @ P
+        mismatch = float(np.linalg.norm(Ks - K) / max(np.linalg.norm(K), 1e-300))
+    out = PoleAssignmentInfo(
+        poles=achieved,
+        pole_error=err,
+        min_eig_q=float(np.linalg.eigvalsh(Q).min()),
+        method=info.get("method", "stepwise"),
+        criterion=criterion if B.shape[1] > 1 else None,
+        gain_norm=float(np.linalg.norm(K)),
+        gain_norm_first=gain_first,
+        refinement=info.get("refinement", {}),
+        return_difference=info["return_difference"],
+        constraints=info["constraints"],
+        stepwise_failure=info.get("stepwise_failure"),
+        tried=info.get("tried", []),
+        trace=info.get("trace", []),
+        steps=info.get("steps", []),
+        gain_mismatch=mismatch,
+    )
+    return Q, K, out
 
 
-def _pole_shifting(A, B, Rinv, targets):
-    """The step-wise shifts; returns ``(Q, P, steps)``."""
-    n = A.shape[0]
-    G = B @ Rinv @ B.T
-    scale = max(1.0, np.abs(targets).max(), np.abs(np.linalg.eigvals(A)).max())
-    tol = 1e-9 * scale
-    blocks = _plan(np.linalg.eigvals(A), targets, tol)
-    Ak = A.copy()
-    Ptot = np.zeros((n, n))
-    Qtot = np.zeros((n, n))
-    steps = []
-    for eigs, tgts in blocks:
-        W, Lam, found = _left_basis(Ak, eigs, tol)
-        Gt = W.T @ G @ W
-        if W.shape[1] == 1:
-            lam = float(Lam[0, 0])
-            mu = float(tgts[0].real)
-            if abs(lam - mu) <= 1e-14 * scale:
-                continue
-            Pt, Qt = _shift_real(lam, mu, float(Gt[0, 0]))
-        else:
-            cur = np.sort_complex(np.linalg.eigvals(Lam))
-            if np.allclose(cur, np.sort_complex(np.array(tgts)), rtol=0, atol=1e-14 * scale):
-                continue
-            Pt, Qt = _shift_pair(Lam, Gt, np.array(tgts), Rinv @ B.T @ W)
-        Pk = W @ Pt @ W.T
-        Ptot += Pk
-        Qtot += W @ Qt @ W.T
-        Ak = Ak - G @ Pk
-        steps.append(
-            {
-                "eigenvalues": list(found),
-                "targets": list(tgts),
-                "eig_q_step": np.linalg.eigvalsh(Qt).tolist(),
-            }
-        )
-    return Qtot, Ptot, steps
-
-
-def _match(achieved, targets):
-    """Reorder ``achieved`` to the targets' order (greedy nearest)."""
-    left = list(achieved)
-    out = []
-    for t in targets:
-        j = int(np.argmin([abs(a - t) for a in left]))
-        out.append(left.pop(j))
-    return np.array(out)
-
-
-def _matched_error(achieved, targets):
-    m = _match(achieved, targets)
-    return float(np.max(np.abs(m - targets) / np.maximum(1.0, np.abs(targets))))
-
-
-def margins(A, B, K, omega=None) -> dict:
-    """Robustness of the state feedback ``u = -K x``, computed (not assumed).
-
-    Parameters
-    ----------
-    A : array_like, shape (n, n)
-    B : array_like, shape (n, m)
-    K : array_like, shape (m, n)
-    omega : array_like, optional
-        Frequency grid (rad/s); default: 2000 log-spaced points spanning the system's modes
-        two decades either side, plus ``0`` unless ``A`` has an eigenvalue at the origin.
-
-    Returns
-    -------
-    dict
-        ``sigma_min_return_difference``: ``min_w sigma_min(I + K (jwI - A)^-1 B)`` (LQR with
-        ``R = rho I`` guarantees >= 1); ``omega``, ``sigma_min`` (the curve); and per loop
-        (loop i broken, the others closed) ``gain_margin_low``, ``gain_margin_high`` (the
-        factors on the loop gain at the stability boundary; LQR: <= 1/2 and inf) and
-        ``phase_margin_deg`` (LQR: >= 60).
-    """
-    A = np.asarray(A, dtype=float)
-    B = np.asarray(B, dtype=float)
-    K = np.asarray(K, dtype=float)
-    n, m = B.shape
-    if omega is None:
-        mags = np.abs(np.concatenate([np.linalg.eigvals(A), np.linalg.eigvals(A - B @ K)]))
-        mags = mags[mags > 0]
-        lo, hi = (mags.min() / 100, mags.max() * 100) if mags.size else (1e-3, 1e3)
-        omega = np.logspace(np.log10(lo), np.log10(hi), 2000)
-        if np.abs(np.linalg.eigvals(A)).min() > 1e-12 * max(1.0, np.abs(A).max()):
-            omega = np.concatenate([[0.0], omega])  # w = 0 only where jwI - A is invertible
-    omega = np.asarray(omega, dtype=float)
-    eye = np.eye(n)
-    # L(jw) = K (jwI - A)^-1 B, vectorised over the grid
-    M = 1j * omega[:, None, None] * eye[None] - A[None]
-    X = np.linalg.solve(M, np.broadcast_to(B, (omega.size, n, m)))
-    L = K[None] @ X
-    sig = np.linalg.svd(np.eye(m)[None] + L, compute_uv=False).min(axis=1)
-    loops = []
-    for i in range(m):
-        others = [j for j in range(m) if j != i]
-        Acl = A - B[:, others] @ K[others, :]
-        Xi = np.linalg.solve(
-            1j * omega[:, None, None] * eye[None] - Acl[None],
-            np.broadcast_to(B[:, [i]], (omega.size, n, 1)),
-        )
-        Li = (K[[i], :][None] @ Xi)[:, 0, 0]
-        loops.append(_siso_margins(Acl, B[:, [i]], K[[i], :], omega, Li))
-    return {
-        "omega": omega,
-        "sigma_min": sig,
-        "sigma_min_return_difference": float(sig.min()),
-        "loops": loops,
-    }
-
-
-def _siso_margins(Acl, b, k, omega, Lw):
-    """Gain and phase margins of the loop ``L(s) = k (sI - Acl)^-1 b`` (negative feedback).
-
-    Gain margins from the closed-loop eigenvalues of ``Acl - g b k`` as ``g`` varies
-    (exact, by bisection on stability), phase margin from the grid's gain crossovers refined by
-    interpolation.
-    """
-
-    def stable(g):
-        return np.max(np.linalg.eigvals(Acl - g * b @ k).real) < 0
-
-    def boundary(lo, hi):
-        for _ in range(80):
-            mid = np.sqrt(lo * hi) if lo > 0 else 0.5 * (lo + hi)
-            if stable(mid):
-                lo = mid
-            else:
-                hi = mid
-        return lo
-
-    if not stable(1.0):
-        return {"gain_margin_low": None, "gain_margin_high": None, "phase_margin_deg": None}
-    # lower gain margin: smallest g in (0, 1] keeping stability
-    if stable(1e-12):
-        gm_low = 0.0
-    else:
-        lo, hi = 1.0, 1e-12  # stable at lo, unstable at hi
-        for _ in range(80):
-            mid = np.sqrt(lo * hi)
-            if stable(mid):
-                lo = mid
-            else:
-                hi = mid
-        gm_low = lo
-    gm_high = np.inf if stable(1e6) else boundary(1.0, 1e6)
-    mag = np.abs(Lw)
-    pm = np.inf
-    cross = np.nonzero(np.diff(np.sign(mag - 1.0)))[0]
-    for j in cross:
-        t = (1.0 - mag[j]) / (mag[j + 1] - mag[j])
-        ph = np.angle(Lw[j] + t * (Lw[j + 1] - Lw[j]), deg=True)
-        pm = min(pm, 180.0 - abs(ph))
-    return {
-        "gain_margin_low": float(gm_low),
-        "gain_margin_high": float(gm_high),
-        "phase_margin_deg": float(pm),
-    }
-
-
-def single_input_spectral_factor(A, b, poles):
-    """Closed-form weight for a single-input system (Kalman's inverse LQR problem).
-
-    With ``Delta(s) = det(sI - A)`` and ``Delta_cl(s) = prod(s - p_i)``, the poles are LQR
-    poles for ``Q = h h^T``, ``R = 1`` iff ``D(s) = Delta_cl(s) Delta_cl(-s) - Delta(s)
-    Delta(-s)`` factors as ``N(s) N(-s)`` with ``N(s) = h^T adj(sI - A) b`` (``D(jw) >= 0``).
-    ``N`` takes the left-half-plane root of each pair ``+-z`` of ``D``; ``h`` matches ``N`` at
-    ``n`` real sample points.  Independent of :func:`lqr_pole_assignment` (used as its check).
-
-    Parameters
-    ----------
-    A : array_like, shape (n, n)
-    b : array_like, shape (n,) or (n, 1)
-    poles : array_like, shape (n,)
-
-    Returns
-    -------
-    Q : ndarray, shape (n, n)
-        ``h h^T``.
-    h : ndarray, shape (n,)
-    """
-    A = np.asarray(A, dtype=float)
-    b = np.asarray(b, dtype=float).reshape(-1)
-    n = A.shape[0]
-
-    def mirror(c):  # coefficients of p(-s), highest power first
-        deg = len(c) - 1
-        return np.array([ci * (-1) ** (deg - i) for i, ci in enumerate(c)])
-
-    d_ol = np.real(np.poly(A))
-    d_cl = np.real(np.poly(np.asarray(poles, dtype=complex)))
-    D = np.polysub(np.polymul(d_cl, mirror(d_cl)), np.polymul(d_ol, mirror(d_ol)))
-    D = np.trim_zeros(np.where(np.abs(D) <= 1e-12 * np.abs(D).max(), 0.0, D), "f")
-    deg = len(D) - 1
-    if deg % 2:
-        raise InfeasiblePolesError("D(s) is not even: the targets are not a conjugate set")
-    k = deg // 2
-    lead = D[0] * (-1) ** k
-    if lead < 0:
-        raise InfeasiblePolesError("D(jw) < 0 at high frequency: no Q >= 0 gives these poles")
-    roots = np.roots(D)
-    half = sorted(roots, key=lambda z: (z.real, z.imag))[:k]  # the left half of each +-z pair
-    N = np.sqrt(lead) * np.real(np.poly(half)) if k else np.array([np.sqrt(lead)])
-    ev = np.linalg.eigvals(A)
-    s = 1.0 + np.abs(ev).max() * (1.0 + np.arange(n))
-    rows = np.array([np.linalg.solve(sj * np.eye(n) - A, b) for sj in s])
-    rhs = np.polyval(N, s) / np.polyval(d_ol, s)
-    h = np.linalg.solve(rows, rhs)
-    return np.outer(h, h), h
+def _matched(achieved, targets):
+    """``achieved`` reordered to the targets (optimal assignment) and the relative error."""
+    C = np.abs(achieved[:, None] - targets[None, :]) / np.maximum(1.0, np.abs(targets))[None, :]
+    i, j = linear_sum_assignment(C)
+    out = np.empty_like(targets)
+    out[j] = achieved[i]
+    return out, float(C[i, j].max())

@@ -10,11 +10,12 @@ import numpy as np
 
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import lqg
+from gncrepro.lq.margins import loop_margins, siso_margins
 from gncrepro.models.modal import ModalModel, modal_model
 from gncrepro.studies.asymptotes import no_rhp_zero, siso_zeros
 from gncrepro.studies.root_locus import fit_slope
 
-__all__ = ["mode_dense_grid", "bode_study", "selection_study", "loop_margins", "eq27_response"]
+__all__ = ["mode_dense_grid", "bode_study", "selection_study", "loop_realisation", "eq27_response"]
 
 
 def mode_dense_grid(
@@ -46,41 +47,17 @@ def _crossover(omega, L):
     return float(np.exp(np.log(omega[j]) + t * (np.log(omega[j + 1]) - np.log(omega[j]))))
 
 
-def loop_margins(omega, L) -> dict:
-    """Gain and phase margins of ``L`` on the grid (negative feedback ``u = -K y``).
-
-    Returns
-    -------
-    dict
-        ``gain_margin_up`` (the smallest factor > 1 that brings a -180 deg crossing to -1;
-        ``inf`` if none), ``gain_margin_down`` (the largest factor < 1 doing so, a gain-reduction
-        margin; ``0`` if none) and ``phase_margin_deg`` (at the gain crossovers, interpolated;
-        ``inf`` if ``|L|`` never crosses 1).
-    """
-    L = np.asarray(L)
-    ph = np.unwrap(np.angle(L))
-    mag = np.abs(L)
-    up, down = np.inf, 0.0
-    k = (ph + np.pi) / (2 * np.pi)
-    for j in np.nonzero(np.floor(k[:-1]) != np.floor(k[1:]))[0]:
-        target = max(np.floor(k[j]), np.floor(k[j + 1]))  # the crossed multiple
-        t = (target - k[j]) / (k[j + 1] - k[j])
-        m = np.exp(np.log(mag[j]) + t * (np.log(mag[j + 1]) - np.log(mag[j])))
-        factor = 1.0 / max(m, 1e-300)
-        if factor > 1:
-            up = min(up, factor)
-        else:
-            down = max(down, factor)
-    pm = np.inf
-    for j in np.nonzero(np.diff(np.sign(mag - 1.0)))[0]:
-        t = -np.log(mag[j]) / (np.log(mag[j + 1]) - np.log(mag[j]))
-        phase = np.angle(L[j]) + t * np.angle(L[j + 1] / L[j])
-        pm = min(pm, 180.0 - abs(np.degrees(np.angle(np.exp(1j * phase)))))
-    return {
-        "gain_margin_up": float(up),
-        "gain_margin_down": float(down),
-        "phase_margin_deg": float(pm),
-    }
+def loop_realisation(model: ModalModel, F, H):
+    """State-space realisation ``(A_L, B_L, C_L)`` of the loop ``L(s) = K(s) g_yu(s)`` broken at
+    the plant input (first input and sensor), states ``[x, xhat]``:
+    ``A_L = [[A, 0], [H Cy, A - Bu F - H Cy]]``, ``B_L = [Bu; 0]``, ``C_L = [0, F]``."""
+    A, Bu, Cy = model.A, model.Bu[:, :1], model.Cy[:1]
+    n = A.shape[0]
+    Ak = model.A - model.Bu @ F - H @ model.Cy
+    AL = np.block([[A, np.zeros((n, n))], [H[:, :1] @ Cy, Ak]])
+    BL = np.vstack([Bu, np.zeros((n, 1))])
+    CL = np.hstack([np.zeros((1, n)), F[:1]])
+    return AL, BL, CL
 
 
 def _design(model, rho, theta, omega, g):
@@ -160,11 +137,13 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
             "g_zw_cl_asym": cl_asym,
             "numerator": g["g_zw"] + out["determinant"] * K18,
             "return_difference": 1 + L,
-            "margins": loop_margins(omega, L),
+            # exact margins from the loop's realisation (the grid only as a safety net)
+            "margins": siso_margins(*loop_realisation(model, F, H), omega=omega).to_dict(),
             # min |1 + L|: distance of the Nyquist curve from -1 (1 / peak sensitivity); LQR
             # state feedback guarantees >= 1, an LQG loop does not.
             "min_return_difference": float(np.min(np.abs(1 + L))),
-            "margins_asym": loop_margins(omega, g["g_yu"] * Ka),
+            # the asymptote is known only on the grid: interpolated margins
+            "margins_asym": loop_margins(omega, g["g_yu"] * Ka).to_dict(),
         }
     # Eq. 18's sign: with F = K_lqr (u = -F x) the loop has the LQG poles; with Eq. 5's
     # F = -K_lqr the compensator matrix sI - A + Bu F + H Cy is a different (here unstable) one.

@@ -1,0 +1,341 @@
+"""The complete method: damped Newton in the weight ``Q = L L^T`` on assignment-free residuals.
+
+Unknowns and why ``Q`` stays nonnegative
+----------------------------------------
+The weight is ``Q = L L^T`` (``L`` real, n x n): its eigenvalues are the squared singular
+values of ``L``, so they are controlled by construction and can reach zero but never cross it.
+On the null space ``N`` of ``Q`` (``N^T L = 0``) a step changes ``Q`` by
+``N^T dQ N = (N^T dL)(N^T dL)^T >= 0``, exactly the restriction "``dQ >= 0`` where an eigenvalue
+of ``Q`` is zero".  Where the return-difference ratio touches 1 (see
+:mod:`gncrepro.lq.poles_feasibility`), every admissible ``Q`` must annihilate known directions
+``X``; then ``L = N_X M`` with ``N_X`` an orthonormal basis of ``range(X)``'s complement, so the
+boundary is met exactly instead of approached.
+
+Residuals without pairing
+-------------------------
+With closed-loop eigenvalues ``lambda_i`` of ``A_cl = A - G P`` (``G = B R^-1 B^T``, ``P`` the
+stabilizing Riccati solution for ``Q``) and distinct targets ``t_k``, the residual is the
+Weierstrass correction
+
+    r_k = prod_i (t_k - lambda_i) / prod_{j != k} (t_k - t_j)   (divided by max(1, |t_k|)),
+
+which is ``chi(t_k)`` (``chi`` the closed-loop characteristic polynomial) in Lagrange form:
+all ``r_k = 0`` iff the poles are the targets, no eigenvalue has to be paired with a target,
+and near a solution ``r_k`` is the pole error.  For a conjugate pair of targets the real and
+imaginary parts of one ``r_k`` are the two real equations, so the iteration is real-valued.
+
+Sensitivities
+-------------
+``dQ`` gives ``dP`` from ``A_cl^T dP + dP A_cl + dQ = 0`` and ``d lambda_i = -(v_i^H G dP
+w_i) / (v_i^H w_i)``.  In the eigenbasis ``A_cl = W Lambda W^-1`` the Lyapunov solve is
+elementwise, which gives ``d lambda_i = u_i^T dQ w_i`` with ``U = W T^T``,
+``T_ij = (W^-1 G W^-T)_ij / (lambda_i + lambda_j)``: all n sensitivities for O(n^3), and
+``d lambda_i / dL = u_i (L^T w_i)^T + w_i (L^T u_i)^T``.  Then
+``dr_k = -r_k sum_i d lambda_i / (t_k - lambda_i)``.
+
+Iteration
+---------
+Gauss-Newton steps of least norm in ``L``, ``dL = J^T (J J^T)^-1 (-r)``, with backtracking, in
+balanced state coordinates (``scipy.linalg.matrix_balance``) with ``R`` scaled out; each
+evaluation solves the Riccati equation by an ordered Schur decomposition of the Hamiltonian
+and one Newton (Kleinman) correction.
+Convergence: every ``|r_k|`` at the rounding level of the eigenvalues
+(``10 eps max(kappa) ||A_cl||``, ``kappa`` the eigenvalue condition numbers).  Starts, in a
+fixed order: the caller's weight (e.g. the step-wise result), ``c I`` for four values of ``c``,
+then seeded random ``L`` (``numpy.random.default_rng(0)``), so results are deterministic.
+
+Which of the weights with these poles to return is decided in :mod:`gncrepro.lq.poles_gain`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sla
+
+from gncrepro.lq.poles_feasibility import PoleAssignmentNotFound
+
+__all__ = [
+    "NewtonResult",
+    "Problem",
+    "scaled_problem",
+    "weight_from",
+    "unknowns_from",
+    "gauss_newton",
+    "newton_weight",
+]
+
+_EPS = np.finfo(float).eps
+
+
+@dataclass
+class NewtonResult:
+    """Output of :func:`newton_weight` (weights in the caller's coordinates).
+
+    Attributes
+    ----------
+    Q : ndarray, shape (n, n)
+    iterations : int
+        Newton iterations of the successful start (all starts: ``sum(t["iterations"] for t
+        in tried)``).
+    tried : list of dict
+        Every start: ``start`` (label), ``iterations``, ``residual`` (final max ``|r_k|``),
+        ``converged``.
+    trace : list of dict
+        Along the successful iteration: ``residual`` and ``eig_q`` (eigenvalues of ``Q``).
+    constraints : list of str
+        Where the return-difference ratio touches 1 (directions built in).
+    """
+
+    Q: np.ndarray
+    iterations: int
+    tried: list = field(default_factory=list)
+    trace: list = field(default_factory=list)
+    constraints: list = field(default_factory=list)
+
+
+class Problem:
+    """The residual map ``M -> r`` in scaled coordinates, ``L = N M``, ``Q_s = L L^T``.
+
+    Parameters
+    ----------
+    A, B : ndarray, shapes (n, n), (n, m)
+        Already balanced and with ``R = I``.
+    targets : ndarray of complex, shape (n,)
+        Distinct, closed under conjugation.
+    N : ndarray, shape (n, k), optional
+        Orthonormal basis of the admissible column space of ``L`` (default: all of R^n).
+    """
+
+    def __init__(self, A, B, targets, N=None):
+        self.A, self.B = A, B
+        self.G = B @ B.T
+        self.n = A.shape[0]
+        self.N = np.eye(self.n) if N is None else N
+        t = np.asarray(targets, dtype=complex)
+        self.t = t
+        self.scale = np.maximum(1.0, np.abs(t))
+        tol = 1e-12 * self.scale.max()
+        rows = [(k, False) for k, z in enumerate(t) if abs(z.imag) <= tol]
+        rows += [(k, im) for k, z in enumerate(t) if z.imag > tol for im in (False, True)]
+        self.sel = np.array([k for k, _ in rows], dtype=int)
+        self.isim = np.array([im for _, im in rows], dtype=bool)
+        E = t[:, None] - t[None, :]
+        np.fill_diagonal(E, 1.0)
+        self.log_sep = np.sum(np.log(E), axis=1)
+
+    def riccati(self, Qs):
+        """Stabilizing solution by the ordered Schur form of the Hamiltonian (None: failed)."""
+        n = self.n
+        H = np.block([[self.A, -self.G], [-Qs, -self.A.T]])
+        try:
+            _, Z, sdim = sla.schur(H, sort="lhp")
+            if sdim != n:
+                return None
+            P = np.linalg.solve(Z[:n, :n].T, Z[n:, :n].T).T
+            P = 0.5 * (P + P.T)
+            # one Newton (Kleinman) step in defect-correction form: the Schur solution's
+            # error is amplified by the eigenvalue condition numbers in the residual
+            Acl = self.A - self.G @ P
+            res = self.A.T @ P + P @ self.A + Qs - P @ self.G @ P
+            dP = sla.solve_continuous_lyapunov(Acl.T, -0.5 * (res + res.T))
+        except (np.linalg.LinAlgError, ValueError):
+            return None
+        return P + 0.5 * (dP + dP.T)
+
+    def evaluate(self, M, jacobian=True):
+        """Residual ``r`` (rows,), Jacobian (rows, k*n) or None, rounding floor (rows,), state.
+
+        Raises FloatingPointError when the Riccati solve or the eigen-decomposition fails.
+        """
+        L = self.N @ M
+        P = self.riccati(L @ L.T)
+        if P is None or not np.all(np.isfinite(P)):
+            raise FloatingPointError("Riccati solve failed")
+        Acl = self.A - self.G @ P
+        lam, W = sla.eig(Acl)
+        D = self.t[:, None] - lam[None, :]
+        D = np.where(D == 0, 1e-300, D)  # an exact hit: keeps log D and the products finite
+        logD = np.log(D)
+        logw = np.sum(logD, axis=1) - self.log_sep
+        Wk = np.exp(logw)
+        rk = Wk[self.sel] / self.scale[self.sel]
+        r = np.where(self.isim, rk.imag, rk.real)
+        if not np.all(np.isfinite(r)):
+            raise FloatingPointError("residual not finite")
+        Winv = np.linalg.inv(W)
+        kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(Winv, axis=1)
+        floor = 10 * _EPS * kappa.max() * np.linalg.norm(Acl, 2) / self.scale[self.sel]
+        state = {"P": P, "lam": lam, "L": L, "W": W, "Winv": Winv}
+        if not jacobian:
+            return r, None, floor, state
+        T = (Winv @ self.G @ Winv.T) / (lam[:, None] + lam[None, :])
+        U = W @ T.T
+        # c_ki = -W_k / (t_k - lambda_i), from the logs (finite when an eigenvalue hits t_k)
+        c = -np.exp(logw[self.sel, None] - logD[self.sel]) / self.scale[self.sel, None]
+        LW, LU = L.T @ W, L.T @ U
+        Jc = (U[None] * c[:, None, :]) @ LW.T[None] + (W[None] * c[:, None, :]) @ LU.T[None]
+        Jr = np.where(self.isim[:, None, None], Jc.imag, Jc.real)
+        J = np.einsum("pa,kpq->kaq", self.N, Jr).reshape(len(r), -1)
+        return r, J, floor, state
+
+
+def _converged(r, floor, loose=1.0):
+    return bool(np.all(np.abs(r) <= np.maximum(loose * floor, 1e-13)))
+
+
+#: A start is abandoned when ``||r||^2`` fell by less than a factor 2 over this many iterations.
+STALL_WINDOW = 40
+
+
+def gauss_newton(prob, M, max_iter, trace=None):
+    """Least-norm Gauss-Newton steps with backtracking from ``M``.
+
+    Each step solves ``J dM = -r`` in the least-norm sense (``dM = J^T (J J^T + 1e-12 s I)^-1
+    (-r)``, ``s`` the mean diagonal; the tiny shift only matters for the exactly dependent rows
+    of a touching request) and halves it until ``||r||^2`` falls (Armijo, 1e-4).  Runs while it
+    makes progress (see :data:`STALL_WINDOW`), at most ``max_iter`` iterations: near weights of
+    low rank the convergence is linear, since the residual is quadratic in the vanishing
+    singular values of ``L``.
+
+    Returns ``(M, converged, iterations, max |r|)``.
+    """
+    try:
+        r, J, floor, state = prob.evaluate(M)
+    except FloatingPointError:
+        return M, False, 0, np.inf
+    f = r @ r
+    history = []
+    for it in range(max_iter):
+        if trace is not None:
+            trace.append({"residual": float(np.abs(r).max()), "L": state["L"]})
+        if _converged(r, floor):
+            return M, True, it, float(np.abs(r).max())
+        history.append(f)
+        if len(history) > STALL_WINDOW and f > 0.5 * history[-STALL_WINDOW - 1]:
+            return M, False, it, float(np.abs(r).max())
+        JJ = J @ J.T
+        s = max(np.trace(JJ) / JJ.shape[0], 1e-300)
+        y = np.linalg.solve(JJ + 1e-12 * s * np.eye(JJ.shape[0]), -r)
+        d = (J.T @ y).reshape(M.shape)
+        alpha, accepted = 1.0, False
+        for _ in range(30):
+            try:
+                r2, J2, floor2, state2 = prob.evaluate(M + alpha * d)
+                f2 = r2 @ r2
+            except FloatingPointError:
+                f2 = np.inf
+            if f2 < (1 - 1e-4 * alpha) * f:
+                accepted = True
+                break
+            alpha *= 0.5
+        if not accepted:
+            return M, _converged(r, floor, loose=10.0), it, float(np.abs(r).max())
+        M, r, J, f, floor, state = M + alpha * d, r2, J2, f2, floor2, state2
+    return M, _converged(r, floor), max_iter, float(np.abs(r).max())
+
+
+def scaled_problem(A, B, Rinv, targets, X=None):
+    """The :class:`Problem` in balanced coordinates ``x = D xs`` with ``R`` scaled out.
+
+    ``As = D^-1 A D``, ``Bs = D^-1 B Rh`` (``R^-1 = Rh Rh^T``), ``Qs = D Q D``; the directions
+    ``X`` (``Q X = 0``) become ``D^-1 X`` and ``L`` is confined to their orthogonal
+    complement.  Returns ``(problem, D, Rh)``.
+    """
+    n = A.shape[0]
+    _, (D, _) = sla.matrix_balance(A, permute=False, separate=True)
+    Rh = np.linalg.cholesky(Rinv)  # Rinv = Rh Rh^T, so B R^-1 B^T = (B Rh)(B Rh)^T
+    N = np.eye(n)
+    if X is not None and X.shape[1]:
+        u, sv, _ = np.linalg.svd(X / D[:, None])
+        N = u[:, int(np.sum(sv > 1e-10 * sv[0])) :]
+    prob = Problem(A / D[:, None] * D[None, :], (B @ Rh) / D[:, None], targets, N)
+    return prob, D, Rh
+
+
+def weight_from(prob, D, M):
+    """``Q`` in the caller's coordinates from the unknowns ``M`` (``Q = D^-1 N M M^T N^T
+    D^-1``), symmetrised."""
+    L = (prob.N @ M) / D[:, None]
+    Q = L @ L.T
+    return 0.5 * (Q + Q.T)
+
+
+def unknowns_from(prob, D, Q):
+    """``M`` with ``N M M^T N^T = D Q D`` restricted to the admissible subspace."""
+    w, v = np.linalg.eigh(prob.N.T @ (D[:, None] * Q * D[None, :]) @ prob.N)
+    return v * np.sqrt(np.maximum(w, 0.0))
+
+
+def newton_weight(
+    A, B, Rinv, targets, *, X=None, constraints=(), start_Q=None, max_iter=None, n_random=6
+) -> NewtonResult:
+    """A weight ``Q >= 0`` whose LQR poles are ``targets``, by the damped Newton method.
+
+    Parameters
+    ----------
+    A : ndarray, shape (n, n)
+    B : ndarray, shape (n, m)
+    Rinv : ndarray, shape (m, m)
+        Inverse of the input weight.
+    targets : ndarray of complex, shape (n,)
+        Distinct, closed under conjugation, in the open left half-plane.
+    X : ndarray, shape (n, k), optional
+        Directions every admissible ``Q`` annihilates (``Q X = 0``), from
+        :func:`gncrepro.lq.poles_feasibility.touching_constraints`.
+    constraints : sequence of str
+        Their description (copied to the result).
+    start_Q : ndarray, shape (n, n), optional
+        A first start (e.g. the step-wise method's weight).
+    max_iter : int, optional
+        Newton iterations per start at most (default ``400``; a start stops earlier when it
+        stalls, see :func:`gauss_newton`).
+    n_random : int
+        Seeded random starts after the deterministic ones.
+
+    Returns
+    -------
+    NewtonResult
+
+    Raises
+    ------
+    PoleAssignmentNotFound
+        When no start converges; the message lists every start with its final residual.
+    """
+    n = A.shape[0]
+    prob, D, _ = scaled_problem(A, B, Rinv, targets, X)
+    k = prob.N.shape[1]
+    max_iter = 400 if max_iter is None else max_iter
+    base = float(prob.scale.max() / np.sqrt(max(np.linalg.norm(prob.G, 2), 1e-300)))
+    starts = []
+    if start_Q is not None:
+        starts.append(("given weight", unknowns_from(prob, D, start_Q)))
+    for c in (1.0, 1e-2, 1e2, 1e-4):
+        starts.append((f"{c:g} x (scale^2/||G||) I", np.sqrt(c) * base * np.eye(k, n)))
+    rng = np.random.default_rng(0)
+    for j in range(n_random):
+        amp = base * 10 ** rng.uniform(-1, 1) / np.sqrt(n)
+        starts.append((f"random {j}", amp * rng.normal(size=(k, n))))
+    tried = []
+    for label, M0 in starts:
+        trace = []
+        M, ok, its, res = gauss_newton(prob, M0, max_iter, trace)
+        tried.append({"start": label, "iterations": its, "residual": res, "converged": ok})
+        if ok:
+            out_trace = []
+            for tr in trace:
+                Lt = tr["L"] / D[:, None]
+                out_trace.append(
+                    {"residual": tr["residual"], "eig_q": np.linalg.eigvalsh(Lt @ Lt.T)}
+                )
+            Q = weight_from(prob, D, M)
+            return NewtonResult(Q, its, tried, out_trace, list(constraints))
+    lines = "; ".join(
+        f"{t['start']}: {t['iterations']} its, max|r| {t['residual']:.2e}" for t in tried
+    )
+    raise PoleAssignmentNotFound(
+        f"the Newton method found no weight from {len(tried)} starts ({lines}); no certificate "
+        "of infeasibility is known for these poles",
+        tried,
+    )

@@ -1,0 +1,360 @@
+"""Step-wise pole shifting: the fast path of :func:`gncrepro.lq.poles.lqr_pole_assignment`.
+
+Method (pole shifting in the spirit of Solheim 1972 and the pole-shifting work after it):
+move one real eigenvalue, or one complex pair / two real eigenvalues together, at a time.
+For the current closed loop ``A_k`` take a real basis ``W`` (n x d, d = 1 or 2, orthonormal)
+of the *left* invariant subspace of the eigenvalues to move, so ``W^T A_k = Lam W^T``.  With
+``G = B R^-1 B^T`` and ``G~ = W^T G W``, a weight ``Q_k = W Q~ W^T`` gives the Riccati solution
+``P_k = W P~ W^T`` where ``P~`` solves the d x d equation
+
+    Lam^T P~ + P~ Lam + Q~ - P~ G~ P~ = 0,
+
+and only the chosen eigenvalues move, to ``eig(Lam - G~ P~)``; every other eigenvalue keeps its
+right eigenvector.  Since ``P1 + P2`` solves the Riccati equation of ``(A, Q1 + Q2)`` whenever
+``P1`` solves it for ``(A, Q1)`` and ``P2`` for ``(A - G P1, Q2)``, the steps add up:
+``Q = sum Q_k >= 0`` (each ``Q~ >= 0``) and ``P = sum P_k`` is the stabilizing solution for
+``(A, Q)`` once all poles are stable.
+
+The d x d inverse problems:
+
+* d = 1, real ``lam -> mu``: ``P~ = (lam - mu) / g``, ``Q~ = (mu^2 - lam^2) / g`` with
+  ``g = w^T G w``; possible iff ``mu <= -|lam|`` (and ``g > 0``).
+* d = 2: ``P~`` symmetric with ``tr(G~ P~) = tr(Lam) - (mu1 + mu2)`` and
+  ``det(Lam - G~ P~) = mu1 mu2`` (a conic in the three entries of ``P~``); among its points
+  with ``Q~ >= 0`` the one with the smallest gain increment ``||R^-1 B^T W P~||_F`` is chosen
+  (a search over the conic followed by a local refinement); closed-form spectral factor when
+  one input acts on the pair.
+
+The method is not complete: one block at a time cannot reach every pole set an LQR can have
+(a coupled weight can, for instance, lower a modal frequency slightly).  A failed step raises
+:class:`StepwiseFailure`, which is *not* a proof of infeasibility; the caller then runs the
+complete method (:mod:`gncrepro.lq.poles_newton`).  :func:`single_input_spectral_factor` is
+the closed form of the single-input case, independent of both (used as a check).
+
+Sign convention: ``u = -K x``, ``K = R^-1 B^T P``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.optimize import minimize_scalar
+
+from gncrepro.lq.poles_feasibility import InfeasiblePolesError
+from gncrepro.lq.riccati import lqr
+
+__all__ = ["StepwiseFailure", "stepwise_weight", "single_input_spectral_factor"]
+
+_BIG = 1e300  # objective value of an infeasible point in the local searches
+
+
+class StepwiseFailure(ArithmeticError):
+    """A step of the step-wise method found no nonnegative block weight (not a certificate)."""
+
+
+def _shift_real(lam: float, mu: float, g: float) -> tuple[np.ndarray, np.ndarray]:
+    if mu > -abs(lam) + 1e-12 * max(1.0, abs(lam)):
+        raise StepwiseFailure(
+            f"the step-wise method moves a real eigenvalue {lam:.6g} alone, which a nonnegative "
+            f"weight can only send to mu <= -|lam| = {-abs(lam):.6g}; target {mu:.6g}"
+        )
+    if g <= 0:
+        raise StepwiseFailure(f"eigenvalue {lam:.6g} is uncontrollable; it cannot move")
+    return np.array([[(lam - mu) / g]]), np.array([[max(mu * mu - lam * lam, 0.0) / g]])
+
+
+def _sym(v):
+    return np.array([[v[0], v[1]], [v[1], v[2]]])
+
+
+def _shift_pair_rank1(Lam, g, mu):
+    """2x2 inverse LQR with a rank-one ``G~ = g g^T`` (one effective input): spectral factor.
+
+    With ``Delta(s) = s^2 + a1 s + a0`` (open) and ``Delta_cl(s) = s^2 + c1 s + c0``, the LQR
+    identity ``Delta_cl(s) Delta_cl(-s) = Delta(s) Delta(-s) + N(s) N(-s)`` with
+    ``N(s) = h^T adj(sI - Lam) g = n1 s + n0`` needs ``n0^2 = c0^2 - a0^2 >= 0`` and
+    ``n1^2 = c1^2 - 2 c0 - a1^2 + 2 a0 >= 0``; then ``Q~ = h h^T``, where ``h`` solves
+    ``h^T g = n1``, ``h^T (Lam - tr(Lam) I) g = n0`` (``adj(sI - Lam) = sI + Lam - tr(Lam) I``).
+    """
+    a1, a0 = -np.trace(Lam), np.linalg.det(Lam)
+    c1, c0 = -(mu[0] + mu[1]).real, (mu[0] * mu[1]).real
+    n0sq = c0 * c0 - a0 * a0
+    n1sq = c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0
+    scale = max(1.0, abs(c0), c1 * c1)
+    if n0sq < -1e-12 * scale or n1sq < -1e-12 * scale:
+        raise StepwiseFailure(
+            f"no nonnegative weight moves {np.linalg.eigvals(Lam)} to {mu} with one effective "
+            f"input: the spectral condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
+            f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0"
+        )
+    n0, n1 = np.sqrt(max(n0sq, 0.0)), np.sqrt(max(n1sq, 0.0))
+    Mh = np.vstack([g, (Lam - np.trace(Lam) * np.eye(2)) @ g])
+    if abs(np.linalg.det(Mh)) <= 1e-12 * np.linalg.norm(Mh) ** 2:
+        raise StepwiseFailure(f"eigenvalues {np.linalg.eigvals(Lam)} are not controllable")
+    h = np.linalg.solve(Mh, np.array([n1, n0]))
+    Qt = np.outer(h, h)
+    _, Pt, _ = lqr(Lam, g[:, None], Qt, 1.0)
+    return Pt, Qt
+
+
+def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 2048):
+    """2x2 inverse LQR: P~ sym with eig(Lam - Gt P~) = mu, Q~ >= 0, least gain increment.
+
+    The symmetric ``P~`` (three entries) must satisfy ``tr(Gt P~) = tr(Lam) - (mu1 + mu2)``
+    (a plane) and ``det(Lam - Gt P~) = mu1 mu2`` (a quadric): a conic, swept by the lines
+    through one point of the plane at angles ``phi`` in ``[0, pi)`` (each line meets it in up
+    to two points).  On the grid, the feasible points (``Q~ >= 0``) with the least
+    ``||R^-1 B^T W P~||_F`` are refined locally; when no grid point is feasible (a feasible arc
+    narrower than the grid, as when ``Gt`` is nearly rank one), the most nearly feasible point
+    is refined by maximising ``min eig(Q~) / ||Q~||`` first.
+    """
+    wg, vg = np.linalg.eigh(0.5 * (Gt + Gt.T))
+    if wg[1] > 0 and wg[0] <= 1e-10 * wg[1]:
+        return _shift_pair_rank1(Lam, np.sqrt(wg[1]) * vg[:, 1], mu)
+    tau = np.trace(Lam) - (mu[0] + mu[1]).real
+    delta = (mu[0] * mu[1]).real
+    a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
+    if np.linalg.norm(a) <= 1e-14 * max(1.0, np.abs(Lam).max()):
+        raise StepwiseFailure(
+            f"eigenvalues {np.linalg.eigvals(Lam)} are uncontrollable; they cannot move"
+        )
+    p0 = tau * a / (a @ a)
+    _, _, vt = np.linalg.svd(a[None, :])
+    E1, E2 = _sym(vt[1]), _sym(vt[2])
+    M0 = Lam - Gt @ _sym(p0)
+    D1, D2 = -Gt @ E1, -Gt @ E2
+    c0 = np.linalg.det(M0) - delta
+    P0 = _sym(p0)
+
+    def points(phi):
+        """Conic points on the line at angle(s) phi: array (len(phi), 2, 2, 2) and validity."""
+        phi = np.atleast_1d(phi)
+        c, s_ = np.cos(phi)[:, None, None], np.sin(phi)[:, None, None]
+        D = c * D1 + s_ * D2
+        c2 = D[:, 0, 0] * D[:, 1, 1] - D[:, 0, 1] * D[:, 1, 0]
+        adj = np.array([[M0[1, 1], -M0[0, 1]], [-M0[1, 0], M0[0, 0]]])
+        c1 = np.einsum("ij,kji->k", adj, D)
+        disc = c1 * c1 - 4 * c2 * c0
+        lin = np.abs(c2) <= 1e-14 * (np.abs(c1) + abs(c0) + 1e-300)
+        sq = np.sqrt(np.maximum(disc, 0.0))
+        q = -0.5 * (c1 + np.copysign(sq, c1))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r1 = np.where(lin, -c0 / c1, q / c2)
+            r2 = np.where(lin, np.nan, c0 / q)
+        ok = np.stack([(disc >= 0) | lin, (disc >= 0) & ~lin], axis=1)
+        ok &= np.isfinite(np.stack([r1, r2], axis=1))
+        r = np.stack([r1, r2], axis=1)
+        Dsym = c * E1 + s_ * E2
+        Pt = P0[None, None] + r[:, :, None, None] * Dsym[:, None]
+        return np.nan_to_num(Pt), ok & np.isfinite(r)
+
+    def evaluate(Pt):
+        Qt = Pt @ Gt @ Pt - Lam.T @ Pt - Pt @ Lam
+        Qt = 0.5 * (Qt + np.swapaxes(Qt, -1, -2))
+        qmin = np.linalg.eigvalsh(Qt)[..., 0]
+        qn = qmin / np.maximum(np.linalg.norm(Qt, axis=(-2, -1)), 1e-300)
+        cost = np.linalg.norm(BtW @ Pt, axis=(-2, -1))
+        return Qt, qn, cost
+
+    feas_tol = 1e-12
+    phis = np.linspace(0.0, np.pi, n_angles, endpoint=False)
+    Pt, ok = points(phis)
+    _, qn, cost = evaluate(Pt)
+    qn = np.where(ok, qn, -np.inf)
+    step = np.pi / n_angles
+
+    def branch_value(phi, k, which):
+        P, o = points(phi)
+        if not o[0, k]:
+            return _BIG
+        _, q, c = evaluate(P[0, k])
+        if which == "qn":
+            return -q
+        return c if q >= -feas_tol else _BIG
+
+    feasible = qn >= -feas_tol
+    if feasible.any():
+        j, k = np.unravel_index(np.argmin(np.where(feasible, cost, np.inf)), cost.shape)
+        phi0 = phis[j]
+    else:
+        j, k = np.unravel_index(np.argmax(qn), qn.shape)
+        res = minimize_scalar(
+            branch_value,
+            bounds=(phis[j] - step, phis[j] + step),
+            args=(k, "qn"),
+            method="bounded",
+            options={"xatol": 1e-13},
+        )
+        if res.fun >= _BIG or -res.fun < -feas_tol:
+            raise StepwiseFailure(
+                f"the step-wise method finds no nonnegative weight moving the pair "
+                f"{np.linalg.eigvals(Lam)} to {mu} (best min eig(Q~)/||Q~|| = "
+                f"{-res.fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
+            )
+        phi0 = res.x
+    res = minimize_scalar(
+        branch_value,
+        bounds=(phi0 - step, phi0 + step),
+        args=(k, "cost"),
+        method="bounded",
+        options={"xatol": 1e-12},
+    )
+    phi_best = res.x if res.fun < _BIG and res.fun <= branch_value(phi0, k, "cost") else phi0
+    P, _ = points(phi_best)
+    Pt = P[0, k]
+    Qt, _, _ = evaluate(Pt)
+    # Clip rounding-level negative eigenvalues of Q~ (|lambda| <= 1e-12 ||Q~||) to zero.
+    wq, vq = np.linalg.eigh(Qt)
+    return Pt, (vq * np.maximum(wq, 0.0)) @ vq.T
+
+
+def _split(values, tol):
+    real = sorted([v.real for v in values if abs(v.imag) <= tol], key=abs)
+    pairs = sorted([v for v in values if v.imag > tol], key=abs)
+    return real, pairs
+
+
+def _plan(ev, targets, tol):
+    """Blocks ``(eigs, targets)`` with 1 or 2 eigenvalues each (complex as conj pairs)."""
+    er, ec = _split(ev, tol)
+    tr, tc = _split(targets, tol)
+    blocks = []
+    # complex targets <-> complex eigen pairs, by magnitude order
+    k = min(len(tc), len(ec))
+    for e, t in zip(ec[:k], tc[:k], strict=True):
+        blocks.append(([e, np.conj(e)], [t, np.conj(t)]))
+    tc, ec = tc[k:], ec[k:]
+    # leftover complex targets take the two real eigenvalues of largest magnitude
+    for t in tc:
+        if len(er) < 2:
+            raise StepwiseFailure("not enough real eigenvalues to form a complex target pair")
+        e2 = [er.pop(), er.pop()]
+        blocks.append(([complex(e2[0]), complex(e2[1])], [t, np.conj(t)]))
+    # leftover complex eigen pairs go to the two real targets of largest magnitude
+    for e in ec:
+        if len(tr) < 2:
+            raise StepwiseFailure("not enough real targets for a complex eigenvalue pair")
+        t2 = [tr.pop(), tr.pop()]
+        blocks.append(([e, np.conj(e)], [complex(t2[0]), complex(t2[1])]))
+    # reals <-> reals, sorted by magnitude (the order that best satisfies mu <= -|lam|)
+    for e, t in zip(er, tr, strict=True):
+        blocks.append(([complex(e)], [complex(t)]))
+    return blocks
+
+
+def _left_basis(Ak, eigs, tol):
+    """Orthonormal real basis W of the left invariant subspace of ``eigs`` and Lam = W^T Ak W."""
+    ev, U = sla.eig(Ak.T)
+    cols = []
+    used = set()
+    for e in eigs:
+        if e.imag < -tol:
+            continue  # represented by its conjugate
+        d = np.abs(ev - e)
+        d[list(used)] = np.inf
+        j = int(np.argmin(d))
+        used.add(j)
+        u = U[:, j]
+        if abs(e.imag) > tol:
+            cols += [u.real, u.imag]
+        else:
+            cols.append(np.real_if_close(u * np.exp(-1j * np.angle(u[np.argmax(np.abs(u))]))).real)
+    W, _ = np.linalg.qr(np.column_stack(cols))
+    Lam = W.T @ Ak @ W
+    return W, Lam, ev[list(used)]
+
+
+def stepwise_weight(A, B, Rinv, targets):
+    """The step-wise shifts; returns ``(Q, P, steps)`` or raises :class:`StepwiseFailure`.
+
+    ``Q`` (n, n) is the sum of the steps' ``W Q~ W^T`` and ``P`` the sum of their Riccati
+    solutions (the stabilizing solution for ``Q`` once every step succeeded).
+    """
+    n = A.shape[0]
+    G = B @ Rinv @ B.T
+    scale = max(1.0, np.abs(targets).max(), np.abs(np.linalg.eigvals(A)).max())
+    tol = 1e-9 * scale
+    blocks = _plan(np.linalg.eigvals(A), targets, tol)
+    Ak = A.copy()
+    Ptot = np.zeros((n, n))
+    Qtot = np.zeros((n, n))
+    steps = []
+    for eigs, tgts in blocks:
+        W, Lam, found = _left_basis(Ak, eigs, tol)
+        Gt = W.T @ G @ W
+        if W.shape[1] == 1:
+            lam = float(Lam[0, 0])
+            mu = float(tgts[0].real)
+            if abs(lam - mu) <= 1e-14 * scale:
+                continue
+            Pt, Qt = _shift_real(lam, mu, float(Gt[0, 0]))
+        else:
+            cur = np.sort_complex(np.linalg.eigvals(Lam))
+            if np.allclose(cur, np.sort_complex(np.array(tgts)), rtol=0, atol=1e-14 * scale):
+                continue
+            Pt, Qt = _shift_pair(Lam, Gt, np.array(tgts), Rinv @ B.T @ W)
+        Pk = W @ Pt @ W.T
+        Ptot += Pk
+        Qtot += W @ Qt @ W.T
+        Ak = Ak - G @ Pk
+        steps.append(
+            {
+                "eigenvalues": list(found),
+                "targets": list(tgts),
+                "eig_q_step": np.linalg.eigvalsh(Qt).tolist(),
+            }
+        )
+    return Qtot, Ptot, steps
+
+
+def single_input_spectral_factor(A, b, poles):
+    """Closed-form weight for a single-input system (Kalman's inverse LQR problem).
+
+    With ``Delta(s) = det(sI - A)`` and ``Delta_cl(s) = prod(s - p_i)``, the poles are LQR
+    poles for ``Q = h h^T``, ``R = 1`` iff ``D(s) = Delta_cl(s) Delta_cl(-s) - Delta(s)
+    Delta(-s)`` factors as ``N(s) N(-s)`` with ``N(s) = h^T adj(sI - A) b`` (``D(jw) >= 0``).
+    ``N`` takes the left-half-plane root of each pair ``+-z`` of ``D``; ``h`` matches ``N`` at
+    ``n`` real sample points.  Independent of :func:`lqr_pole_assignment` (used as its check).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+    b : array_like, shape (n,) or (n, 1)
+    poles : array_like, shape (n,)
+
+    Returns
+    -------
+    Q : ndarray, shape (n, n)
+        ``h h^T``.
+    h : ndarray, shape (n,)
+    """
+    A = np.asarray(A, dtype=float)
+    b = np.asarray(b, dtype=float).reshape(-1)
+    n = A.shape[0]
+
+    def mirror(c):  # coefficients of p(-s), highest power first
+        deg = len(c) - 1
+        return np.array([ci * (-1) ** (deg - i) for i, ci in enumerate(c)])
+
+    d_ol = np.real(np.poly(A))
+    d_cl = np.real(np.poly(np.asarray(poles, dtype=complex)))
+    D = np.polysub(np.polymul(d_cl, mirror(d_cl)), np.polymul(d_ol, mirror(d_ol)))
+    D = np.trim_zeros(np.where(np.abs(D) <= 1e-12 * np.abs(D).max(), 0.0, D), "f")
+    deg = len(D) - 1
+    if deg % 2:
+        raise ValueError("D(s) is not even: the targets are not closed under conjugation")
+    k = deg // 2
+    lead = D[0] * (-1) ** k
+    if lead < 0:
+        raise InfeasiblePolesError(
+            "D(jw) < 0 at high frequency: no Q >= 0 gives these poles (return-difference condition)"
+        )
+    roots = np.roots(D)
+    half = sorted(roots, key=lambda z: (z.real, z.imag))[:k]  # the left half of each +-z pair
+    N = np.sqrt(lead) * np.real(np.poly(half)) if k else np.array([np.sqrt(lead)])
+    ev = np.linalg.eigvals(A)
+    s = 1.0 + np.abs(ev).max() * (1.0 + np.arange(n))
+    rows = np.array([np.linalg.solve(sj * np.eye(n) - A, b) for sj in s])
+    rhs = np.polyval(N, s) / np.polyval(d_ol, s)
+    h = np.linalg.solve(rows, rhs)
+    return np.outer(h, h), h
