@@ -174,18 +174,29 @@
 - id: pa-infeasible-refused
   paper: pole-assignment
   equation: "return-difference inequality"
-  statement: "Targets violating |Delta_cl(j0)| >= |Delta_ol(j0)| (no Q >= 0 can give them) are all refused with the condition named."
+  statement: "Targets violating |Delta_cl(j0)| >= |Delta_ol(j0)| (no Q >= 0 can give them) are all refused with the return-difference certificate (frequency and ratio), for every system size of the sweep."
   kind: closed-form
   result:
     files: [results/tables/pole_assignment/sweep.json]
-    key: infeasible.refused_fraction
+    key: min_infeasible_refused_fraction
   reference: 1.0
   tolerance: 0.0
-  reason: "The return-difference inequality |det(I + L(jw))| >= 1 holds for every Q >= 0 (a closed-form bound), and the targets are built to violate it at w = 0 by a factor 2."
+  reason: "The return-difference inequality |det(I + L(jw))| >= 1 holds for every Q >= 0 (a closed-form bound), and the targets are built to violate it at w = 0 by a factor 2; the smallest refused fraction over the sizes must be 1."
+- id: pa-structural-refusals
+  paper: pole-assignment
+  equation: "return-difference inequality"
+  statement: "On the structural plant, a request less damped than the open loop, one stiffer at the open-loop damping (sum Re p^2 < sum Re lambda^2: the high-frequency form), and one softer (product of magnitudes too small) are all refused with a return-difference certificate."
+  kind: closed-form
+  result:
+    files: [results/tables/pole_assignment/reach.json]
+    key: refused_fraction
+  reference: 1.0
+  tolerance: 0.0
+  reason: "Each request violates a closed-form consequence of |det(I + L(jw))| >= 1 (near the modes, as w -> inf with c_inf = tr(R^-1 B^T Q B) >= 0, at w = 0); refusing them is exact, not a search outcome."
 - id: pa-never-wrong
   paper: pole-assignment
   equation: "Conclusion"
-  statement: "No request, feasible or not, returns a weight whose verified LQR poles miss the targets (every failure is a refusal with a reason)."
+  statement: "No request of the sweep, feasible or not, returns a weight whose verified LQR poles miss the targets (every failure is a refusal)."
   kind: closed-form
   result:
     files: [results/tables/pole_assignment/sweep.json]
@@ -198,63 +209,62 @@
   equation: "Conclusion"
   statement: "\"The proposed method provides a weighting matrix that achieves pole placement for the LQR while making the weighting matrix nonnegative definite by controlling its eigenvalues.\" (nonnegative definiteness)"
   kind: paper
-  reading: "min eig(Q) / ||Q|| >= -1e-12 (rounding) for every assigned case: the examples and both feasible sweep families."
+  reading: "min eig(Q) / ||Q|| >= -1e-12 (rounding) for every assigned case: the examples, the structural reach and the sweep."
   result:
     files:
       - results/tables/pole_assignment/examples.json
+      - results/tables/pole_assignment/reach.json
       - results/tables/pole_assignment/sweep.json
     key: worst_min_eig_q_rel
     reduce: min
   range: [-1.0e-12, null]
-  reason: "Each step adds W Q~ W^T with a nonnegative spectrum; the sum is nonnegative up to rounding."
-- id: pa-poles-placed-shifted
-  paper: pole-assignment
-  equation: "Conclusion"
-  statement: "\"... achieves pole placement for the LQR ...\""
-  kind: paper
-  reading: "targets that each open-loop mode can reach on its own (eigenvalues mirrored into the left half-plane and shifted left), random 4-state 2-input systems: at least 95% assigned to 1e-8."
-  result:
-    files: [results/tables/pole_assignment/sweep.json]
-    key: shifted.assigned_fraction
-  range: [0.95, 1.0]
-  reason: "The step-wise method is exact on each block it can solve; the remaining cases are refused with a reason."
+  reason: "Q = L L^T (or a sum of W Q~ W^T with nonnegative spectra on the step-wise path): its eigenvalues can reach zero but not cross it; the transformation back from balanced coordinates is a congruence, so only rounding remains."
 - id: pa-poles-placed-any-lqr-poles
   paper: pole-assignment
   equation: "Conclusion"
   statement: "\"... achieves pole placement for the LQR ...\""
   kind: paper
-  reading: "any pole set that is LQR-optimal for some Q0 >= 0 (the LQR poles of a random Q0), random 4-state 2-input systems: at least 95% assigned."
+  reading: "pole sets that are LQR-optimal for some Q0 >= 0 (the LQR poles of a random Q0 of random rank) on random 4x2, 6x2, 8x3 and 12x3 systems: at least 99% assigned to 1e-8 in every size."
   result:
     files: [results/tables/pole_assignment/sweep.json]
-    key: lqr.assigned_fraction
-  range: [0.95, 1.0]
-  reason: "A coupled Q0 moves poles in ways one block at a time cannot (for instance lowering a modal frequency slightly); the step-wise method refuses those. With one input the complete closed form (spectral factor) is used as a fallback."
+    key: min_lqr_assigned_fraction
+  range: [0.99, 1.0]
+  reason: "A weight exists by construction, so every request should be assigned; a failure is a PoleAssignmentNotFound (counted in the report). The step-wise method alone assigns far fewer (see the report's table)."
+- id: pa-structural-reach
+  paper: pole-assignment
+  equation: "Conclusion"
+  statement: "\"... achieves pole placement for the LQR ... for multi-input state feedback control systems.\""
+  kind: paper
+  reading: "every mode of the two-input structural plant damped to each level from 0.6% to 50%, at constant natural frequency and at constant damped frequency: all levels assigned."
+  result:
+    files: [results/tables/pole_assignment/reach.json]
+    key: min_assigned_fraction
+  range: [1.0, 1.0]
+  reason: "Each request satisfies the return-difference condition (at constant natural frequency it touches 1 at w = 0, which forces Q A^-1 B = 0, built in exactly); the step-wise method refused the small increments."
 - id: pa-return-difference-margin
   paper: pole-assignment
   equation: "Conclusion"
   statement: "\"The nonnegative definiteness of the weighting matrix ensures desirable properties of the regulator, such as large gain and phase margins.\""
   kind: paper
-  reading: "min over w of sigma_min(I + K (jwI - A)^-1 B) >= 1 (computed on a dense grid) for every assigned case, R = I."
+  reading: "min over w of sigma_min(I + K (jwI - A)^-1 B) >= 1 (grid minimum refined by a bounded search) for every assigned case, R = I."
   result:
     files:
       - results/tables/pole_assignment/examples.json
+      - results/tables/pole_assignment/reach.json
       - results/tables/pole_assignment/sweep.json
     key: worst_sigma_min
     reduce: min
   range: [0.999999, null]
-  reason: "LQR with R = I satisfies (I + L)^H (I + L) >= I; the 1e-6 allowance covers the grid and the Riccati solve."
+  reason: "LQR with R = I satisfies (I + L)^H (I + L) >= I; the 1e-6 allowance covers the Riccati solve and the search."
 - id: pa-phase-margin
   paper: pole-assignment
   equation: "Conclusion"
   statement: "\"... large gain and phase margins.\" (phase margin of each loop, the others closed)"
   kind: paper
-  reading: "phase margin >= 60 deg in every loop of every assigned case (the LQR guarantee)."
+  reading: "phase margin >= 60 deg in every loop of every example (exact crossings of each loop, checked against python-control in the tests)."
   result:
-    files:
-      - results/tables/pole_assignment/examples.json
-      - results/tables/pole_assignment/sweep.json
+    files: [results/tables/pole_assignment/examples.json]
     key: worst_phase_margin_deg
-    reduce: min
   range: [60.0, null]
   reason: "sigma_min(I + L) >= 1 implies at least 60 degrees of phase margin and a gain margin of [1/2, inf) in each loop."
 - id: pa-multi-input

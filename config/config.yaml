@@ -212,7 +212,7 @@ tether:
 
 # LQR pole assignment with a nonnegative-definite weight (first note of the seed).
 # Targets: [re, im] pairs (im > 0 adds the conjugate), or target_damping for a modal plant
-# (each pole's real part moved to -zeta_target * omega, its imaginary part kept).
+# (each mode's pole pair gets that damping ratio at its open-loop damped frequency).
 pole_assignment:
   single_input:
     plant: two_mode_collocated
@@ -224,8 +224,18 @@ pole_assignment:
   multi_input_structural:
     plant: three_mode_two_input
     target_damping: 0.1
-  damping_reach: [0.02, 0.05, 0.1, 0.2, 0.5]
-  sweep: {seed: 20261214, samples: 200, n_states: 4, n_inputs: 2}
+  # every mode's damping raised to each level (log-spaced), at constant natural frequency and
+  # at constant damped frequency; the eigenvalues of Q along the Newton iteration are recorded
+  # at trace_level (natural frequency); refusals: requests no Q >= 0 meets (less damped than
+  # the open loop; natural frequencies scaled by a factor at a given damping)
+  damping_reach:
+    plant: three_mode_two_input
+    levels: {min: 0.006, max: 0.5, points: 12}
+    trace_level: 0.02
+    refusals: {less_damped: 0.004, stiffer: [1.05, 0.005], softer: [0.95, 0.1]}
+  # random systems per size [n, m]: LQR poles of a random Q0 >= 0 (random rank), and the same
+  # targets pushed below the return-difference bound
+  sweep: {seed: 20261214, samples: 100, sizes: [[4, 2], [6, 2], [8, 3], [12, 3]]}
 
 report:
   title: "gncrepro: three JGCD control notes, regenerated and checked"

@@ -70,38 +70,62 @@ sections:
       <p>Only the conclusion of this note survives in the seed: a weighting matrix that places the LQR
       poles while staying nonnegative definite "by controlling its eigenvalues", for multi-input
       systems, keeping LQR's margins. <code>gncrepro.lq.poles.lqr_pole_assignment</code> rebuilds such a
-      method in the pole-shifting tradition (Solheim 1972): one real eigenvalue, or one complex pair, at a
-      time, each step adding W Q&#771; W<sup>T</sup> with Q&#771; &ge; 0 on the step's left invariant
-      subspace W, so that Q = &Sigma; W Q&#771; W<sup>T</sup> &ge; 0 and the Riccati solutions add up.
-      A real eigenvalue &lambda; moves alone only to &mu; &le; &minus;|&lambda;|; a pair is a 2&times;2 inverse
-      LQR problem (closed-form spectral factor when one input acts on it, a search over a conic otherwise).
-      Requests violating the return-difference inequality |&Delta;<sub>cl</sub>(j&omega;)| &ge;
-      |&Delta;<sub>ol</sub>(j&omega;)| are refused before any work; every returned Q is re-solved by the
+      method in three layers. <b>Certificates first</b>: every LQR with Q &ge; 0 has |det(I + L(j&omega;))| &ge; 1,
+      so the ratio |&Delta;<sub>cl</sub>(j&omega;)| / |&Delta;<sub>ol</sub>(j&omega;)| must be at least 1 at every
+      frequency (minimised on a grid dense at every pole, then refined; at &omega; = 0 the product of the pole
+      magnitudes, and as &omega; &rarr; &infin; the exact identity &Sigma; Re p<sup>2</sup> &minus; &Sigma; Re
+      &lambda;<sup>2</sup> = tr(R<sup>-1</sup>B<sup>T</sup>QB) &ge; 0); a violation is refused with its frequency and
+      ratio before any search. <b>A fast path</b>: step-wise pole shifting (Solheim 1972), one eigenvalue or pair
+      at a time, exact when each 2&times;2 step finds a nonnegative block weight. <b>The complete method</b>:
+      damped Newton in Q = L L<sup>T</sup>, whose eigenvalues are the squared singular values of L, so they can
+      reach zero but never cross it (on the null space of Q every step changes Q by a nonnegative amount); the
+      residuals are the Weierstrass corrections &Pi;<sub>i</sub>(t<sub>k</sub> &minus; &lambda;<sub>i</sub>) /
+      &Pi;<sub>j&ne;k</sub>(t<sub>k</sub> &minus; t<sub>j</sub>), which need no pairing of eigenvalues with targets, and
+      their sensitivities come from the Lyapunov equation of dP solved elementwise in the closed-loop eigenbasis.
+      Where the ratio touches 1 (at &omega;<sub>0</sub>) every admissible Q must annihilate
+      (j&omega;<sub>0</sub>I &minus; A)<sup>-1</sup>B, and that is built in exactly. Among the weights with the same
+      poles the one returned is refined to a local minimum of ||K||<sub>F</sub> along that set. A search that fails
+      without a certificate raises <code>PoleAssignmentNotFound</code>; every returned Q is re-solved by the
       independent Riccati layer and its poles compared with the targets.</p>
-      <p><b>Findings.</b> Q stays nonnegative definite (worst min eig(Q)/||Q|| =
-      {{ value('pa-q-nonnegative') | sci }}), the LQR margins hold (worst &sigma;<sub>min</sub>(I + L) =
-      {{ value('pa-return-difference-margin') | sci }}, worst phase margin
-      {{ value('pa-phase-margin') | sci }}&deg;), and no request returned a wrong or indefinite weight
-      ({{ value('pa-never-wrong') }} wrong). But the step-wise method does not reach every pole set an LQR
-      can have: of targets that are the LQR poles of a random Q<sub>0</sub> &ge; 0 it assigns
-      {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round | int }}%, against
-      {{ (100 * value('pa-poles-placed-shifted')) | round | int }}% of targets each mode can reach on its own;
-      in the structural example it refuses small damping increments
-      ({% for r in result('results/tables/pole_assignment/examples.json', 'damping_reach') %}&zeta; =
-      {{ r.target_damping }}: {{ 'assigned' if r.assigned else 'refused' }}{% if not loop.last %}, {% endif %}{% endfor %}).
-      With one input, where the pole-placement gain is unique, the LQR weight changes nothing about the
-      gain (it equals <code>place_poles</code>' to {{ value('pa-single-input-unique-gain') | sci }}); it
-      certifies that gain as optimal.</p>
+      <p><b>Findings.</b> On LQR-reachable targets (the LQR poles of a random Q<sub>0</sub> &ge; 0 of random rank)
+      the method assigns {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round(1) }}% or more in every size,
+      where the step-wise method alone assigns far fewer
+      ({% for key, f in result('results/tables/pole_assignment/sweep.json', 'families').items() %}{{ key }}:
+      {{ (100 * f.lqr.assigned_fraction) | round(1) }}% against {{ (100 * f.lqr.stepwise_fraction) | round(1) }}%,
+      {{ f.lqr.not_found }} not found{% if not loop.last %}; {% endif %}{% endfor %}); every request pushed below the
+      return-difference bound is refused with that certificate
+      ({{ (100 * value('pa-infeasible-refused')) | round | int }}%), and {{ value('pa-never-wrong') }} returned a wrong
+      weight. On the two-input structural plant every damping level is assigned at constant natural frequency and
+      at constant damped frequency ({{ (100 * value('pa-structural-reach')) | round | int }}%; the step-wise method
+      had refused the small increments), and three infeasible structural requests are refused with their
+      certificates ({% for name, r in result('results/tables/pole_assignment/reach.json', 'refusals').items() %}{{ name }}:
+      ratio {{ r.ratio | sci(3) }} at &omega; = {{ r.omega | sci(3) }} rad/s{% if not loop.last %}; {% endif %}{% endfor %}).
+      Q stays nonnegative definite (worst min eig(Q)/||Q|| = {{ value('pa-q-nonnegative') | sci }}), the LQR margins
+      hold (worst &sigma;<sub>min</sub>(I + L) = {{ value('pa-return-difference-margin') | sci }}, worst phase margin
+      {{ value('pa-phase-margin') | sci }}&deg;). With one input, where the pole-placement gain is unique, the LQR
+      weight changes nothing about the gain (it equals <code>place_poles</code>' to
+      {{ value('pa-single-input-unique-gain') | sci }}); it certifies that gain as optimal.</p>
+      <table>
+      <tr><th>system size</th><th>LQR-reachable requests</th><th>assigned</th><th>step-wise alone</th>
+      <th>not found</th><th>worst pole error</th><th>infeasible refused with certificate</th><th>wrong</th></tr>
+      {% for key, f in result('results/tables/pole_assignment/sweep.json', 'families').items() %}
+      <tr><td>{{ f.n_states }} states, {{ f.n_inputs }} inputs</td><td class="num">{{ f.lqr.tried }}</td>
+      <td class="num">{{ (100 * f.lqr.assigned_fraction) | round(1) }}%</td>
+      <td class="num">{{ (100 * f.lqr.stepwise_fraction) | round(1) }}%</td>
+      <td class="num">{{ f.lqr.not_found }}</td><td class="num">{{ f.lqr.worst_pole_error | sci }}</td>
+      <td class="num">{{ (100 * f.infeasible.refused_fraction) | round(1) }}%</td>
+      <td class="num">{{ f.lqr.wrong + f.infeasible.wrong }}</td></tr>
+      {% endfor %}
+      </table>
     figures:
       - id: pole_assignment_examples
         alt: "open-loop, target and achieved poles; eigenvalues of Q"
         caption: |
           <b>The targets are reached with a nonnegative-definite Q.</b> Top: open-loop poles (&times;),
           targets (&#9675;) and the poles of the LQR gain of the returned Q, from an independent Riccati
-          solve (+). Bottom: the eigenvalues of Q (zero drawn at 10<sup>-17</sup>); rank-deficient Q are
-          the rate-like weights a pair needs when one input acts on it. Single-input gain against the
+          solve (+). Bottom: the eigenvalues of Q (zero drawn at 10<sup>-17</sup>). Single-input gain against the
           closed-form spectral factor: {{ value('pa-single-input-spectral-factor') | sci }} relative.
-        code: [workflow/scripts/pole_examples.py, src/gncrepro/lq/poles.py,
+        code: [workflow/scripts/pole_examples.py, src/gncrepro/lq/poles.py, src/gncrepro/lq/poles_newton.py,
                src/gncrepro/studies/pole_assignment.py, src/gncrepro/figures/pole_assignment.py]
       - id: pole_assignment_vs_place
         alt: "minimum singular value of the return difference and impulse responses"
@@ -110,18 +134,39 @@ sections:
           for the LQR gain of the assigned Q (solid) and scipy's <code>place_poles</code> gain at the same poles
           (dashed). The LQR gain never dips below 1 (the guarantee behind the margins); the placement gain of
           the two-input structural example falls to {{ value('pa-place-lacks-margins') | sci }}. With one input
-          the two gains coincide. Bottom: the state norm after an impulse on the inputs: the robust gain is not
-          the fastest one.
+          the two gains coincide. Bottom: the state norm after an impulse on the inputs.
         code: [workflow/scripts/pole_examples.py, src/gncrepro/studies/pole_assignment.py,
-               src/gncrepro/figures/pole_assignment.py]
-      - id: pole_assignment_sweep
-        alt: "outcome fractions of the random sweep and pole errors"
+               src/gncrepro/lq/margins.py, src/gncrepro/figures/pole_assignment.py]
+      - id: pole_assignment_reach
+        alt: "gain norm and return-difference minimum against the target damping, LQR vs place"
         caption: |
-          <b>What the step-wise method reaches.</b> Random 4-state, 2-input systems (fixed seed) with three
-          kinds of targets. Left: fraction assigned to 10<sup>-8</sup>, refused with a reason, or returned
-          wrong (none). Every request below the return-difference bound is refused
-          ({{ (100 * value('pa-infeasible-refused')) | round | int }}%). Right: the pole errors of the assigned
-          cases.
+          <b>Every structural damping level is reached, with the LQR margins.</b> The three modes of
+          <code>{{ result('results/tables/pole_assignment/reach.json', 'plant') }}</code> damped to each level at constant
+          natural frequency (left) and constant damped frequency (right). Top: ||K||<sub>F</sub> of the least-gain
+          LQR weight (solid), of the first weight found (dotted) and of <code>place_poles</code> at the same poles
+          (dashed): the LQR gain is {% for fam, g in result('results/tables/pole_assignment/reach.json', 'gain_ratio_to_place').items() %}{{ g | min | sci }} to {{ g | max | sci }}
+          times the placement gain ({{ fam | replace('_', ' ') }}){% if not loop.last %} and {% endif %}{% endfor %}.
+          Bottom: min over &omega; of &sigma;<sub>min</sub>(I + L(j&omega;)) (dotted: 1), at least
+          {{ result('results/tables/pole_assignment/reach.json', 'worst_sigma_min') | sci(4) }} for the LQR gains.
+        code: [workflow/scripts/pole_reach.py, src/gncrepro/studies/pole_assignment.py,
+               src/gncrepro/lq/poles_gain.py, src/gncrepro/figures/pole_assignment.py]
+      - id: pole_assignment_path
+        alt: "eigenvalues of Q along the Newton iteration and across the damping levels"
+        caption: |
+          <b>How the method controls Q's eigenvalues.</b> Left: along the Newton iteration for damping
+          {{ result('results/tables/pole_assignment/reach.json', 'trace.target_damping') }} at constant natural
+          frequency (the fast path skipped), the eigenvalues of Q (green) and the largest residual (dashed): two
+          eigenvalues are exactly zero throughout, because the return difference touches 1 at &omega; = 0 there and
+          Q A<sup>-1</sup>B = 0 is built in; the others move freely and stay positive. Right: the spectrum of the
+          returned Q at every level (circles: constant natural frequency, triangles: constant damped frequency).
+        code: [workflow/scripts/pole_reach.py, src/gncrepro/lq/poles_newton.py,
+               src/gncrepro/lq/poles_feasibility.py, src/gncrepro/figures/pole_assignment.py]
+      - id: pole_assignment_sweep
+        alt: "assigned fractions per system size and pole errors"
+        caption: |
+          <b>What the complete method reaches.</b> Random systems of four sizes (fixed seed). Left: LQR-reachable
+          requests assigned to 10<sup>-8</sup> by the complete method and by the step-wise method alone, and the
+          infeasible requests refused with their certificate. Right: the pole errors of the assigned requests.
         code: [workflow/scripts/pole_sweep.py, src/gncrepro/lq/poles.py,
                src/gncrepro/studies/pole_assignment.py, src/gncrepro/figures/pole_assignment.py]
   - id: campbell-crawley
@@ -263,8 +308,11 @@ sections:
       ({{ name }}){% if not loop.last %}, {% endif %}{% endfor %} of &minus;1 (min |1 + L|), against &ge; 1 guaranteed for
       LQR state feedback; the low-gain designs stay at
       {{ result('results/tables/lqg/bode.json', 'summary.low_gain_min_return_difference_min') | sci(3) }} or more.
-      Margins of each design and of each asymptote used as the controller (loop g<sub>yu</sub>K on the grid; gain
-      margins as the factors on the loop gain that reach &minus;1, upward and downward; "inf"/"0": no such crossing):</p>
+      Margins of each design (exact: the loop g<sub>yu</sub>K from its state-space realisation, its crossings found as
+      imaginary-axis eigenvalues and refined, <code>gncrepro.lq.margins.siso_margins</code>, checked against
+      python-control in the tests) and of each asymptote used as the controller (known only on the grid, so
+      interpolated there); gain margins are the factors on the loop gain that reach &minus;1, upward and downward
+      ("inf"/"0": no such crossing):</p>
       <table>
       <tr><th>plant</th><th>design</th><th>gain margin up</th><th>gain margin down</th><th>phase margin (deg)</th>
       <th>min |1 + L|</th><th>asymptote: up</th><th>asymptote: down</th><th>asymptote: phase margin (deg)</th></tr>

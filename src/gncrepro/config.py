@@ -308,6 +308,27 @@ def _pole_example_checks(cfg: dict, plants: dict) -> list[str]:
                     f"{where}.targets: give {n} poles counting conjugates (an [re, im] pair "
                     f"with im > 0 counts twice), got {count}"
                 )
+    reach = sect.get("damping_reach")
+    if isinstance(reach, dict):
+        where = "pole_assignment.damping_reach"
+        if reach.get("plant") not in plants:
+            problems.append(_unknown_plant(f"{where}.plant = {reach.get('plant')!r}", plants))
+        else:
+            zeta = plants[reach["plant"]]["zeta"]
+            less = (reach.get("refusals") or {}).get("less_damped")
+            if less is not None and less >= min(zeta):
+                problems.append(
+                    f"{where}.refusals.less_damped = {less}: must be below the plant's smallest "
+                    f"damping ratio {min(zeta)} (a request meant to be infeasible)"
+                )
+        lv = reach.get("levels") or {}
+        if lv.get("min", 0) > lv.get("max", 1):
+            problems.append(f"{where}.levels: min ({lv['min']}) must be <= max ({lv['max']})")
+    for i, size in enumerate((sect.get("sweep") or {}).get("sizes", [])):
+        if isinstance(size, list) and len(size) == 2 and size[1] > size[0]:
+            problems.append(
+                f"pole_assignment.sweep.sizes[{i}] = {size}: inputs must not exceed states"
+            )
     return problems
 
 

@@ -3,6 +3,9 @@
 PA = config["pole_assignment"]
 PA_EXAMPLES = {k: PA[k] for k in ("single_input", "multi_input_real", "multi_input_structural")}
 PA_PLANTS = sorted({s["plant"] for s in PA_EXAMPLES.values() if "plant" in s})
+# figure -> the table it reads
+PA_FIGURES = {"examples": "examples", "vs_place": "examples", "sweep": "sweep",
+              "reach": "reach", "path": "reach"}
 
 
 rule pole_examples:
@@ -13,7 +16,6 @@ rule pole_examples:
         "results/tables/pole_assignment/examples.json",
     params:
         examples=PA_EXAMPLES,
-        damping_reach=PA["damping_reach"],
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -22,6 +24,24 @@ rule pole_examples:
         "results/benchmarks/pole_examples.tsv"
     script:
         "../scripts/pole_examples.py"
+
+
+rule pole_reach:
+    input:
+        model=f"results/models/{PA['damping_reach']['plant']}.json",
+        code=code("pole_reach.py"),
+    output:
+        "results/tables/pole_assignment/reach.json",
+    params:
+        reach=PA["damping_reach"],
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/pole_reach.log",
+    benchmark:
+        "results/benchmarks/pole_reach.tsv"
+    script:
+        "../scripts/pole_reach.py"
 
 
 rule pole_sweep:
@@ -41,49 +61,19 @@ rule pole_sweep:
         "../scripts/pole_sweep.py"
 
 
-rule plot_pole_examples:
+rule plot_pole_assignment:
     input:
-        table="results/tables/pole_assignment/examples.json",
-        code=code("plot_pole_examples.py"),
+        table=lambda wc: f"results/tables/pole_assignment/{PA_FIGURES[wc.figure]}.json",
+        code=lambda wc: code(f"plot_pole_{wc.figure}.py"),
     output:
-        "results/figures/pole_assignment_examples.svg",
+        "results/figures/pole_assignment_{figure}.svg",
+    wildcard_constraints:
+        figure="|".join(PA_FIGURES),
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/plot_pole_examples.log",
+        "results/logs/plot_pole_{figure}.log",
     benchmark:
-        "results/benchmarks/plot_pole_examples.tsv"
+        "results/benchmarks/plot_pole_{figure}.tsv"
     script:
-        "../scripts/plot_pole_examples.py"
-
-
-rule plot_pole_vs_place:
-    input:
-        table="results/tables/pole_assignment/examples.json",
-        code=code("plot_pole_vs_place.py"),
-    output:
-        "results/figures/pole_assignment_vs_place.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_pole_vs_place.log",
-    benchmark:
-        "results/benchmarks/plot_pole_vs_place.tsv"
-    script:
-        "../scripts/plot_pole_vs_place.py"
-
-
-rule plot_pole_sweep:
-    input:
-        table="results/tables/pole_assignment/sweep.json",
-        code=code("plot_pole_sweep.py"),
-    output:
-        "results/figures/pole_assignment_sweep.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_pole_sweep.log",
-    benchmark:
-        "results/benchmarks/plot_pole_sweep.tsv"
-    script:
-        "../scripts/plot_pole_sweep.py"
+        "../scripts/plot_pole_{wildcards.figure}.py"

@@ -4,9 +4,7 @@ FIGURES = {
     "riccati_accuracy": "results/figures/riccati_accuracy.svg",
     "root_locus": "results/figures/root_locus.svg",
     "root_locus_rates": "results/figures/root_locus_rates.svg",
-    "pole_assignment_examples": "results/figures/pole_assignment_examples.svg",
-    "pole_assignment_vs_place": "results/figures/pole_assignment_vs_place.svg",
-    "pole_assignment_sweep": "results/figures/pole_assignment_sweep.svg",
+    **{f"pole_assignment_{f}": f"results/figures/pole_assignment_{f}.svg" for f in PA_FIGURES},
     **{
         f"asymptotes_{s}": f"results/figures/asymptotes_{s}.svg"
         for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")

@@ -393,8 +393,53 @@ properties:
         $ref: "#/$defs/pole_example"
         default: {plant: three_mode_two_input, target_damping: 0.1}
       damping_reach:
-        $ref: "#/$defs/damping_list"
-        default: [0.02, 0.05, 0.1, 0.2, 0.5]
+        description: the structural damping reach, its Newton trace and its refused requests
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          plant:
+            description: the name of a modal plant defined under 'plants'
+            type: string
+            default: three_mode_two_input
+          levels:
+            description: target damping ratios, log-spaced from min to max
+            type: object
+            additionalProperties: false
+            default: {min: 0.006, max: 0.5, points: 12}
+            properties:
+              min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "smallest damping ratio, 0 < zeta < 1"}
+              max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "largest damping ratio, 0 < zeta < 1"}
+              points: {type: integer, minimum: 1, maximum: 200, description: "number of levels, an integer from 1 to 200"}
+          trace_level:
+            description: damping ratio (natural-frequency family) whose Newton iteration is recorded, 0 < zeta < 1
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            default: 0.02
+          refusals:
+            description: requests that no Q >= 0 meets, each refused with its certificate
+            type: object
+            additionalProperties: false
+            default: {less_damped: 0.004, stiffer: [1.05, 0.005], softer: [0.95, 0.1]}
+            properties:
+              less_damped: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "a damping ratio below the plant's, 0 < zeta < 1"}
+              stiffer:
+                description: "[factor > 1 on the natural frequencies, damping ratio 0 < zeta < 1]"
+                type: array
+                minItems: 2
+                maxItems: 2
+                prefixItems:
+                  - {type: number, exclusiveMinimum: 1, description: "frequency factor, a number > 1"}
+                  - {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "damping ratio, 0 < zeta < 1"}
+              softer:
+                description: "[factor < 1 on the natural frequencies, damping ratio 0 < zeta < 1]"
+                type: array
+                minItems: 2
+                maxItems: 2
+                prefixItems:
+                  - {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "frequency factor, 0 < factor < 1"}
+                  - {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "damping ratio, 0 < zeta < 1"}
       sweep:
         description: random systems and targets for the assignment sweep
         type: object
@@ -407,23 +452,24 @@ properties:
             minimum: 0
             default: 20261214
           samples:
-            description: number of random systems, an integer from 1 to 5000
+            description: random systems per size, an integer from 1 to 5000
             type: integer
             minimum: 1
             maximum: 5000
-            default: 200
-          n_states:
-            description: states per random system, an integer from 2 to 20
-            type: integer
-            minimum: 2
-            maximum: 20
-            default: 4
-          n_inputs:
-            description: inputs per random system, an integer from 1 to 10
-            type: integer
-            minimum: 1
-            maximum: 10
-            default: 2
+            default: 100
+          sizes:
+            description: "system sizes [n, m]: states (2 to 40) and inputs (1 to 10)"
+            type: array
+            minItems: 1
+            default: [[4, 2], [6, 2], [8, 3], [12, 3]]
+            items:
+              description: "[n, m]: states from 2 to 40, inputs from 1 to 10"
+              type: array
+              minItems: 2
+              maxItems: 2
+              prefixItems:
+                - {type: integer, minimum: 2, maximum: 40, description: "states, an integer from 2 to 40"}
+                - {type: integer, minimum: 1, maximum: 10, description: "inputs, an integer from 1 to 10"}
   report:
     description: report options
     type: object

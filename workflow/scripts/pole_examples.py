@@ -10,7 +10,7 @@ from gncrepro.studies.pole_assignment import examples_table
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 with job_log(sm.log[0], "pole_examples"):
     plants = {Path(f).stem: model_from_dict(read_json(f)) for f in sm.input.models}
-    table = examples_table(dict(sm.params.examples), plants, sm.params.damping_reach)
+    table = examples_table(dict(sm.params.examples), plants)
     write_json(sm.output[0], table)
     for name, ex in table["examples"].items():
         print(f"{name}: pole error {ex['pole_error']:.2e}, method {ex['method']}")

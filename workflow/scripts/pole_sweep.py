@@ -1,4 +1,4 @@
-"""Pole-assignment sweep over random systems and targets."""
+"""Pole-assignment sweep over random systems: LQR-reachable and infeasible targets."""
 
 from gncrepro.io import write_json
 from gncrepro.joblog import job_log
@@ -7,7 +7,8 @@ from gncrepro.studies.pole_assignment import sweep
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 with job_log(sm.log[0], "pole_sweep"):
     p = sm.params.sweep
-    table = sweep(p["seed"], p["samples"], p["n_states"], p["n_inputs"])
+    table = sweep(p["seed"], p["samples"], [tuple(s) for s in p["sizes"]])
     write_json(sm.output[0], table)
-    for fam in ("shifted", "lqr", "infeasible"):
-        print(fam, {k: v for k, v in table[fam].items() if k != "pole_errors"})
+    for key, f in table["families"].items():
+        for fam in ("lqr", "infeasible"):
+            print(key, fam, {k: v for k, v in f[fam].items() if k != "pole_errors"})

@@ -7,12 +7,24 @@ import numpy as np
 from gncrepro.figures.style import apply_style, plt
 from gncrepro.io import complex_array, float_array
 
-__all__ = ["plot_examples", "plot_vs_place", "plot_sweep", "EXAMPLE_TITLES"]
+__all__ = [
+    "plot_examples",
+    "plot_vs_place",
+    "plot_sweep",
+    "plot_reach",
+    "plot_path",
+    "EXAMPLE_TITLES",
+    "FAMILY_TITLES",
+]
 
 EXAMPLE_TITLES = {
     "single_input": "single input (two modes)",
     "multi_input_real": "two inputs, real targets",
     "multi_input_structural": "two inputs, structural damping",
+}
+FAMILY_TITLES = {
+    "natural_frequency": "damping raised at constant natural frequency",
+    "damped_frequency": "damping raised at constant damped frequency",
 }
 _FLOOR = 1e-17
 
@@ -61,17 +73,18 @@ def plot_vs_place(table: dict):
         2, len(ex), figsize=(3.4 * len(ex), 5.6), squeeze=False, layout="constrained"
     )
     for col, (name, e) in enumerate(ex.items()):
-        w = float_array(e["omega"])[1:]
+        w = float_array(e["omega"])
+        pos = w > 0
         ax = axes[0, col]
         ax.loglog(
-            w,
-            float_array(e["lqr"]["sigma_min"])[1:],
+            w[pos],
+            float_array(e["lqr"]["sigma_min"])[pos],
             color="tab:blue",
             label="LQR gain of the assigned Q",
         )
         ax.loglog(
-            w,
-            float_array(e["place"]["sigma_min"])[1:],
+            w[pos],
+            float_array(e["place"]["sigma_min"])[pos],
             "--",
             color="tab:orange",
             label="scipy place_poles",
@@ -98,48 +111,153 @@ def plot_vs_place(table: dict):
 
 
 def plot_sweep(table: dict):
-    """Outcomes of the random sweep per target family, and the achieved pole errors."""
+    """Assigned fractions per system size (complete method vs step-wise alone), refusals of
+    the infeasible requests, and the achieved pole errors."""
     apply_style()
-    fams = ["shifted", "lqr", "infeasible"]
-    labels = {
-        "shifted": "mirrored + shifted\n(block-wise feasible)",
-        "lqr": "LQR poles of a\nrandom Q0 (feasible)",
-        "infeasible": "scaled below the\nreturn-difference bound",
-    }
+    fams = table["families"]
+    keys = list(fams)
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained")
     ax = axes[0]
-    x = np.arange(len(fams))
-    assigned = [table[f]["assigned_fraction"] for f in fams]
-    refused = [table[f]["refused_fraction"] for f in fams]
-    wrong = [table[f]["wrong"] / max(table[f]["tried"], 1) for f in fams]
-    ax.bar(x, assigned, color="tab:green", label="assigned (pole error < 1e-8)")
-    ax.bar(x, refused, bottom=assigned, color="tab:gray", label="refused with a reason")
-    ax.bar(x, wrong, bottom=np.add(assigned, refused), color="tab:red", label="returned but wrong")
-    ax.set_xticks(x, [labels[f] for f in fams], fontsize=7.5)
-    ax.set_ylim(0, 1.05)
-    ax.set_ylabel("fraction of cases")
-    ax.set_title(
-        f"{table['samples']} random systems, n = {table['n_states']}, m = {table['n_inputs']}"
+    x = np.arange(len(keys))
+    wdt = 0.27
+    ax.bar(
+        x - wdt,
+        [fams[k]["lqr"]["assigned_fraction"] for k in keys],
+        wdt,
+        color="tab:green",
+        label="LQR-reachable: assigned (complete method)",
     )
-    ax.legend(loc="lower left", fontsize=7, framealpha=0.95)
+    ax.bar(
+        x,
+        [fams[k]["lqr"]["stepwise_fraction"] for k in keys],
+        wdt,
+        color="tab:olive",
+        label="LQR-reachable: assigned by the step-wise method alone",
+    )
+    ax.bar(
+        x + wdt,
+        [fams[k]["infeasible"]["refused_fraction"] for k in keys],
+        wdt,
+        color="tab:gray",
+        label="below the return-difference bound: refused with certificate",
+    )
+    ax.set_xticks(x, [f"n = {fams[k]['n_states']}, m = {fams[k]['n_inputs']}" for k in keys])
+    ax.set_ylim(0, 1.35)
+    ax.set_yticks(np.linspace(0, 1, 6))
+    ax.set_ylabel("fraction of requests")
+    ax.set_title(f"{table['samples']} random systems per size (seed {table['seed']})")
+    ax.legend(loc="upper left", fontsize=6.5, framealpha=0.95)
     ax = axes[1]
-    for f, c in (("shifted", "tab:blue"), ("lqr", "tab:purple")):
-        errs = np.array(table[f]["pole_errors"], dtype=float)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for j, k in enumerate(keys):
+        errs = np.array(fams[k]["lqr"]["pole_errors"], dtype=float)
         if errs.size:
             ax.hist(
                 np.log10(np.maximum(errs, _FLOOR)),
-                bins=30,
+                bins=36,
                 range=(-17, -8),
-                color=c,
-                alpha=0.6,
-                label=labels[f].replace("\n", " "),
+                histtype="step",
+                color=colors[j % len(colors)],
+                label=f"n = {fams[k]['n_states']}, m = {fams[k]['n_inputs']}",
             )
-    ax.set_xlabel("log10 relative pole error of the assigned cases")
+    ax.set_xlabel("log10 relative pole error of the assigned requests (bound: -8)")
     ax.set_ylabel("count")
     ax.legend(loc="upper left", fontsize=7)
     fig.suptitle(
-        "Pole-assignment sweep: what the step-wise method reaches, and that it never "
-        "returns a wrong or indefinite Q",
+        "Pole-assignment sweep: every LQR-reachable request found, every request below the "
+        "bound refused, none returned wrong",
+        fontsize=9,
+    )
+    return fig
+
+
+def plot_reach(table: dict):
+    """Gain norm and return-difference minimum against the target damping, for both
+    families: the LQR weight found vs plain placement at the same poles."""
+    apply_style()
+    fams = table["families"]
+    fig, axes = plt.subplots(
+        2, len(fams), figsize=(4.2 * len(fams), 5.6), squeeze=False, layout="constrained"
+    )
+    for col, (fam, f) in enumerate(fams.items()):
+        rows = [r for r in f["rows"] if r["assigned"]]
+        z = np.array([r["target_damping"] for r in rows])
+        ax = axes[0, col]
+        for key, style, label in (
+            ("gain_norm", "o-", "LQR, least ||K||"),
+            ("gain_norm_first", ":", "LQR, first Q found"),
+        ):
+            ax.loglog(z, [r[key] for r in rows], style, color="tab:blue", label=label)
+        place = [r["place_gain_norm"] for r in rows]
+        ax.loglog(z, place, "s--", color="tab:orange", label="place_poles")
+        refused = [r["target_damping"] for r in f["rows"] if not r["assigned"]]
+        for zr in refused:
+            ax.axvline(zr, color="tab:red", lw=0.8)
+        ax.set_xlabel("target damping ratio (dimensionless)")
+        ax.set_ylabel("||K||_F")
+        n_ok = sum(r["assigned"] for r in f["rows"])
+        ax.set_title(f"{FAMILY_TITLES.get(fam, fam)}\nassigned {n_ok}/{len(f['rows'])}")
+        ax = axes[1, col]
+        ax.semilogx(z, [r["sigma_min"] for r in rows], "o-", color="tab:blue", label="LQR")
+        place = [r["place_sigma_min"] for r in rows]
+        ax.semilogx(z, place, "s--", color="tab:orange", label="place_poles")
+        ax.axhline(1.0, color="k", lw=0.7, ls=":")
+        ax.set_yscale("log")
+        ax.set_xlabel("target damping ratio (dimensionless)")
+        ax.set_ylabel("min over w of sigma_min(I + L(jw))")
+    axes[0, 0].legend(loc="upper left", fontsize=7)
+    axes[1, 0].legend(loc="lower left", fontsize=7)
+    fig.suptitle(
+        f"Structural damping reach on {table['plant']}: every level assigned; the LQR gain "
+        "keeps sigma_min(I + L) >= 1 (dotted)",
+        fontsize=9,
+    )
+    return fig
+
+
+def plot_path(table: dict):
+    """Eigenvalues of Q along the Newton iteration (left) and across the damping levels
+    (right): they reach zero where the problem demands it and never cross it."""
+    apply_style()
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8), layout="constrained")
+    ax = axes[0]
+    tr = table.get("trace")
+    if tr:
+        eq = np.array([float_array(e) for e in tr["eig_q"]])
+        it = np.arange(eq.shape[0])
+        ax.semilogy(it, np.maximum(eq, _FLOOR), color="tab:green", lw=1.0)
+        ax.semilogy(it, np.maximum(float_array(tr["residual"]), _FLOOR), "k--", lw=1.0)
+        ax.axhline(_FLOOR * 2, color="0.6", lw=0.6, ls=":")
+        ax.set_xlabel("Newton iteration")
+        ax.set_ylabel("eig(Q) (green), max |r_k| (dashed); 0 drawn at 1e-17")
+        where = ", ".join(tr["constraints"]) or "none"
+        ax.set_title(
+            f"Newton path, damping {tr['target_damping']:g} at constant natural frequency\n"
+            f"(return difference touches 1 at: {where})"
+        )
+    ax = axes[1]
+    markers = {"natural_frequency": "o", "damped_frequency": "^"}
+    for fam, f in table["families"].items():
+        for r in f["rows"]:
+            if r["assigned"]:
+                e = np.maximum(float_array(r["eig_q"]), _FLOOR)
+                ax.semilogy(
+                    np.full(e.size, r["target_damping"]),
+                    e,
+                    markers.get(fam, "."),
+                    mfc="none",
+                    color="tab:green" if fam == "natural_frequency" else "tab:purple",
+                    ms=4,
+                )
+    ax.set_xscale("log")
+    ax.axhline(_FLOOR * 2, color="0.6", lw=0.6, ls=":")
+    ax.set_xlabel("target damping ratio (dimensionless)")
+    ax.set_ylabel("eig(Q) of the returned weight; 0 drawn at 1e-17")
+    ax.set_title(
+        "across the reach: circles constant natural frequency,\ntriangles constant damped frequency"
+    )
+    fig.suptitle(
+        "How Q stays nonnegative: Q = L L^T, so its eigenvalues reach 0 but never cross it",
         fontsize=9,
     )
     return fig

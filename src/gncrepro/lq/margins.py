@@ -158,8 +158,11 @@ def _refine_roots(f, candidates, grid):
         brackets.append((grid[j], grid[j + 1]))
     for w0 in candidates:
         if w0 <= 0:
-            if abs(f(np.array([0.0]))[0]) <= 1e-9:
-                brackets.append((0.0, 0.0))  # a root at w = 0 itself
+            try:
+                if abs(f(np.array([0.0]))[0]) <= 1e-9:
+                    brackets.append((0.0, 0.0))  # a root at w = 0 itself
+            except np.linalg.LinAlgError:
+                pass  # A singular: L(0) is infinite, no root there
             continue
         for h in (1e-9, 1e-6, 1e-3):
             a, b = w0 * (1 - h), w0 * (1 + h)

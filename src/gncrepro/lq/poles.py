@@ -282,16 +282,24 @@ def lqr_pole_assignment(
     n, m = B.shape
     X, where = touching_constraints(A, B, rd, targets)
     info = {"return_difference": rd, "constraints": where}
-    Q, P = None, None
+    Q, first = None, None
     if method != "newton":
         try:
             Q, P, steps = stepwise_weight(A, B, Rinv, targets)
+            Q = 0.5 * (Q + Q.T)
             info.update(method="stepwise", steps=steps)
-        except StepwiseFailure as exc:
+            first = _verify(A, B, R, Rinv, Q, order)
+            if first["pole_error"] > pole_tol:
+                info["stepwise_failure"] = "the step-wise weight missed the targets"
+                Q, first = None, None
+            else:
+                Ks = Rinv @ B.T @ P
+                first["gain_mismatch"] = float(
+                    np.linalg.norm(Ks - first["K"]) / max(np.linalg.norm(first["K"]), 1e-300)
+                )
+        except (StepwiseFailure, VerificationError) as exc:
             info["stepwise_failure"] = str(exc)
-        if Q is not None and _pole_error(A, B, R, Q, targets) > pole_tol:
-            info["stepwise_failure"] = "the step-wise weight missed the targets"
-            Q, P = None, None
+            Q, first = None, None
         if Q is None and method == "stepwise":
             raise PoleAssignmentNotFound(
                 f"the step-wise method failed: {info['stepwise_failure']}",
@@ -299,6 +307,7 @@ def lqr_pole_assignment(
             )
     if Q is None and m == 1:
         Q, _ = single_input_spectral_factor(A, B / np.sqrt(R[0, 0]), targets)
+        Q = 0.5 * (Q + Q.T)
         info["method"] = "spectral factor"
     elif Q is None:
         sep = np.abs(targets[:, None] - targets[None, :])
@@ -306,66 +315,55 @@ def lqr_pole_assignment(
         if sep.min() <= 1e-8 * max(1.0, np.abs(targets).max()):
             raise PoleAssignmentNotFound(
                 "repeated targets: the step-wise method failed ("
-                f"{info['stepwise_failure']}) and the Newton method needs distinct targets",
-                [{"start": "stepwise", "failure": info["stepwise_failure"]}],
+                f"{info.get('stepwise_failure')}) and the Newton method needs distinct targets",
+                [{"start": "stepwise", "failure": info.get("stepwise_failure")}],
             )
         res = newton_weight(A, B, Rinv, targets, X=X, constraints=where)
         Q = res.Q
         info.update(method="newton", tried=res.tried, trace=res.trace)
-    gain_first = float(np.linalg.norm(Rinv @ B.T @ _riccati_p(A, B, Q, R)))
+    if first is None:
+        first = _verify(A, B, R, Rinv, Q, order)
+    final = first
     if criterion == "least_gain" and m > 1:
-        Q, ref = least_gain_on_fibre(A, B, Rinv, targets, Q, X=X)
-        info["refinement"] = ref
-    return _verified(A, B, R, Rinv, order, targets, Q, P, criterion, gain_first, info, pole_tol)
-
-
-def _riccati_p(A, B, Q, R):
-    try:
-        _, P, _ = lqr(A, B, 0.5 * (Q + Q.T), R)
-    except RiccatiError as exc:
-        raise VerificationError(f"the weight built could not be verified: {exc}") from exc
-    return P
-
-
-def _pole_error(A, B, R, Q, targets):
-    K = np.linalg.solve(R, B.T @ _riccati_p(A, B, Q, R))
-    return _matched(np.linalg.eigvals(A - B @ K), targets)[1]
-
-
-def _verified(A, B, R, Rinv, order, targets, Q, P, criterion, gain_first, info, pole_tol):
-    """Independent Riccati solve of the weight built; raise unless the poles are placed."""
-    Q = 0.5 * (Q + Q.T)
-    Pv = _riccati_p(A, B, Q, R)
-    K = Rinv @ B.T @ Pv
-    achieved, err = _matched(np.linalg.eigvals(A - B @ K), order)
-    if err > pole_tol:
+        Q, info["refinement"] = least_gain_on_fibre(A, B, Rinv, targets, Q, X=X)
+        final = _verify(A, B, R, Rinv, Q, order)
+    if final["pole_error"] > pole_tol:
         raise VerificationError(
-            f"the weight ({info.get('method')}) places the poles only to {err:.2e} relative "
-            f"(bound {pole_tol:.1e}); the targets are ill-conditioned for this method",
-            [{"start": info.get("method"), "pole_error": err}],
+            f"the weight ({info.get('method')}) places the poles only to "
+            f"{final['pole_error']:.2e} relative (bound {pole_tol:.1e}); the targets are "
+            "ill-conditioned for this method",
+            [{"start": info.get("method"), "pole_error": final["pole_error"]}],
         )
-    mismatch = None
-    if P is not None and info.get("method") == "stepwise" and not info.get("refinement"):
-        Ks = Rinv @ B.T @ P
-        mismatch = float(np.linalg.norm(Ks - K) / max(np.linalg.norm(K), 1e-300))
     out = PoleAssignmentInfo(
-        poles=achieved,
-        pole_error=err,
+        poles=final["poles"],
+        pole_error=final["pole_error"],
         min_eig_q=float(np.linalg.eigvalsh(Q).min()),
-        method=info.get("method", "stepwise"),
-        criterion=criterion if B.shape[1] > 1 else None,
-        gain_norm=float(np.linalg.norm(K)),
-        gain_norm_first=gain_first,
+        method=info.get("method"),
+        criterion=criterion if m > 1 else None,
+        gain_norm=float(np.linalg.norm(final["K"])),
+        gain_norm_first=float(np.linalg.norm(first["K"])),
         refinement=info.get("refinement", {}),
-        return_difference=info["return_difference"],
-        constraints=info["constraints"],
+        return_difference=rd,
+        constraints=where,
         stepwise_failure=info.get("stepwise_failure"),
         tried=info.get("tried", []),
         trace=info.get("trace", []),
         steps=info.get("steps", []),
-        gain_mismatch=mismatch,
+        gain_mismatch=first.get("gain_mismatch") if final is first else None,
     )
-    return Q, K, out
+    return Q, final["K"], out
+
+
+def _verify(A, B, R, Rinv, Q, order):
+    """Independent Riccati solve (:func:`gncrepro.lq.riccati.lqr`) of ``Q``: gain, achieved
+    poles in the targets' order, relative pole error."""
+    try:
+        _, P, _ = lqr(A, B, Q, R)
+    except RiccatiError as exc:
+        raise VerificationError(f"the weight built could not be verified: {exc}") from exc
+    K = Rinv @ B.T @ P
+    achieved, err = _matched(np.linalg.eigvals(A - B @ K), order)
+    return {"K": K, "poles": achieved, "pole_error": err}
 
 
 def _matched(achieved, targets):

@@ -35,8 +35,10 @@ elementwise, which gives ``d lambda_i = u_i^T dQ w_i`` with ``U = W T^T``,
 
 Iteration
 ---------
-Gauss-Newton steps of least norm in ``L``, ``dL = J^T (J J^T)^-1 (-r)``, with backtracking, in
-balanced state coordinates (``scipy.linalg.matrix_balance``) with ``R`` scaled out; each
+From each start, Levenberg-Marquardt steps of least norm in ``L`` (``dL = J^T (J J^T + mu
+I)^-1 (-r)``) and, if they stall, Gauss-Newton steps with backtracking (the damped steps keep
+the structural requests in their basin; the undamped ones get through the slow approach to
+weights of low rank), in balanced state coordinates (``scipy.linalg.matrix_balance``) with ``R`` scaled out; each
 evaluation solves the Riccati equation by an ordered Schur decomposition of the Hamiltonian
 and one Newton (Kleinman) correction.
 Convergence: every ``|r_k|`` at the rounding level of the eigenvalues
@@ -63,6 +65,7 @@ __all__ = [
     "weight_from",
     "unknowns_from",
     "gauss_newton",
+    "levenberg_marquardt",
     "newton_weight",
 ]
 
@@ -236,6 +239,46 @@ def gauss_newton(prob, M, max_iter, trace=None):
     return M, _converged(r, floor), max_iter, float(np.abs(r).max())
 
 
+def levenberg_marquardt(prob, M, max_iter, trace=None):
+    """Levenberg-Marquardt from ``M``: ``dM = J^T (J J^T + mu s I)^-1 (-r)``, ``mu`` adapted.
+
+    The damping keeps early steps short where the Jacobian is poorly determined, which keeps
+    the iteration in the basin of the start (the structural requests need it); same returns
+    and stopping rules as :func:`gauss_newton`.
+    """
+    try:
+        r, J, floor, state = prob.evaluate(M)
+    except FloatingPointError:
+        return M, False, 0, np.inf
+    f, mu, history = r @ r, 1e-3, []
+    for it in range(max_iter):
+        if trace is not None:
+            trace.append({"residual": float(np.abs(r).max()), "L": state["L"]})
+        if _converged(r, floor):
+            return M, True, it, float(np.abs(r).max())
+        history.append(f)
+        if len(history) > STALL_WINDOW and f > 0.5 * history[-STALL_WINDOW - 1]:
+            return M, False, it, float(np.abs(r).max())
+        JJ = J @ J.T
+        s = max(np.trace(JJ) / JJ.shape[0], 1e-300)
+        while True:
+            y = np.linalg.solve(JJ + mu * s * np.eye(JJ.shape[0]), -r)
+            M2 = M + (J.T @ y).reshape(M.shape)
+            try:
+                r2, J2, floor2, state2 = prob.evaluate(M2)
+                f2 = r2 @ r2
+            except FloatingPointError:
+                f2 = np.inf
+            if f2 < f:
+                M, r, J, f, floor, state = M2, r2, J2, f2, floor2, state2
+                mu = max(mu / 5, 1e-15)
+                break
+            mu *= 5
+            if mu > 1e8:
+                return M, _converged(r, floor, loose=10.0), it, float(np.abs(r).max())
+    return M, _converged(r, floor), max_iter, float(np.abs(r).max())
+
+
 def scaled_problem(A, B, Rinv, targets, X=None):
     """The :class:`Problem` in balanced coordinates ``x = D xs`` with ``R`` scaled out.
 
@@ -318,10 +361,15 @@ def newton_weight(
         amp = base * 10 ** rng.uniform(-1, 1) / np.sqrt(n)
         starts.append((f"random {j}", amp * rng.normal(size=(k, n))))
     tried = []
-    for label, M0 in starts:
+    for (label, M0), solver in (
+        (start, solver) for start in starts for solver in (levenberg_marquardt, gauss_newton)
+    ):
         trace = []
-        M, ok, its, res = gauss_newton(prob, M0, max_iter, trace)
-        tried.append({"start": label, "iterations": its, "residual": res, "converged": ok})
+        M, ok, its, res = solver(prob, M0, max_iter, trace)
+        name = "LM" if solver is levenberg_marquardt else "GN"
+        tried.append(
+            {"start": f"{label} ({name})", "iterations": its, "residual": res, "converged": ok}
+        )
         if ok:
             out_trace = []
             for tr in trace:

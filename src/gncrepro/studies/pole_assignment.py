@@ -1,6 +1,6 @@
-"""LQR pole assignment with Q >= 0: examples, comparison with plain pole placement, a sweep.
+"""LQR pole assignment with Q >= 0: examples, plain placement, structural reach, a sweep.
 
-Everything here is numerics on top of :mod:`gncrepro.lq.poles`; figures live in
+Numerics on top of :mod:`gncrepro.lq.poles` and :mod:`gncrepro.lq.margins`; figures live in
 :mod:`gncrepro.figures.pole_assignment`.  Sign convention ``u = -K x``.
 """
 
@@ -10,27 +10,63 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.signal import place_poles
 
+from gncrepro.lq.margins import frequency_grid, return_difference_minimum, state_feedback_margins
 from gncrepro.lq.poles import (
+    InfeasiblePolesError,
     PoleAssignmentError,
+    PoleAssignmentNotFound,
     lqr_pole_assignment,
-    margins,
     single_input_spectral_factor,
 )
 from gncrepro.lq.riccati import RiccatiError, lqr
 
-__all__ = ["targets_from_spec", "run_example", "sweep", "LQR_MARGIN_TOL"]
+__all__ = [
+    "targets_from_spec",
+    "modal_targets",
+    "run_example",
+    "damping_reach",
+    "structural_refusals",
+    "reach_table",
+    "sweep",
+    "examples_table",
+    "LQR_MARGIN_TOL",
+    "REACH_FAMILIES",
+]
 
-#: Tolerance on the guaranteed LQR margins (sigma_min >= 1, GM_low <= 1/2, PM >= 60 deg):
-#: the frequency grid and the Riccati solve are accurate to far better than this.
+#: Tolerance on the guaranteed LQR margins (sigma_min >= 1, GM_down <= 1/2, PM >= 60 deg):
+#: the refined frequency search and the Riccati solve are accurate to far better than this.
 LQR_MARGIN_TOL = 1e-6
+#: Structural target families: damping raised at constant natural or damped frequency.
+REACH_FAMILIES = ("natural_frequency", "damped_frequency")
+
+
+def modal_targets(omega, zeta, target_zeta, family="damped_frequency", scale=1.0):
+    """Target pole pairs of a modal plant with damping ratio ``target_zeta`` for every mode.
+
+    ``family="natural_frequency"``: ``-z w_n' + j w_n' sqrt(1 - z^2)`` with ``w_n' = scale
+    w_n`` (the natural frequency kept, or scaled); ``"damped_frequency"``: the imaginary part
+    ``w_n sqrt(1 - zeta_0^2)`` kept and the real part ``-z w_d / sqrt(1 - z^2)``.
+    """
+    out = []
+    for w, z0 in zip(omega, zeta, strict=True):
+        if family == "natural_frequency":
+            wn = scale * w
+            p = complex(-target_zeta * wn, wn * np.sqrt(1 - target_zeta**2))
+        elif family == "damped_frequency":
+            wd = w * np.sqrt(1 - z0 * z0)
+            p = complex(-target_zeta * wd / np.sqrt(1 - target_zeta**2), wd)
+        else:
+            raise ValueError(f"family must be one of {REACH_FAMILIES}, got {family!r}")
+        out += [p, np.conj(p)]
+    return np.array(out)
 
 
 def targets_from_spec(spec: dict, A: np.ndarray, omega=None, zeta=None) -> np.ndarray:
     """Target poles from a config entry.
 
     ``targets: [[re, im], ...]`` (``im > 0`` adds the conjugate), or ``target_damping: z``
-    for a modal plant: each mode's pole pair moves to real part ``-z omega_n``, keeping its
-    imaginary part (damping added, frequency nearly unchanged).
+    for a modal plant (damping ``z`` at each mode's damped frequency, see
+    :func:`modal_targets`).
     """
     if "targets" in spec:
         out = []
@@ -39,42 +75,46 @@ def targets_from_spec(spec: dict, A: np.ndarray, omega=None, zeta=None) -> np.nd
             if im > 0:
                 out.append(complex(re, -im))
         return np.array(out)
-    z = spec["target_damping"]
-    out = []
-    for w, zo in zip(omega, zeta, strict=True):
-        wd = w * np.sqrt(1 - zo * zo)
-        out += [complex(-z * w, wd), complex(-z * w, -wd)]
-    return np.array(out)
+    return modal_targets(omega, zeta, spec["target_damping"], "damped_frequency")
 
 
 def _impulse_response(Acl, B, K, t):
-    """States and inputs after a unit impulse on every input channel / sqrt(m)."""
+    """State and input norms after a unit impulse on every input channel / sqrt(m)."""
     w0 = B @ np.ones(B.shape[1]) / np.sqrt(B.shape[1])
-    dt = t[1] - t[0]
-    Phi = sla.expm(Acl * dt)
+    Phi = sla.expm(Acl * (t[1] - t[0]))
     x = np.zeros((t.size, Acl.shape[0]))
     x[0] = w0
     for k in range(1, t.size):
         x[k] = Phi @ x[k - 1]
-    u = x @ K.T
-    return np.linalg.norm(x, axis=1), np.linalg.norm(u, axis=1)
+    return np.linalg.norm(x, axis=1), np.linalg.norm(x @ K.T, axis=1)
 
 
 def _feedback_summary(A, B, K, omega, t):
-    mg = margins(A, B, K, omega=omega)
+    mg = state_feedback_margins(A, B, K, omega=omega)
     xn, un = _impulse_response(A - B @ K, B, K, t)
     dt = t[1] - t[0]
     return {
         "K": K,
         "gain_norm": float(np.linalg.norm(K)),
-        "sigma_min": mg["sigma_min"],
-        "sigma_min_return_difference": mg["sigma_min_return_difference"],
-        "loops": mg["loops"],
+        "sigma_min": mg.sigma_curve,
+        "sigma_min_return_difference": mg.sigma_min,
+        "omega_sigma_min": mg.omega_sigma_min,
+        "loops": [lp.to_dict() for lp in mg.loops],
         "state_norm": xn,
         "input_norm": un,
         "state_energy": float(np.sum(xn**2) * dt),
         "input_energy": float(np.sum(un**2) * dt),
     }
+
+
+def _lqr_margins_met(summary) -> bool:
+    loops = summary["loops"]
+    return bool(
+        summary["sigma_min_return_difference"] >= 1 - LQR_MARGIN_TOL
+        and all(lp["gain_margin_down"] <= 0.5 + LQR_MARGIN_TOL for lp in loops)
+        and all(lp["gain_margin_up"] == np.inf for lp in loops)
+        and all(lp["phase_margin_deg"] >= 60 - 1e-6 for lp in loops)
+    )
 
 
 def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int = 801) -> dict:
@@ -84,38 +124,29 @@ def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int 
     -------
     dict
         ``Q`` (n, n), ``eig_q``, ``K`` (m, n), ``poles_open``, ``targets``, ``poles_achieved``,
-        ``pole_error``, ``min_eig_q_rel`` (``min eig(Q) / ||Q||``), ``lqr`` and ``place``
-        summaries (gain norm, ``sigma_min(I + L(jw))`` on ``omega``, per-loop margins, impulse
-        response norms and energies), ``margins_met`` (the LQR guarantees, computed), and for a
-        single input ``spectral_factor_gain_error`` (against the closed form) and
-        ``place_gain_error`` (the single-input gain is unique).
+        ``pole_error``, ``min_eig_q_rel`` (``min eig(Q) / ||Q||``), ``method``, ``criterion``,
+        ``lqr`` and ``place`` summaries (gain norm, ``sigma_min(I + L(jw))`` on ``omega`` and
+        its refined minimum, per-loop margins, impulse-response norms and energies),
+        ``margins_met`` (the LQR guarantees, computed), and for a single input
+        ``spectral_factor_gain_error`` (against the closed form) and ``place_gain_error``
+        (the single-input gain is unique).
     """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
     targets = np.asarray(targets, dtype=complex)
     Q, K, info = lqr_pole_assignment(A, B, targets)
     Kp = place_poles(A, B, targets).gain_matrix
-    mags = np.abs(np.concatenate([np.linalg.eigvals(A), targets]))
-    mags = mags[mags > 0]
-    omega = np.concatenate(
-        [[0.0], np.logspace(np.log10(mags.min() / 100), np.log10(mags.max() * 100), 1500)]
-    )
+    omega = frequency_grid(np.linalg.eigvals(A), targets)
     t = np.linspace(0.0, t_final, n_time)
     lq = _feedback_summary(A, B, K, omega, t)
     pl = _feedback_summary(A, B, Kp, omega, t)
-    loops = lq["loops"]
-    met = bool(
-        lq["sigma_min_return_difference"] >= 1 - LQR_MARGIN_TOL
-        and all(lp["gain_margin_low"] <= 0.5 + LQR_MARGIN_TOL for lp in loops)
-        and all(lp["gain_margin_high"] == np.inf for lp in loops)
-        and all(lp["phase_margin_deg"] >= 60 - 1e-6 for lp in loops)
-    )
     q_norm = float(np.linalg.norm(Q))
     out = {
         "name": name,
         "n_states": A.shape[0],
         "n_inputs": B.shape[1],
         "method": info.method,
+        "criterion": info.criterion,
         "Q": Q,
         "eig_q": np.linalg.eigvalsh(Q),
         "min_eig_q_rel": float(info.min_eig_q / q_norm) if q_norm else 0.0,
@@ -127,7 +158,7 @@ def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int 
         "time": t,
         "lqr": lq,
         "place": pl,
-        "margins_met": met,
+        "margins_met": _lqr_margins_met(lq),
         "place_margins_met": bool(pl["sigma_min_return_difference"] >= 1 - LQR_MARGIN_TOL),
         "spectral_factor_gain_error": None,
         "place_gain_error": float(np.linalg.norm(K - Kp) / np.linalg.norm(Kp)),
@@ -139,128 +170,262 @@ def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int 
     return out
 
 
-def _random_system(rng, n, m):
-    A = rng.normal(size=(n, n)) / np.sqrt(n)
-    B = rng.normal(size=(n, m))
-    return A, B
+def damping_reach(model, levels, families=REACH_FAMILIES, trace_level=None) -> dict:
+    """Raise every mode's damping to each level, in each family; compare with ``place``.
 
-
-def sweep(seed: int, samples: int, n_states: int, n_inputs: int, pole_tol: float = 1e-8) -> dict:
-    """Random stabilizable systems and three families of targets (fixed seed).
-
-    Families
-    --------
-    ``shifted``: each open-loop eigenvalue mirrored into the left half-plane and shifted left
-    by a random ``d`` in [0.1, 3] (feasible for every one-mode block).
-    ``lqr``: the LQR poles of a random ``Q0 = C^T C`` (feasible by construction).
-    ``infeasible``: the ``lqr`` targets scaled towards the origin until the product of their
-    magnitudes is half the open-loop one (violates the return-difference condition at
-    ``w = 0``; must be refused).
+    Parameters
+    ----------
+    model : ModalModel
+    levels : sequence of float
+        Target damping ratios (each in (0, 1)).
+    families : sequence of str
+        Of :data:`REACH_FAMILIES`.
+    trace_level : float, optional
+        Also record, for the natural-frequency family at this level, the eigenvalues of ``Q``
+        along the complete (Newton) method's iteration, run without the fast path.
 
     Returns
     -------
     dict
-        Per family: ``tried``, ``assigned`` (pole error below ``pole_tol``), ``refused`` with
-        the reasons counted, ``min_eig_q_rel`` (worst over assigned), ``margins_met``
-        (fraction of assigned with all LQR margins), ``worst_sigma_min``, ``worst_phase_margin``,
-        ``pole_errors`` (assigned), and ``wrong`` (returned but wrong: must be 0).
+        Per family a list of rows ``target_damping``, ``assigned``, ``method``, ``reason``,
+        ``pole_error``, ``min_eig_q_rel``, ``eig_q``, ``constraints``, ``gain_norm`` and
+        ``place_gain_norm``, ``sigma_min`` and ``place_sigma_min`` (refined minimum of
+        ``sigma_min(I + L(jw))``); ``assigned_fraction`` per family; ``trace``.
     """
-    rng = np.random.default_rng(seed)
-    fam = {
-        k: {
-            "tried": 0,
-            "assigned": 0,
-            "refused": 0,
-            "wrong": 0,
-            "reasons": {},
-            "min_eig_q_rel": [],
-            "margins_met": 0,
-            "sigma_min": [],
-            "phase_margin": [],
-            "pole_errors": [],
-        }
-        for k in ("shifted", "lqr", "infeasible")
-    }
-    for _ in range(samples):
-        A, B = _random_system(rng, n_states, n_inputs)
-        ev = np.linalg.eigvals(A)
-        d = rng.uniform(0.1, 3.0)
-        C = rng.normal(size=(n_states, n_states))
-        try:
-            K0, _, _ = lqr(A, B, C.T @ C, np.eye(n_inputs))
-        except RiccatiError:
-            continue
-        lqr_targets = np.linalg.eigvals(A - B @ K0)
-        ratio = np.prod(np.abs(lqr_targets)) / np.prod(np.abs(ev))
-        shrink = (0.5 / ratio) ** (1.0 / n_states)
-        cases = {
-            "shifted": -np.abs(ev.real) - d + 1j * ev.imag,
-            "lqr": lqr_targets,
-            "infeasible": lqr_targets * shrink,
-        }
-        for key, tg in cases.items():
-            f = fam[key]
-            f["tried"] += 1
+    A, B = model.A, model.Bu
+    out = {"levels": [float(z) for z in levels], "families": {}}
+    for fam in families:
+        rows = []
+        for z in levels:
+            tg = modal_targets(model.omega, model.zeta, z, fam)
+            row = {"target_damping": float(z), "assigned": False, "reason": None}
             try:
-                Q, K, info = lqr_pole_assignment(A, B, tg, pole_tol=pole_tol)
+                Q, K, info = lqr_pole_assignment(A, B, tg)
             except PoleAssignmentError as exc:
-                f["refused"] += 1
-                kind = (
-                    "return-difference condition"
-                    if "return-difference" in str(exc)
-                    else type(exc).__name__
-                )
-                f["reasons"][kind] = f["reasons"].get(kind, 0) + 1
+                row.update(reason=str(exc), error=type(exc).__name__)
+                rows.append(row)
                 continue
-            if key == "infeasible" or info.pole_error > pole_tol:
-                f["wrong"] += 1
-                continue
-            f["assigned"] += 1
-            f["pole_errors"].append(info.pole_error)
-            f["min_eig_q_rel"].append(info.min_eig_q / max(np.linalg.norm(Q), 1e-300))
-            mg = margins(A, B, K)
-            pm = min(lp["phase_margin_deg"] for lp in mg["loops"])
-            gml = max(lp["gain_margin_low"] for lp in mg["loops"])
-            f["sigma_min"].append(mg["sigma_min_return_difference"])
-            f["phase_margin"].append(pm)
-            f["margins_met"] += bool(
-                mg["sigma_min_return_difference"] >= 1 - LQR_MARGIN_TOL
-                and pm >= 60 - 1e-6
-                and gml <= 0.5 + LQR_MARGIN_TOL
+            Kp = place_poles(A, B, tg).gain_matrix
+            row.update(
+                assigned=True,
+                method=info.method,
+                pole_error=info.pole_error,
+                min_eig_q_rel=info.min_eig_q / np.linalg.norm(Q),
+                eig_q=np.linalg.eigvalsh(Q),
+                constraints=info.constraints,
+                gain_norm=info.gain_norm,
+                gain_norm_first=info.gain_norm_first,
+                refinement=info.refinement,
+                place_gain_norm=float(np.linalg.norm(Kp)),
+                sigma_min=return_difference_minimum(A, B, K)[0],
+                place_sigma_min=return_difference_minimum(A, B, Kp)[0],
             )
-    feas = [f for k, f in fam.items() if k != "infeasible"]
-    out = {
-        "seed": seed,
-        "samples": samples,
-        "n_states": n_states,
-        "n_inputs": n_inputs,
-        "pole_tol": pole_tol,
-        "total_wrong": sum(f["wrong"] for f in fam.values()),
-        "worst_min_eig_q_rel": min((v for f in feas for v in f["min_eig_q_rel"]), default=None),
-        "worst_sigma_min": min((v for f in feas for v in f["sigma_min"]), default=None),
-        "worst_phase_margin_deg": min((v for f in feas for v in f["phase_margin"]), default=None),
-    }
-    for key, f in fam.items():
-        tried = max(f["tried"], 1)
-        out[key] = {
-            "tried": f["tried"],
-            "assigned": f["assigned"],
-            "assigned_fraction": f["assigned"] / tried,
-            "refused": f["refused"],
-            "refused_fraction": f["refused"] / tried,
-            "wrong": f["wrong"],
-            "reasons": f["reasons"],
-            "worst_min_eig_q_rel": float(min(f["min_eig_q_rel"])) if f["min_eig_q_rel"] else None,
-            "margins_met_fraction": f["margins_met"] / max(f["assigned"], 1),
-            "worst_sigma_min": float(min(f["sigma_min"])) if f["sigma_min"] else None,
-            "worst_phase_margin_deg": float(min(f["phase_margin"])) if f["phase_margin"] else None,
-            "pole_errors": f["pole_errors"],
+            rows.append(row)
+        out["families"][fam] = {
+            "rows": rows,
+            "assigned_fraction": sum(r["assigned"] for r in rows) / max(len(rows), 1),
+        }
+    out["trace"] = None
+    if trace_level is not None:
+        tg = modal_targets(model.omega, model.zeta, trace_level, "natural_frequency")
+        _, _, info = lqr_pole_assignment(A, B, tg, method="newton", criterion=None)
+        out["trace"] = {
+            "target_damping": float(trace_level),
+            "family": "natural_frequency",
+            "constraints": info.constraints,
+            "residual": [t["residual"] for t in info.trace],
+            "eig_q": [t["eig_q"] for t in info.trace],
         }
     return out
 
 
-def examples_table(specs: dict, plants: dict, damping_reach=()) -> dict:
-    """Run every configured example, and the structural example's reach in target damping.
+def reach_table(model, cfg: dict) -> dict:
+    """The ``pole_assignment.damping_reach`` config section: :func:`damping_reach` on
+    ``levels`` (``min``, ``max``, ``points``, log-spaced), its Newton trace at
+    ``trace_level``, and :func:`structural_refusals` of ``refusals``."""
+    lv = cfg["levels"]
+    levels = np.geomspace(lv["min"], lv["max"], lv["points"])
+    table = damping_reach(model, levels, trace_level=cfg["trace_level"])
+    table["refusals"] = structural_refusals(model, cfg["refusals"])
+    refs = table["refusals"].values()
+    table["refused_fraction"] = sum(r["refused"] for r in refs) / max(len(refs), 1)
+    table["min_assigned_fraction"] = min(f["assigned_fraction"] for f in table["families"].values())
+    rows = [r for f in table["families"].values() for r in f["rows"] if r["assigned"]]
+    table["worst_min_eig_q_rel"] = min((r["min_eig_q_rel"] for r in rows), default=None)
+    table["worst_sigma_min"] = min((r["sigma_min"] for r in rows), default=None)
+    table["gain_ratio_to_place"] = {
+        fam: [r["gain_norm"] / r["place_gain_norm"] for r in f["rows"] if r["assigned"]]
+        for fam, f in table["families"].items()
+    }
+    table["plant"] = model.name
+    return table
+
+
+def structural_refusals(model, requests: dict) -> dict:
+    """Requests on the structural plant that no ``Q >= 0`` can meet, each with its certificate.
+
+    ``requests``: ``less_damped`` (a damping ratio below the open loop's, at constant natural
+    frequency), ``stiffer`` and ``softer`` (natural frequencies scaled by the factor, with the
+    given damping): ``{"less_damped": z, "stiffer": [factor, z], "softer": [factor, z]}``.
+
+    Returns
+    -------
+    dict
+        Per request: ``refused`` (with a certificate), ``kind``, ``omega`` and ``ratio`` of the
+        certificate, ``message``.
+    """
+    out = {}
+    for name, spec in requests.items():
+        if name == "less_damped":
+            tg = modal_targets(model.omega, model.zeta, spec, "natural_frequency")
+        else:
+            factor, z = spec
+            tg = modal_targets(model.omega, model.zeta, z, "natural_frequency", scale=factor)
+        row = {"refused": False, "kind": None, "omega": None, "ratio": None, "message": None}
+        try:
+            lqr_pole_assignment(model.A, model.Bu, tg, criterion=None)
+        except InfeasiblePolesError as exc:
+            c = exc.certificate
+            row.update(
+                refused=True,
+                kind=c.get("kind"),
+                omega=c.get("omega"),
+                ratio=c.get("ratio"),
+                message=str(exc),
+            )
+        except PoleAssignmentError as exc:
+            row.update(kind=type(exc).__name__, message=str(exc))
+        out[name] = row
+    return out
+
+
+def _random_system(rng, n, m):
+    return rng.normal(size=(n, n)) / np.sqrt(n), rng.normal(size=(n, m))
+
+
+def _family_stats(rows, key):
+    sel = [r for r in rows if r["family"] == key]
+    tried = len(sel)
+    assigned = [r for r in sel if r["outcome"] == "assigned"]
+    counts = {}
+    for r in sel:
+        counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
+    return {
+        "tried": tried,
+        "assigned": len(assigned),
+        "assigned_fraction": len(assigned) / max(tried, 1),
+        "stepwise_assigned": sum(r["stepwise"] for r in sel),
+        "stepwise_fraction": sum(r["stepwise"] for r in sel) / max(tried, 1),
+        "outcomes": counts,
+        "not_found": counts.get("not found", 0),
+        "wrong": counts.get("wrong", 0),
+        "refused_with_certificate": counts.get("refused with certificate", 0),
+        "refused_fraction": counts.get("refused with certificate", 0) / max(tried, 1),
+        "worst_pole_error": max((r["pole_error"] for r in assigned), default=None),
+        "worst_min_eig_q_rel": min((r["min_eig_q_rel"] for r in assigned), default=None),
+        "worst_sigma_min": min((r["sigma_min"] for r in assigned), default=None),
+        "pole_errors": [r["pole_error"] for r in assigned],
+    }
+
+
+def sweep(seed: int, samples: int, sizes, pole_tol: float = 1e-8) -> dict:
+    """Random systems with LQR-reachable and infeasible targets (fixed seed), per size.
+
+    For each ``(n, m)`` in ``sizes`` and each of ``samples`` random systems (``A`` with
+    N(0, 1/n) entries, ``B`` N(0, 1)):
+
+    ``lqr``: the LQR poles of a random ``Q0 = C^T C``, ``C`` of random rank 1..n (a weight
+    exists by construction); ``infeasible``: those targets scaled towards the origin until the
+    product of their magnitudes is half the open-loop one (violates the return-difference
+    condition at ``w = 0``: must be refused with that certificate).
+
+    Every request goes through :func:`lqr_pole_assignment` with ``criterion=None`` (the
+    criterion changes which weight is returned, not whether one is: it only accepts steps
+    that keep the poles); whether the step-wise fast path alone succeeded is recorded.
+
+    Returns
+    -------
+    dict
+        ``families``: per size key ``"{n}x{m}"`` the ``lqr`` and ``infeasible`` statistics
+        (``assigned_fraction``, ``stepwise_fraction``, ``not_found``, ``wrong`` (must be 0),
+        ``refused_fraction``, worst pole error, ``min eig(Q)/||Q||`` and
+        ``sigma_min(I + L)``), and totals read by the claims.
+    """
+    rng = np.random.default_rng(seed)
+    fams = {}
+    rows_all = []
+    for n, m in sizes:
+        rows = []
+        for _ in range(samples):
+            A, B = _random_system(rng, n, m)
+            C = rng.normal(size=(int(rng.integers(1, n + 1)), n))
+            try:
+                K0, _, _ = lqr(A, B, C.T @ C, np.eye(m))
+            except RiccatiError:
+                continue
+            tg = np.linalg.eigvals(A - B @ K0)
+            ev = np.linalg.eigvals(A)
+            shrink = (0.5 * np.prod(np.abs(ev)) / np.prod(np.abs(tg))) ** (1.0 / n)
+            for family, targets in (("lqr", tg), ("infeasible", tg * shrink)):
+                rows.append(_attempt(A, B, targets, family, pole_tol))
+        key = f"{n}x{m}"
+        fams[key] = {
+            "n_states": n,
+            "n_inputs": m,
+            "lqr": _family_stats(rows, "lqr"),
+            "infeasible": _family_stats(rows, "infeasible"),
+        }
+        rows_all += rows
+    feas = [r for r in rows_all if r["family"] == "lqr" and r["outcome"] == "assigned"]
+    return {
+        "seed": seed,
+        "samples": samples,
+        "sizes": [list(s) for s in sizes],
+        "pole_tol": pole_tol,
+        "families": fams,
+        "total_wrong": sum(r["outcome"] == "wrong" for r in rows_all),
+        "total_not_found": sum(r["outcome"] == "not found" for r in rows_all),
+        "min_lqr_assigned_fraction": min(f["lqr"]["assigned_fraction"] for f in fams.values()),
+        "min_infeasible_refused_fraction": min(
+            f["infeasible"]["refused_fraction"] for f in fams.values()
+        ),
+        "worst_min_eig_q_rel": min((r["min_eig_q_rel"] for r in feas), default=None),
+        "worst_sigma_min": min((r["sigma_min"] for r in feas), default=None),
+    }
+
+
+def _attempt(A, B, targets, family, pole_tol):
+    row = {"family": family, "stepwise": False}
+    try:
+        Q, K, info = lqr_pole_assignment(A, B, targets, pole_tol=pole_tol, criterion=None)
+    except InfeasiblePolesError as exc:
+        ok = family == "infeasible" and exc.certificate.get("kind") == "return difference"
+        row["outcome"] = "refused with certificate" if ok else "refused (other certificate)"
+        return row
+    except PoleAssignmentNotFound:
+        row["outcome"] = "not found"
+        return row
+    if family == "infeasible" or info.pole_error > pole_tol:
+        row["outcome"] = "wrong"
+        return row
+    row.update(
+        outcome="assigned",
+        stepwise=info.method == "stepwise",
+        pole_error=info.pole_error,
+        min_eig_q_rel=info.min_eig_q / max(np.linalg.norm(Q), 1e-300),
+        sigma_min=return_difference_minimum(A, B, K, _sweep_grid(A, B, K))[0],
+    )
+    return row
+
+
+def _sweep_grid(A, B, K):
+    """A coarser grid for the sweep's many cases (the minimum is refined between points)."""
+    grid = frequency_grid(np.linalg.eigvals(A), np.linalg.eigvals(A - B @ K), points=200)
+    return grid if np.abs(np.linalg.eigvals(A)).min() > 1e-12 else grid[grid > 0]
+
+
+def examples_table(specs: dict, plants: dict) -> dict:
+    """Run every configured example.
 
     Parameters
     ----------
@@ -269,16 +434,14 @@ def examples_table(specs: dict, plants: dict, damping_reach=()) -> dict:
         ``target_damping``).
     plants : dict
         Plant name -> :class:`gncrepro.models.modal.ModalModel` for the examples that name one.
-    damping_reach : sequence of float
-        Target damping ratios tried on the ``multi_input_structural`` example.
 
     Returns
     -------
     dict
-        ``examples`` (name -> :func:`run_example` output) and ``damping_reach`` (list of
-        ``{"target_damping", "assigned", "reason", "pole_error", "min_eig_q_rel"}``).
+        ``examples`` (name -> :func:`run_example` output) and the worst values read by the
+        claims.
     """
-    out = {"examples": {}, "damping_reach": []}
+    out = {"examples": {}}
     for name, spec in specs.items():
         if "plant" in spec:
             m = plants[spec["plant"]]
@@ -288,44 +451,19 @@ def examples_table(specs: dict, plants: dict, damping_reach=()) -> dict:
             A, B = np.array(spec["A"], dtype=float), np.array(spec["B"], dtype=float)
             tg = targets_from_spec(spec, A)
         out["examples"][name] = run_example(A, B, tg, name=name)
-    struct = specs.get("multi_input_structural")
-    if struct is not None and "plant" in struct:
-        m = plants[struct["plant"]]
-        for z in damping_reach:
-            tg = targets_from_spec({"target_damping": z}, m.A, m.omega, m.zeta)
-            row = {
-                "target_damping": float(z),
-                "assigned": False,
-                "reason": None,
-                "pole_error": None,
-                "min_eig_q_rel": None,
-            }
-            try:
-                Q, _, info = lqr_pole_assignment(m.A, m.Bu, tg)
-                row.update(
-                    assigned=True,
-                    pole_error=info.pole_error,
-                    min_eig_q_rel=info.min_eig_q / np.linalg.norm(Q),
-                )
-            except PoleAssignmentError as exc:
-                row["reason"] = str(exc)
-            out["damping_reach"].append(row)
-    out["all_examples_assigned"] = all(e["pole_error"] < 1e-8 for e in out["examples"].values())
-    mi = [e for e in out["examples"].values() if e["n_inputs"] > 1]
+    ex = out["examples"].values()
+    mi = [e for e in ex if e["n_inputs"] > 1]
+    out["all_examples_assigned"] = all(e["pole_error"] < 1e-8 for e in ex)
     out["multi_input_examples_assigned"] = sum(e["pole_error"] < 1e-8 for e in mi)
     out["multi_input_examples"] = len(mi)
-    out["worst_min_eig_q_rel"] = min(e["min_eig_q_rel"] for e in out["examples"].values())
-    out["worst_sigma_min"] = min(
-        e["lqr"]["sigma_min_return_difference"] for e in out["examples"].values()
-    )
+    out["worst_min_eig_q_rel"] = min(e["min_eig_q_rel"] for e in ex)
+    out["worst_sigma_min"] = min(e["lqr"]["sigma_min_return_difference"] for e in ex)
     out["worst_phase_margin_deg"] = min(
-        lp["phase_margin_deg"] for e in out["examples"].values() for lp in e["lqr"]["loops"]
+        lp["phase_margin_deg"] for e in ex for lp in e["lqr"]["loops"]
     )
-    out["worst_gain_margin_low"] = max(
-        lp["gain_margin_low"] for e in out["examples"].values() for lp in e["lqr"]["loops"]
+    out["worst_gain_margin_down"] = max(
+        lp["gain_margin_down"] for e in ex for lp in e["lqr"]["loops"]
     )
-    out["worst_sigma_min_place"] = min(
-        e["place"]["sigma_min_return_difference"] for e in out["examples"].values()
-    )
-    out["all_margins_met"] = all(e["margins_met"] for e in out["examples"].values())
+    out["worst_sigma_min_place"] = min(e["place"]["sigma_min_return_difference"] for e in ex)
+    out["all_margins_met"] = all(e["margins_met"] for e in ex)
     return out
