@@ -38,11 +38,11 @@ Iteration
 From each start, Levenberg-Marquardt steps of least norm in ``L`` (``dL = J^T (J J^T + mu
 I)^-1 (-r)``) and, if they stall, Gauss-Newton steps with backtracking (the damped steps keep
 the structural requests in their basin; the undamped ones get through the slow approach to
-weights of low rank), in balanced state coordinates (``scipy.linalg.matrix_balance``) with ``R`` scaled out; each
-evaluation solves the Riccati equation by an ordered Schur decomposition of the Hamiltonian
-and one Newton (Kleinman) correction.
-Convergence: every ``|r_k|`` at the rounding level of the eigenvalues
-(``10 eps max(kappa) ||A_cl||``, ``kappa`` the eigenvalue condition numbers).  Starts, in a
+weights of low rank), in balanced state coordinates (``scipy.linalg.matrix_balance``) with
+``R`` scaled out; each evaluation solves the Riccati equation by an ordered Schur
+decomposition of the Hamiltonian and one Newton (Kleinman) correction.  Convergence: every
+``|r_k|`` at the rounding level of the eigenvalues (``10 eps max(kappa) ||A_cl||``, ``kappa``
+the eigenvalue condition numbers).  Starts, in a
 fixed order: the caller's weight (e.g. the step-wise result), ``c I`` for four values of ``c``,
 then seeded random ``L`` (``numpy.random.default_rng(0)``), so results are deterministic.
 
