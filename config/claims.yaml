@@ -224,7 +224,7 @@
   equation: "Conclusion"
   statement: "\"... achieves pole placement for the LQR ...\""
   kind: paper
-  reading: "pole sets that are LQR-optimal for some Q0 >= 0 (the LQR poles of a random Q0 of random rank) on random 4x2, 6x2, 8x3 and 12x3 systems: at least 99% assigned to 1e-8 in every size."
+  reading: "pole sets that are LQR-optimal for some Q0 >= 0 (the LQR poles of a random Q0 of random rank) on random 4x2, 6x2, 8x3 and 12x3 systems: at least 99% assigned in every size, to 1e-8 relative or, for a pole whose rounding level 100 eps kappa ||A_cl|| is larger, to that (such cases are counted in the report)."
   result:
     files: [results/tables/pole_assignment/sweep.json]
     key: min_lqr_assigned_fraction

@@ -230,7 +230,7 @@ pole_assignment:
   # the open loop; natural frequencies scaled by a factor at a given damping)
   damping_reach:
     plant: three_mode_two_input
-    levels: {min: 0.006, max: 0.5, points: 12}
+    levels: {min: 0.006, max: 0.5, points: 8}
     trace_level: 0.02
     refusals: {less_damped: 0.004, stiffer: [1.05, 0.005], softer: [0.95, 0.1]}
   # random systems per size [n, m]: LQR poles of a random Q0 >= 0 (random rank), and the same

@@ -107,16 +107,22 @@ sections:
       {{ value('pa-single-input-unique-gain') | sci }}); it certifies that gain as optimal.</p>
       <table>
       <tr><th>system size</th><th>LQR-reachable requests</th><th>assigned</th><th>step-wise alone</th>
-      <th>not found</th><th>worst pole error</th><th>infeasible refused with certificate</th><th>wrong</th></tr>
+      <th>not found</th><th>worst pole error</th><th>rounding-limited</th>
+      <th>infeasible refused with certificate</th><th>wrong</th></tr>
       {% for key, f in result('results/tables/pole_assignment/sweep.json', 'families').items() %}
       <tr><td>{{ f.n_states }} states, {{ f.n_inputs }} inputs</td><td class="num">{{ f.lqr.tried }}</td>
       <td class="num">{{ (100 * f.lqr.assigned_fraction) | round(1) }}%</td>
       <td class="num">{{ (100 * f.lqr.stepwise_fraction) | round(1) }}%</td>
       <td class="num">{{ f.lqr.not_found }}</td><td class="num">{{ f.lqr.worst_pole_error | sci }}</td>
+      <td class="num">{{ f.lqr.rounding_limited }}</td>
       <td class="num">{{ (100 * f.infeasible.refused_fraction) | round(1) }}%</td>
       <td class="num">{{ f.lqr.wrong + f.infeasible.wrong }}</td></tr>
       {% endfor %}
       </table>
+      <p>"Assigned" means every pole within 10<sup>-8</sup> (relative) of its target after the independent
+      Riccati solve, or within its rounding level 100 &epsilon; &kappa;<sub>i</sub> ||A<sub>cl</sub>||<sub>2</sub> when
+      that is larger (&kappa;<sub>i</sub> the eigenvalue condition number; the targets themselves are computed
+      eigenvalues with the same conditioning); the "rounding-limited" column counts those.</p>
     figures:
       - id: pole_assignment_examples
         alt: "open-loop, target and achieved poles; eigenvalues of Q"

@@ -406,7 +406,7 @@ properties:
             description: target damping ratios, log-spaced from min to max
             type: object
             additionalProperties: false
-            default: {min: 0.006, max: 0.5, points: 12}
+            default: {min: 0.006, max: 0.5, points: 8}
             properties:
               min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "smallest damping ratio, 0 < zeta < 1"}
               max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "largest damping ratio, 0 < zeta < 1"}

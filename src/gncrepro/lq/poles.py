@@ -29,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.linalg as sla
 from scipy.optimize import linear_sum_assignment
 
 from gncrepro.lq.poles_feasibility import (
@@ -66,6 +67,9 @@ __all__ = [
 #: Selection among the weights with the same poles: ``"least_gain"`` (local minimum of
 #: ``||K||_F``) or ``None`` (the first weight found).
 CRITERIA = ("least_gain", None)
+#: Multiple of ``eps kappa_i ||A_cl||`` (first-order eigenvalue perturbation bound) accepted
+#: as a pole's rounding level in the verification.
+ROUNDING_FACTOR = 100.0
 #: ``"auto"``: step-wise fast path, then the complete method; ``"newton"``: the complete method
 #: only; ``"stepwise"``: the fast path only (incomplete: for comparison).
 METHODS = ("auto", "newton", "stepwise")
@@ -82,6 +86,10 @@ class PoleAssignmentInfo:
         solve of the returned ``Q``, in the order of the targets.
     pole_error : float
         ``max_i |achieved_i - target_i| / max(1, |target_i|)``.
+    rounding_level : float
+        The largest per-pole rounding level ``ROUNDING_FACTOR eps kappa_i ||A_cl||_2 /
+        max(1, |t_i|)``; a pole counts as placed when its error is below ``pole_tol`` or
+        below its rounding level (ill-conditioned targets cannot be met more closely).
     min_eig_q : float
         Smallest eigenvalue of ``Q``.
     method : str
@@ -113,6 +121,7 @@ class PoleAssignmentInfo:
 
     poles: np.ndarray
     pole_error: float
+    rounding_level: float
     min_eig_q: float
     method: str
     criterion: str | None
@@ -228,7 +237,8 @@ def lqr_pole_assignment(
     R : array_like, shape (m, m), optional
         Input weight (default identity), symmetric positive definite.
     pole_tol : float
-        Bound on the relative pole error verified at the end (``info.pole_error``).
+        Bound on the relative pole error verified at the end (``info.pole_error``); a pole
+        whose rounding level (``info.rounding_level``) is larger is held to that instead.
     criterion : {"least_gain", None}
         Among the weights with these poles: a local minimum of ``||K||_F`` (default), or the
         first one found.
@@ -257,8 +267,8 @@ def lqr_pole_assignment(
         targets that the step-wise method cannot place (the Newton residual needs distinct
         targets).
     VerificationError
-        The weight built failed its independent Riccati check (a subclass of
-        :class:`PoleAssignmentNotFound`).
+        The weight built failed its independent Riccati check or misses a pole by more than
+        ``pole_tol`` and its rounding level (a subclass of :class:`PoleAssignmentNotFound`).
     ValueError
         Malformed arguments (shapes, ``R`` not positive definite, targets not conjugate).
 
@@ -289,7 +299,7 @@ def lqr_pole_assignment(
             Q = 0.5 * (Q + Q.T)
             info.update(method="stepwise", steps=steps)
             first = _verify(A, B, R, Rinv, Q, order)
-            if first["pole_error"] > pole_tol:
+            if not _within(first, pole_tol):
                 info["stepwise_failure"] = "the step-wise weight missed the targets"
                 Q, first = None, None
             else:
@@ -327,16 +337,17 @@ def lqr_pole_assignment(
     if criterion == "least_gain" and m > 1:
         Q, info["refinement"] = least_gain_on_fibre(A, B, Rinv, targets, Q, X=X)
         final = _verify(A, B, R, Rinv, Q, order)
-    if final["pole_error"] > pole_tol:
+    if not _within(final, pole_tol):
         raise VerificationError(
             f"the weight ({info.get('method')}) places the poles only to "
-            f"{final['pole_error']:.2e} relative (bound {pole_tol:.1e}); the targets are "
-            "ill-conditioned for this method",
+            f"{final['pole_error']:.2e} relative (bound {pole_tol:.1e}, rounding level "
+            f"{final['rounding'].max():.1e})",
             [{"start": info.get("method"), "pole_error": final["pole_error"]}],
         )
     out = PoleAssignmentInfo(
         poles=final["poles"],
         pole_error=final["pole_error"],
+        rounding_level=float(final["rounding"].max()),
         min_eig_q=float(np.linalg.eigvalsh(Q).min()),
         method=info.get("method"),
         criterion=criterion if m > 1 else None,
@@ -356,20 +367,37 @@ def lqr_pole_assignment(
 
 def _verify(A, B, R, Rinv, Q, order):
     """Independent Riccati solve (:func:`gncrepro.lq.riccati.lqr`) of ``Q``: gain, achieved
-    poles in the targets' order, relative pole error."""
+    poles in the targets' order, the relative pole error and, per pole, its rounding level
+    ``ROUNDING_FACTOR eps kappa_i ||A_cl||_2 / max(1, |t_i|)`` (``kappa_i`` the eigenvalue
+    condition number of the closed loop)."""
     try:
         _, P, _ = lqr(A, B, Q, R)
     except RiccatiError as exc:
         raise VerificationError(f"the weight built could not be verified: {exc}") from exc
     K = Rinv @ B.T @ P
-    achieved, err = _matched(np.linalg.eigvals(A - B @ K), order)
-    return {"K": K, "poles": achieved, "pole_error": err}
-
-
-def _matched(achieved, targets):
-    """``achieved`` reordered to the targets (optimal assignment) and the relative error."""
-    C = np.abs(achieved[:, None] - targets[None, :]) / np.maximum(1.0, np.abs(targets))[None, :]
+    Acl = A - B @ K
+    lam, W = sla.eig(Acl)
+    kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(np.linalg.inv(W), axis=1)
+    scale = np.maximum(1.0, np.abs(order))
+    C = np.abs(lam[:, None] - order[None, :]) / scale[None, :]
     i, j = linear_sum_assignment(C)
-    out = np.empty_like(targets)
-    out[j] = achieved[i]
-    return out, float(C[i, j].max())
+    achieved = np.empty_like(order)
+    achieved[j] = lam[i]
+    rounding = np.empty(order.size)
+    rounding[j] = ROUNDING_FACTOR * np.finfo(float).eps * kappa[i] * np.linalg.norm(Acl, 2)
+    rounding /= scale
+    err = C[i, j]
+    errs = np.empty(order.size)
+    errs[j] = err
+    return {
+        "K": K,
+        "poles": achieved,
+        "pole_error": float(err.max()),
+        "pole_errors": errs,
+        "rounding": rounding,
+    }
+
+
+def _within(check, pole_tol):
+    """Every pole within ``pole_tol`` or, if larger, its rounding level."""
+    return bool(np.all(check["pole_errors"] <= np.maximum(pole_tol, check["rounding"])))

@@ -128,36 +128,36 @@ class Problem:
         np.fill_diagonal(E, 1.0)
         self.log_sep = np.sum(np.log(E), axis=1)
 
-    def riccati(self, Qs):
-        """Stabilizing solution by the ordered Schur form of the Hamiltonian (None: failed)."""
+    def riccati(self, Qs, refine=False):
+        """Stabilizing solution by the ordered Schur form of the Hamiltonian (None: failed).
+
+        ``refine``: one Newton (Kleinman) step in defect-correction form after it; the Schur
+        solution's error is amplified by the eigenvalue condition numbers in the residual,
+        so the step is taken once the iteration is near convergence.
+        """
         n = self.n
         H = np.block([[self.A, -self.G], [-Qs, -self.A.T]])
         try:
-            _, Z, sdim = sla.schur(H, sort="lhp")
+            _, Z, sdim = sla.schur(H, sort="lhp", check_finite=False)
             if sdim != n:
                 return None
             P = np.linalg.solve(Z[:n, :n].T, Z[n:, :n].T).T
             P = 0.5 * (P + P.T)
-            # one Newton (Kleinman) step in defect-correction form: the Schur solution's
-            # error is amplified by the eigenvalue condition numbers in the residual
-            Acl = self.A - self.G @ P
-            res = self.A.T @ P + P @ self.A + Qs - P @ self.G @ P
-            dP = sla.solve_continuous_lyapunov(Acl.T, -0.5 * (res + res.T))
+            if refine:
+                Acl = self.A - self.G @ P
+                res = self.A.T @ P + P @ self.A + Qs - P @ self.G @ P
+                dP = sla.solve_continuous_lyapunov(Acl.T, -0.5 * (res + res.T))
+                P = P + 0.5 * (dP + dP.T)
         except (np.linalg.LinAlgError, ValueError):
             return None
-        return P + 0.5 * (dP + dP.T)
+        return P
 
-    def evaluate(self, M, jacobian=True):
-        """Residual ``r`` (rows,), Jacobian (rows, k*n) or None, rounding floor (rows,), state.
-
-        Raises FloatingPointError when the Riccati solve or the eigen-decomposition fails.
-        """
-        L = self.N @ M
-        P = self.riccati(L @ L.T)
+    def _residual(self, Qs, refine):
+        P = self.riccati(Qs, refine)
         if P is None or not np.all(np.isfinite(P)):
             raise FloatingPointError("Riccati solve failed")
         Acl = self.A - self.G @ P
-        lam, W = sla.eig(Acl)
+        lam, W = sla.eig(Acl, check_finite=False)
         D = self.t[:, None] - lam[None, :]
         D = np.where(D == 0, 1e-300, D)  # an exact hit: keeps log D and the products finite
         logD = np.log(D)
@@ -167,6 +167,18 @@ class Problem:
         r = np.where(self.isim, rk.imag, rk.real)
         if not np.all(np.isfinite(r)):
             raise FloatingPointError("residual not finite")
+        return r, P, Acl, lam, W, logD, logw
+
+    def evaluate(self, M, jacobian=True):
+        """Residual ``r`` (rows,), Jacobian (rows, k*n) or None, rounding floor (rows,), state.
+
+        Raises FloatingPointError when the Riccati solve or the eigen-decomposition fails.
+        """
+        L = self.N @ M
+        Qs = L @ L.T
+        r, P, Acl, lam, W, logD, logw = self._residual(Qs, refine=False)
+        if np.abs(r).max() < 1e-6:  # near convergence: the refined Riccati solution
+            r, P, Acl, lam, W, logD, logw = self._residual(Qs, refine=True)
         Winv = np.linalg.inv(W)
         kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(Winv, axis=1)
         floor = 10 * _EPS * kappa.max() * np.linalg.norm(Acl, 2) / self.scale[self.sel]

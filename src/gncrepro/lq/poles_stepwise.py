@@ -97,7 +97,7 @@ def _shift_pair_rank1(Lam, g, mu):
     return Pt, Qt
 
 
-def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 512):
+def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     """2x2 inverse LQR: P~ sym with eig(Lam - Gt P~) = mu, Q~ >= 0, least gain increment.
 
     The symmetric ``P~`` (three entries) must satisfy ``tr(Gt P~) = tr(Lam) - (mu1 + mu2)``

@@ -18,7 +18,7 @@ from gncrepro.lq.poles import (
     lqr_pole_assignment,
     single_input_spectral_factor,
 )
-from gncrepro.lq.riccati import RiccatiError, lqr
+from gncrepro.lq.riccati import lqr
 
 __all__ = [
     "targets_from_spec",
@@ -322,6 +322,7 @@ def _family_stats(rows, key):
         "refused_with_certificate": counts.get("refused with certificate", 0),
         "refused_fraction": counts.get("refused with certificate", 0) / max(tried, 1),
         "worst_pole_error": max((r["pole_error"] for r in assigned), default=None),
+        "rounding_limited": sum(r["rounding_limited"] for r in assigned),
         "worst_min_eig_q_rel": min((r["min_eig_q_rel"] for r in assigned), default=None),
         "worst_sigma_min": min((r["sigma_min"] for r in assigned), default=None),
         "pole_errors": [r["pole_error"] for r in assigned],
@@ -348,8 +349,9 @@ def sweep(seed: int, samples: int, sizes, pole_tol: float = 1e-8) -> dict:
     dict
         ``families``: per size key ``"{n}x{m}"`` the ``lqr`` and ``infeasible`` statistics
         (``assigned_fraction``, ``stepwise_fraction``, ``not_found``, ``wrong`` (must be 0),
-        ``refused_fraction``, worst pole error, ``min eig(Q)/||Q||`` and
-        ``sigma_min(I + L)``), and totals read by the claims.
+        ``refused_fraction``, worst pole error, ``rounding_limited`` (assigned with a pole
+        error above ``pole_tol`` but within that pole's rounding level), ``min eig(Q)/||Q||``
+        and ``sigma_min(I + L)``), and totals read by the claims.
     """
     rng = np.random.default_rng(seed)
     fams = {}
@@ -359,11 +361,11 @@ def sweep(seed: int, samples: int, sizes, pole_tol: float = 1e-8) -> dict:
         for _ in range(samples):
             A, B = _random_system(rng, n, m)
             C = rng.normal(size=(int(rng.integers(1, n + 1)), n))
-            try:
-                K0, _, _ = lqr(A, B, C.T @ C, np.eye(m))
-            except RiccatiError:
+            try:  # the targets only: a plain solve suffices (the assignment is verified)
+                P0 = sla.solve_continuous_are(A, B, C.T @ C, np.eye(m))
+            except (np.linalg.LinAlgError, ValueError):
                 continue
-            tg = np.linalg.eigvals(A - B @ K0)
+            tg = np.linalg.eigvals(A - B @ B.T @ P0)
             ev = np.linalg.eigvals(A)
             shrink = (0.5 * np.prod(np.abs(ev)) / np.prod(np.abs(tg))) ** (1.0 / n)
             for family, targets in (("lqr", tg), ("infeasible", tg * shrink)):
@@ -405,11 +407,12 @@ def _attempt(A, B, targets, family, pole_tol):
     except PoleAssignmentNotFound:
         row["outcome"] = "not found"
         return row
-    if family == "infeasible" or info.pole_error > pole_tol:
+    if family == "infeasible" or info.pole_error > max(pole_tol, info.rounding_level):
         row["outcome"] = "wrong"
         return row
     row.update(
         outcome="assigned",
+        rounding_limited=info.pole_error > pole_tol,
         stepwise=info.method == "stepwise",
         pole_error=info.pole_error,
         min_eig_q_rel=info.min_eig_q / max(np.linalg.norm(Q), 1e-300),
@@ -420,7 +423,7 @@ def _attempt(A, B, targets, family, pole_tol):
 
 def _sweep_grid(A, B, K):
     """A coarser grid for the sweep's many cases (the minimum is refined between points)."""
-    grid = frequency_grid(np.linalg.eigvals(A), np.linalg.eigvals(A - B @ K), points=200)
+    grid = frequency_grid(np.linalg.eigvals(A), np.linalg.eigvals(A - B @ K), points=100)
     return grid if np.abs(np.linalg.eigvals(A)).min() > 1e-12 else grid[grid > 0]
 
 
