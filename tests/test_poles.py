@@ -12,7 +12,7 @@ from gncrepro.lq.poles import (
     return_difference_check,
     single_input_spectral_factor,
 )
-from gncrepro.lq.poles_gain import gain_jacobian
+from gncrepro.lq.poles_gain import gain_gradient
 from gncrepro.lq.poles_newton import scaled_problem, unknowns_from
 from gncrepro.models import modal_model
 from gncrepro.studies.pole_assignment import modal_targets, sweep
@@ -112,7 +112,7 @@ def test_least_gain_criterion_keeps_the_poles_and_lowers_the_gain():
     assert info.gain_norm <= np.linalg.norm(K0) * (1 + 1e-9)  # Q0 itself is on the fibre
 
 
-def test_gain_sensitivities_match_finite_differences():
+def test_gain_gradient_matches_finite_differences():
     rng = np.random.default_rng(3)
     A, B, C = rng.normal(size=(5, 5)), rng.normal(size=(5, 2)), rng.normal(size=(5, 5))
     R = np.array([[2.0, 0.3], [0.3, 1.0]])
@@ -121,13 +121,13 @@ def test_gain_sensitivities_match_finite_differences():
     tg = np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
     prob, D, Rh = scaled_problem(A, B, np.linalg.inv(R), tg)
     M = unknowns_from(prob, D, C.T @ C)
-    k, Jk = gain_jacobian(prob, D, Rh, prob.evaluate(M)[3])
-    np.testing.assert_allclose(k, K0.ravel(), rtol=1e-10, atol=1e-12)
+    f, g = gain_gradient(prob, D, Rh, prob.evaluate(M)[3])
+    assert f == pytest.approx(np.sum(K0**2), rel=1e-10)
     E, h = rng.normal(size=M.shape), 1e-6
-    kp = gain_jacobian(prob, D, Rh, prob.evaluate(M + h * E)[3])[0]
-    km = gain_jacobian(prob, D, Rh, prob.evaluate(M - h * E)[3])[0]
-    # central differences: truncation O(h^2) ~ 1e-12, rounding O(eps / h) ~ 1e-10
-    np.testing.assert_allclose((kp - km) / (2 * h), Jk @ E.ravel(), rtol=1e-6, atol=1e-8)
+    fp = gain_gradient(prob, D, Rh, prob.evaluate(M + h * E)[3])[0]
+    fm = gain_gradient(prob, D, Rh, prob.evaluate(M - h * E)[3])[0]
+    # central differences: truncation O(h^2) ~ 1e-12, rounding O(eps f / h) ~ 1e-9 relative
+    assert (fp - fm) / (2 * h) == pytest.approx(g @ E.ravel(), rel=1e-6)
 
 
 @pytest.mark.parametrize(

@@ -1,66 +1,45 @@
-"""Choosing among the weights with the same LQR poles: the least gain ``||K||_F``.
+"""Choosing among the weights with the same LQR poles: a low gain ``||K||_F``.
 
 With ``m > 1`` inputs the weights ``Q >= 0`` that give a set of poles form a family (a fibre of
-the map ``Q -> poles``); their gains differ.  :func:`least_gain_on_fibre` moves along the fibre
-to a local minimum of ``||K||_F^2`` (``K = R^-1 B^T P``, ``u = -K x``): a Gauss-Newton method for
-the constrained least-squares problem
+the map ``Q -> poles``, of dimension about ``n^2 / 2 - n``); their gains differ.
+:func:`least_gain_on_fibre` descends ``||K||_F^2`` (``K = R^-1 B^T P``, ``u = -K x``) along the
+fibre, in the unknowns ``M`` of :mod:`gncrepro.lq.poles_newton` (``Q = L L^T``, ``L = N M``):
 
-    min ||k(M)||^2   subject to   r(M) = 0,
+* the gradient of ``||K||_F^2``: with ``Ks = Rh Bs^T Ps D^-1`` (scaled coordinates) and
+  ``Y = 2 sym(Bs Rh^T Ks D^-1)``, ``d||K||^2 = <Y, dPs> = <X, dQs>`` where ``A_cl X + X A_cl^T
+  + Y = 0`` (one adjoint Lyapunov solve), so ``grad_M = N^T (2 X) L``;
+* it is projected onto the tangent space of the fibre (the null space of the pole residuals'
+  Jacobian ``J``): ``d = -(g - J^T (J J^T)^-1 J g)``;
+* a step along ``d`` (Barzilai-Borwein length, backtracking) is followed by Gauss-Newton
+  corrections back onto the fibre, and accepted when ``||K||_F`` falls.
 
-with ``k = vec K`` and ``r`` the pole residuals of :mod:`gncrepro.lq.poles_newton` (``Q = L
-L^T``, ``L = N M``).  Each step minimises ``||k + J_k d||^2 + mu ||d||^2`` subject to
-``J_r d = -r`` (Woodbury identities keep it to ``mn x mn`` and ``n x n`` solves), is followed
-by Gauss-Newton corrections back onto the fibre, and is accepted when ``||K||_F`` falls
-(``mu`` adapted as in Levenberg-Marquardt).
-
-Gain sensitivities, in the eigenbasis of ``A_cl = W Lambda W^-1`` (scaled coordinates):
-``dP = W^-T X W^-1`` with ``X = -(W^T dQ W) o Xi``, ``Xi_ij = 1 / (lambda_i + lambda_j)``, so
-``dK = F1 X F2`` with ``F1 = Rh Bs^T W^-T``, ``F2 = W^-1 D^-1`` and
-
-    dK_ab = <G_ab, dQ>,   G_ab = -W diag(F1_a) Xi diag(F2_b) W^T,
-
-then ``<G, dL L^T + L dL^T> = <(G + G^T) L, dL>``.  All ``mn`` rows cost O(m n^4).
+It stops after ``max_steps`` steps or when a step gains less than ``rtol``: a descent towards a
+local minimum of the gain, not a certified minimum (``info["stopped"]`` says which).  Each
+step costs about one Newton iteration of the assignment (O(n^4)).
 """
 
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg as sla
 
 from gncrepro.lq.poles_newton import gauss_newton, scaled_problem, unknowns_from, weight_from
 
-__all__ = ["least_gain_on_fibre", "gain_jacobian"]
+__all__ = ["least_gain_on_fibre", "gain_gradient"]
 
 
-def gain_jacobian(prob, D, Rh, state):
-    """``k = vec K`` (row-major, (m n,)) and ``dk/dM`` ((m n, k n)) at an evaluated state."""
-    W, Winv, lam, L = state["W"], state["Winv"], state["lam"], state["L"]
-    Bs = prob.B
-    K = (Rh @ Bs.T @ state["P"]) / D[None, :]
-    F1 = Rh @ Bs.T @ Winv.T  # (m, n)
-    F2 = Winv / D[None, :]  # (n, n)
-    Xi = 1.0 / (lam[:, None] + lam[None, :])
-    WtL = W.T @ L  # (n, n)
-    rows = []
-    for a in range(F1.shape[0]):
-        Ta = (W * F1[a][None, :]) @ Xi  # W diag(F1_a) Xi
-        # G_ab L = -Ta diag(F2_b) W^T L ; G_ab^T L = -W diag(F2_b) Ta^T L
-        GL = -(Ta[None] * F2.T[:, None, :]) @ WtL[None]
-        GtL = -(W[None] * F2.T[:, None, :]) @ (Ta.T @ L)[None]
-        rows.append(np.einsum("pa,bpq->baq", prob.N, (GL + GtL).real))
-    Jk = np.concatenate(rows, axis=0).reshape(K.size, -1)
-    return K.ravel(), Jk
+def gain_gradient(prob, D, Rh, state):
+    """``||K||_F^2`` and its gradient in ``M`` (flattened) at an evaluated state."""
+    Bs, P = prob.B, state["P"]
+    Ks = (Rh @ Bs.T @ P) / D[None, :]
+    Y = Bs @ Rh.T @ (Ks / D[None, :])
+    Y = Y + Y.T
+    X = sla.solve_continuous_lyapunov(prob.A - prob.G @ P, -Y)
+    return float(np.sum(Ks**2)), (prob.N.T @ (2 * X) @ state["L"]).ravel()
 
 
-def _woodbury(Jk, mu, blocks):
-    """``(Jk^T Jk + mu I)^-1 V`` for each ``V`` in ``blocks`` (one ``mn x mn`` solve)."""
-    S = mu * np.eye(Jk.shape[0]) + Jk @ Jk.T
-    V = np.hstack(blocks)
-    out = (V - Jk.T @ np.linalg.solve(S, Jk @ V)) / mu
-    return np.split(out, np.cumsum([b.shape[1] for b in blocks])[:-1], axis=1)
-
-
-def least_gain_on_fibre(A, B, Rinv, targets, Q, *, X=None, max_steps=30, rtol=1e-4):
-    """Refine ``Q`` to a local minimum of ``||K||_F`` among the weights with the same poles.
+def least_gain_on_fibre(A, B, Rinv, targets, Q, *, X=None, max_steps=10, rtol=1e-4):
+    """Lower ``||K||_F`` of ``Q`` among the weights with the same poles.
 
     Parameters
     ----------
@@ -72,9 +51,9 @@ def least_gain_on_fibre(A, B, Rinv, targets, Q, *, X=None, max_steps=30, rtol=1e
     X : ndarray, shape (n, k), optional
         Directions every admissible weight annihilates.
     max_steps : int
-        Gauss-Newton steps at most.
+        Descent steps at most.
     rtol : float
-        Stop when an accepted step lowers ``||K||_F`` by less than this (relative).
+        Stop when an accepted step lowers ``||K||_F^2`` by less than this (relative).
 
     Returns
     -------
@@ -86,38 +65,42 @@ def least_gain_on_fibre(A, B, Rinv, targets, Q, *, X=None, max_steps=30, rtol=1e
     """
     prob, D, Rh = scaled_problem(A, B, Rinv, targets, X)
     M = unknowns_from(prob, D, Q)
-    r, Jr, _, state = prob.evaluate(M)
-    k, Jk = gain_jacobian(prob, D, Rh, state)
-    g0 = g = float(np.linalg.norm(k))
-    mu = 1e-3 * max(np.trace(Jk @ Jk.T) / Jk.shape[0], 1e-300)
+    _, J, _, state = prob.evaluate(M)
+    f, g = gain_gradient(prob, D, Rh, state)
+    f0, step, prev = f, None, None
     steps, stopped = 0, "max_steps"
     for _ in range(max_steps):
-        HJr, Hk = _woodbury(Jk, mu, [Jr.T, (Jk.T @ k)[:, None]])
-        Hk = Hk[:, 0]
-        lam_ = np.linalg.lstsq(Jr @ HJr, r - Jr @ Hk, rcond=1e-13)[0]
-        d = -(Hk + HJr @ lam_)
-        M2, ok, _, _ = gauss_newton(prob, M + d.reshape(M.shape), 10)
-        g2 = np.inf
-        if ok:
-            r2, Jr2, _, state2 = prob.evaluate(M2)
-            k2, Jk2 = gain_jacobian(prob, D, Rh, state2)
-            g2 = float(np.linalg.norm(k2))
-        if g2 < g:
-            rel = (g - g2) / g
-            M, r, Jr, k, Jk, g = M2, r2, Jr2, k2, Jk2, g2
-            mu = max(mu / 3, 1e-12 * max(np.trace(Jk @ Jk.T) / Jk.shape[0], 1e-300))
-            steps += 1
-            if rel < rtol:
-                stopped = "converged"
-                break
-        else:
-            mu *= 4
-            if mu > 1e12 * max(np.trace(Jk @ Jk.T) / Jk.shape[0], 1e-300):
-                stopped = "no decrease"
-                break
+        y = np.linalg.lstsq(J @ J.T, J @ g, rcond=1e-13)[0]
+        d = -(g - J.T @ y)
+        if prev is not None:  # Barzilai-Borwein: |s|^2 / <s, grad change> (d is -grad)
+            s, dy = M.ravel() - prev[0], prev[1] - d
+            curv = s @ dy
+            step = (s @ s) / curv if curv > 0 else step
+        if step is None:
+            step = 0.05 * np.linalg.norm(M) / max(np.linalg.norm(d), 1e-300)
+        accepted = False
+        for _ in range(8):
+            M2, ok, _, _ = gauss_newton(prob, M + step * d.reshape(M.shape), 6)
+            if ok:
+                _, J2, _, state2 = prob.evaluate(M2)
+                f2, g2 = gain_gradient(prob, D, Rh, state2)
+                if f2 < f:
+                    accepted = True
+                    break
+            step *= 0.3
+        if not accepted:
+            stopped = "no decrease"
+            break
+        prev = (M.ravel(), d)
+        rel = (f - f2) / f
+        M, J, state, f, g = M2, J2, state2, f2, g2
+        steps += 1
+        if rel < rtol:
+            stopped = "converged"
+            break
     return weight_from(prob, D, M), {
-        "gain_norm_start": g0,
-        "gain_norm": g,
+        "gain_norm_start": float(np.sqrt(f0)),
+        "gain_norm": float(np.sqrt(f)),
         "steps": steps,
         "stopped": stopped,
     }

@@ -18,7 +18,7 @@ from gncrepro.lq.poles import (
     lqr_pole_assignment,
     single_input_spectral_factor,
 )
-from gncrepro.lq.riccati import lqr
+from gncrepro.lq.riccati import RiccatiError, lqr
 
 __all__ = [
     "targets_from_spec",
@@ -361,11 +361,11 @@ def sweep(seed: int, samples: int, sizes, pole_tol: float = 1e-8) -> dict:
         for _ in range(samples):
             A, B = _random_system(rng, n, m)
             C = rng.normal(size=(int(rng.integers(1, n + 1)), n))
-            try:  # the targets only: a plain solve suffices (the assignment is verified)
-                P0 = sla.solve_continuous_are(A, B, C.T @ C, np.eye(m))
-            except (np.linalg.LinAlgError, ValueError):
+            try:  # the verified layer: a plain solve was seen to return unstable poles (n = 50)
+                K0, _, _ = lqr(A, B, C.T @ C, np.eye(m))
+            except RiccatiError:
                 continue
-            tg = np.linalg.eigvals(A - B @ B.T @ P0)
+            tg = np.linalg.eigvals(A - B @ K0)
             ev = np.linalg.eigvals(A)
             shrink = (0.5 * np.prod(np.abs(ev)) / np.prod(np.abs(tg))) ** (1.0 / n)
             for family, targets in (("lqr", tg), ("infeasible", tg * shrink)):
