@@ -116,6 +116,7 @@ class Problem:
         self.G = B @ B.T
         self.n = A.shape[0]
         self.N = np.eye(self.n) if N is None else N
+        self.constrained = N is not None and N.shape[1] < self.n
         t = np.asarray(targets, dtype=complex)
         self.t = t
         self.scale = np.maximum(1.0, np.abs(t))
@@ -128,13 +129,8 @@ class Problem:
         np.fill_diagonal(E, 1.0)
         self.log_sep = np.sum(np.log(E), axis=1)
 
-    def riccati(self, Qs, refine=False):
-        """Stabilizing solution by the ordered Schur form of the Hamiltonian (None: failed).
-
-        ``refine``: one Newton (Kleinman) step in defect-correction form after it; the Schur
-        solution's error is amplified by the eigenvalue condition numbers in the residual,
-        so the step is taken once the iteration is near convergence.
-        """
+    def riccati(self, Qs):
+        """Stabilizing solution by the ordered Schur form of the Hamiltonian (None: failed)."""
         n = self.n
         H = np.block([[self.A, -self.G], [-Qs, -self.A.T]])
         try:
@@ -142,58 +138,85 @@ class Problem:
             if sdim != n:
                 return None
             P = np.linalg.solve(Z[:n, :n].T, Z[n:, :n].T).T
-            P = 0.5 * (P + P.T)
-            if refine:
-                Acl = self.A - self.G @ P
-                res = self.A.T @ P + P @ self.A + Qs - P @ self.G @ P
-                dP = sla.solve_continuous_lyapunov(Acl.T, -0.5 * (res + res.T))
-                P = P + 0.5 * (dP + dP.T)
         except (np.linalg.LinAlgError, ValueError):
             return None
-        return P
+        return 0.5 * (P + P.T)
 
-    def _residual(self, Qs, refine):
-        P = self.riccati(Qs, refine)
-        if P is None or not np.all(np.isfinite(P)):
-            raise FloatingPointError("Riccati solve failed")
+    def _kleinman(self, Qs, P):
+        """One Newton (Kleinman) step in defect-correction form: the Schur solution's error is
+        amplified by the eigenvalue condition numbers in the residual, so it is taken once
+        the iteration is near convergence."""
+        Acl = self.A - self.G @ P
+        res = self.A.T @ P + P @ self.A + Qs - P @ self.G @ P
+        dP = sla.solve_continuous_lyapunov(Acl.T, -0.5 * (res + res.T))
+        return P + 0.5 * (dP + dP.T)
+
+    def _residual(self, P):
         Acl = self.A - self.G @ P
         lam, W = sla.eig(Acl, check_finite=False)
         D = self.t[:, None] - lam[None, :]
         D = np.where(D == 0, 1e-300, D)  # an exact hit: keeps log D and the products finite
         logD = np.log(D)
         logw = np.sum(logD, axis=1) - self.log_sep
-        Wk = np.exp(logw)
-        rk = Wk[self.sel] / self.scale[self.sel]
+        rk = np.exp(logw[self.sel]) / self.scale[self.sel]
         r = np.where(self.isim, rk.imag, rk.real)
         if not np.all(np.isfinite(r)):
             raise FloatingPointError("residual not finite")
-        return r, P, Acl, lam, W, logD, logw
+        return r, {"P": P, "Acl": Acl, "lam": lam, "W": W, "logD": logD, "logw": logw}
 
     def evaluate(self, M, jacobian=True):
-        """Residual ``r`` (rows,), Jacobian (rows, k*n) or None, rounding floor (rows,), state.
+        """Residual ``r`` (rows,), Jacobian (rows, k*n), rounding floor (rows,), state.
 
-        Raises FloatingPointError when the Riccati solve or the eigen-decomposition fails.
+        With ``jacobian=False`` the Jacobian and floor are ``None`` (a trial point); complete
+        them with :meth:`complete` once the point is accepted.  Raises FloatingPointError when
+        the Riccati solve or the eigen-decomposition fails.
         """
         L = self.N @ M
         Qs = L @ L.T
-        r, P, Acl, lam, W, logD, logw = self._residual(Qs, refine=False)
+        P = self.riccati(Qs)
+        if P is None or not np.all(np.isfinite(P)):
+            raise FloatingPointError("Riccati solve failed")
+        r, state = self._residual(P)
         if np.abs(r).max() < 1e-6:  # near convergence: the refined Riccati solution
-            r, P, Acl, lam, W, logD, logw = self._residual(Qs, refine=True)
-        Winv = np.linalg.inv(W)
-        kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(Winv, axis=1)
-        floor = 10 * _EPS * kappa.max() * np.linalg.norm(Acl, 2) / self.scale[self.sel]
-        state = {"P": P, "lam": lam, "L": L, "W": W, "Winv": Winv}
+            r, state = self._residual(self._kleinman(Qs, P))
+        state["L"] = L
         if not jacobian:
-            return r, None, floor, state
+            return r, None, None, state
+        J, floor = self.complete(state)
+        return r, J, floor, state
+
+    def complete(self, state):
+        """Jacobian (rows, k*n) and rounding floor (rows,) at an evaluated state."""
+        W, lam, L = state["W"], state["lam"], state["L"]
+        logw, logD = state["logw"], state["logD"]
+        Winv = np.linalg.inv(W)
+        state["Winv"] = Winv
+        kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(Winv, axis=1)
+        floor = 10 * _EPS * kappa.max() * np.linalg.norm(state["Acl"], 2) / self.scale[self.sel]
         T = (Winv @ self.G @ Winv.T) / (lam[:, None] + lam[None, :])
         U = W @ T.T
         # c_ki = -W_k / (t_k - lambda_i), from the logs (finite when an eigenvalue hits t_k)
         c = -np.exp(logw[self.sel, None] - logD[self.sel]) / self.scale[self.sel, None]
-        LW, LU = L.T @ W, L.T @ U
-        Jc = (U[None] * c[:, None, :]) @ LW.T[None] + (W[None] * c[:, None, :]) @ LU.T[None]
-        Jr = np.where(self.isim[:, None, None], Jc.imag, Jc.real)
-        J = np.einsum("pa,kpq->kaq", self.N, Jr).reshape(len(r), -1)
-        return r, J, floor, state
+        # row k: U diag(c_k) (L^T W)^T + W diag(c_k) (L^T U)^T = X_k Y with one shared Y; only
+        # the real (or imaginary) part of each row is needed: two real products, not four
+        n = self.n
+        X = np.concatenate([U[None] * c[:, None, :], W[None] * c[:, None, :]], axis=2)
+        Y = np.concatenate([(L.T @ W).T, (L.T @ U).T], axis=0)  # (2n, n)
+        Jr = np.empty((len(self.sel), n, L.shape[1]))
+        re, im = ~self.isim, self.isim
+        Xr, Xi = X.real, X.imag
+        k = L.shape[1]
+        if re.any():  # Re(X Y) = Xr Yr - Xi Yi
+            Jr[re] = (
+                Xr[re].reshape(-1, 2 * n) @ Y.real - Xi[re].reshape(-1, 2 * n) @ Y.imag
+            ).reshape(-1, n, k)
+        if im.any():  # Im(X Y) = Xr Yi + Xi Yr
+            Jr[im] = (
+                Xr[im].reshape(-1, 2 * n) @ Y.imag + Xi[im].reshape(-1, 2 * n) @ Y.real
+            ).reshape(-1, n, k)
+        if self.constrained:
+            Jr = self.N.T[None] @ Jr
+        return Jr.reshape(len(self.sel), -1), floor
 
 
 def _converged(r, floor, loose=1.0):
@@ -237,7 +260,7 @@ def gauss_newton(prob, M, max_iter, trace=None):
         alpha, accepted = 1.0, False
         for _ in range(30):
             try:
-                r2, J2, floor2, state2 = prob.evaluate(M + alpha * d)
+                r2, _, _, state2 = prob.evaluate(M + alpha * d, jacobian=False)
                 f2 = r2 @ r2
             except FloatingPointError:
                 f2 = np.inf
@@ -247,7 +270,8 @@ def gauss_newton(prob, M, max_iter, trace=None):
             alpha *= 0.5
         if not accepted:
             return M, _converged(r, floor, loose=10.0), it, float(np.abs(r).max())
-        M, r, J, f, floor, state = M + alpha * d, r2, J2, f2, floor2, state2
+        J, floor = prob.complete(state2)
+        M, r, f, state = M + alpha * d, r2, f2, state2
     return M, _converged(r, floor), max_iter, float(np.abs(r).max())
 
 
@@ -277,12 +301,13 @@ def levenberg_marquardt(prob, M, max_iter, trace=None):
             y = np.linalg.solve(JJ + mu * s * np.eye(JJ.shape[0]), -r)
             M2 = M + (J.T @ y).reshape(M.shape)
             try:
-                r2, J2, floor2, state2 = prob.evaluate(M2)
+                r2, _, _, state2 = prob.evaluate(M2, jacobian=False)
                 f2 = r2 @ r2
             except FloatingPointError:
                 f2 = np.inf
             if f2 < f:
-                M, r, J, f, floor, state = M2, r2, J2, f2, floor2, state2
+                J, floor = prob.complete(state2)
+                M, r, f, state = M2, r2, f2, state2
                 mu = max(mu / 5, 1e-15)
                 break
             mu *= 5
