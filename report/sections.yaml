@@ -88,20 +88,22 @@ sections:
       without a certificate raises <code>PoleAssignmentNotFound</code>; every returned Q is re-solved by the
       independent Riccati layer and its poles compared with the targets.</p>
       <p><b>Findings.</b> On LQR-reachable targets (the LQR poles of a random Q<sub>0</sub> &ge; 0 of random rank)
-      the method assigns {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round(1) }}% or more in every size,
-      where the step-wise method alone assigns far fewer
-      ({% for key, f in result('results/tables/pole_assignment/sweep.json', 'families').items() %}{{ key }}:
+      the method assigns at least {{ (100 * value('pa-poles-placed-any-lqr-poles')) | round(1) }}% in every size,
+      against the step-wise method alone
+      ({% set fams = result('results/tables/pole_assignment/sweep.json', 'families') %}{% for s in result('results/tables/pole_assignment/sweep.json', 'sizes') %}{% set f = fams[s[0] ~ 'x' ~ s[1]] %}{{ s[0] }}&times;{{ s[1] }}:
       {{ (100 * f.lqr.assigned_fraction) | round(1) }}% against {{ (100 * f.lqr.stepwise_fraction) | round(1) }}%,
       {{ f.lqr.not_found }} not found{% if not loop.last %}; {% endif %}{% endfor %}); every request pushed below the
       return-difference bound is refused with that certificate
       ({{ (100 * value('pa-infeasible-refused')) | round | int }}%), and {{ value('pa-never-wrong') }} returned a wrong
       weight. On the two-input structural plant every damping level is assigned at constant natural frequency and
       at constant damped frequency ({{ (100 * value('pa-structural-reach')) | round | int }}%; the step-wise method
-      had refused the small increments), and three infeasible structural requests are refused with their
+      alone reaches {% for fam, f in result('results/tables/pole_assignment/reach.json', 'families').items() %}{{ f.stepwise_assigned }}
+      of {{ f.rows | length }} levels ({{ fam | replace('_', ' ') }}){% if not loop.last %} and {% endif %}{% endfor %}),
+      and three infeasible structural requests are refused with their
       certificates ({% for name, r in result('results/tables/pole_assignment/reach.json', 'refusals').items() %}{{ name }}:
       ratio {{ r.ratio | sci(3) }} at &omega; = {{ r.omega | sci(3) }} rad/s{% if not loop.last %}; {% endif %}{% endfor %}).
       Q stays nonnegative definite (worst min eig(Q)/||Q|| = {{ value('pa-q-nonnegative') | sci }}), the LQR margins
-      hold (worst &sigma;<sub>min</sub>(I + L) = {{ value('pa-return-difference-margin') | sci }}, worst phase margin
+      hold (worst &sigma;<sub>min</sub>(I + L) = {{ '%.9f' | format(value('pa-return-difference-margin')) }}, worst phase margin
       {{ value('pa-phase-margin') | sci }}&deg;). With one input, where the pole-placement gain is unique, the LQR
       weight changes nothing about the gain (it equals <code>place_poles</code>' to
       {{ value('pa-single-input-unique-gain') | sci }}); it certifies that gain as optimal.</p>
@@ -109,7 +111,7 @@ sections:
       <tr><th>system size</th><th>LQR-reachable requests</th><th>assigned</th><th>step-wise alone</th>
       <th>not found</th><th>worst pole error</th><th>rounding-limited</th>
       <th>infeasible refused with certificate</th><th>wrong</th></tr>
-      {% for key, f in result('results/tables/pole_assignment/sweep.json', 'families').items() %}
+      {% for s in result('results/tables/pole_assignment/sweep.json', 'sizes') %}{% set f = fams[s[0] ~ 'x' ~ s[1]] %}
       <tr><td>{{ f.n_states }} states, {{ f.n_inputs }} inputs</td><td class="num">{{ f.lqr.tried }}</td>
       <td class="num">{{ (100 * f.lqr.assigned_fraction) | round(1) }}%</td>
       <td class="num">{{ (100 * f.lqr.stepwise_fraction) | round(1) }}%</td>
@@ -133,16 +135,6 @@ sections:
           closed-form spectral factor: {{ value('pa-single-input-spectral-factor') | sci }} relative.
         code: [workflow/scripts/pole_examples.py, src/gncrepro/lq/poles.py, src/gncrepro/lq/poles_newton.py,
                src/gncrepro/studies/pole_assignment.py, src/gncrepro/figures/pole_assignment.py]
-      - id: pole_assignment_vs_place
-        alt: "minimum singular value of the return difference and impulse responses"
-        caption: |
-          <b>Same poles, different robustness.</b> Top: &sigma;<sub>min</sub>(I + K(j&omega;I &minus; A)<sup>-1</sup>B)
-          for the LQR gain of the assigned Q (solid) and scipy's <code>place_poles</code> gain at the same poles
-          (dashed). The LQR gain never dips below 1 (the guarantee behind the margins); the placement gain of
-          the two-input structural example falls to {{ value('pa-place-lacks-margins') | sci }}. With one input
-          the two gains coincide. Bottom: the state norm after an impulse on the inputs.
-        code: [workflow/scripts/pole_examples.py, src/gncrepro/studies/pole_assignment.py,
-               src/gncrepro/lq/margins.py, src/gncrepro/figures/pole_assignment.py]
       - id: pole_assignment_reach
         alt: "gain norm and return-difference minimum against the target damping, LQR vs place"
         caption: |
@@ -153,7 +145,9 @@ sections:
           (dashed): the LQR gain is {% for fam, g in result('results/tables/pole_assignment/reach.json', 'gain_ratio_to_place').items() %}{{ g | min | sci }} to {{ g | max | sci }}
           times the placement gain ({{ fam | replace('_', ' ') }}){% if not loop.last %} and {% endif %}{% endfor %}.
           Bottom: min over &omega; of &sigma;<sub>min</sub>(I + L(j&omega;)) (dotted: 1), at least
-          {{ result('results/tables/pole_assignment/reach.json', 'worst_sigma_min') | sci(4) }} for the LQR gains.
+          {{ result('results/tables/pole_assignment/reach.json', 'worst_sigma_min') | sci(4) }} for the LQR gains
+          (the guarantee behind the margins), while plain placement at the same poles dips far below it (the
+          10% example: {{ value('pa-place-lacks-margins') | sci }}): same poles, different robustness.
         code: [workflow/scripts/pole_reach.py, src/gncrepro/studies/pole_assignment.py,
                src/gncrepro/lq/poles_gain.py, src/gncrepro/figures/pole_assignment.py]
       - id: pole_assignment_path
@@ -162,8 +156,9 @@ sections:
           <b>How the method controls Q's eigenvalues.</b> Left: along the Newton iteration for damping
           {{ result('results/tables/pole_assignment/reach.json', 'trace.target_damping') }} at constant natural
           frequency (the fast path skipped), the eigenvalues of Q (green) and the largest residual (dashed): two
-          eigenvalues are exactly zero throughout, because the return difference touches 1 at &omega; = 0 there and
-          Q A<sup>-1</sup>B = 0 is built in; the others move freely and stay positive. Right: the spectrum of the
+          eigenvalues stay at zero (rounding, 10<sup>-16</sup> of the largest) throughout, because the return
+          difference touches 1 at &omega; = 0 there and Q A<sup>-1</sup>B = 0 is built in; the others move freely
+          and stay positive. Right: the spectrum of the
           returned Q at every level (circles: constant natural frequency, triangles: constant damped frequency).
         code: [workflow/scripts/pole_reach.py, src/gncrepro/lq/poles_newton.py,
                src/gncrepro/lq/poles_feasibility.py, src/gncrepro/figures/pole_assignment.py]

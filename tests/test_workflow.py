@@ -62,7 +62,8 @@ def project(root, tmp_path_factory):
         cfg["riccati_check"]["zeta"] = [0.0, 0.01]
         cfg["root_locus"]["rho"]["points_per_decade"] = 5
         cfg["root_locus"]["zeta"] = [0.0, 0.01, 0.1]
-        cfg["pole_assignment"]["sweep"]["samples"] = 20
+        cfg["pole_assignment"]["sweep"]["samples"] = 10
+        cfg["pole_assignment"]["damping_reach"]["levels"]["points"] = 3
         cfg["tether"]["orbits"] = 0.5
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
         cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
@@ -81,6 +82,8 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
+    assert jobs["pole_examples"] == 1 and jobs["pole_reach"] == 1 and jobs["pole_sweep"] == 1
+    assert jobs["plot_pole_assignment"] == 4
     for rule in (
         "check",
         "report",
@@ -137,6 +140,19 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
         "model": 1,
         "asymptote_study": 2,
         "plot_asymptotes": 2,
+        "check": 1,
+        "provenance": 1,
+        "report": 1,
+        "all": 1,
+    }
+    _snakemake(project)
+
+
+def test_pole_reach_edit_reruns_that_study_only(project):
+    _edit_config(project, lambda c: c["pole_assignment"]["damping_reach"].update(trace_level=0.03))
+    assert _planned_jobs(project) == {
+        "pole_reach": 1,
+        "plot_pole_assignment": 2,
         "check": 1,
         "provenance": 1,
         "report": 1,

@@ -4,8 +4,7 @@ PA = config["pole_assignment"]
 PA_EXAMPLES = {k: PA[k] for k in ("single_input", "multi_input_real", "multi_input_structural")}
 PA_PLANTS = sorted({s["plant"] for s in PA_EXAMPLES.values() if "plant" in s})
 # figure -> the table it reads
-PA_FIGURES = {"examples": "examples", "vs_place": "examples", "sweep": "sweep",
-              "reach": "reach", "path": "reach"}
+PA_FIGURES = {"examples": "examples", "sweep": "sweep", "reach": "reach", "path": "reach"}
 
 
 rule pole_examples:

@@ -9,7 +9,6 @@ from gncrepro.io import complex_array, float_array
 
 __all__ = [
     "plot_examples",
-    "plot_vs_place",
     "plot_sweep",
     "plot_reach",
     "plot_path",
@@ -65,57 +64,12 @@ def plot_examples(table: dict):
     return fig
 
 
-def plot_vs_place(table: dict):
-    """sigma_min(I + L(jw)) and the impulse response: LQR weight (solid) vs place (dashed)."""
-    apply_style()
-    ex = table["examples"]
-    fig, axes = plt.subplots(
-        2, len(ex), figsize=(3.4 * len(ex), 5.6), squeeze=False, layout="constrained"
-    )
-    for col, (name, e) in enumerate(ex.items()):
-        w = float_array(e["omega"])
-        pos = w > 0
-        ax = axes[0, col]
-        ax.loglog(
-            w[pos],
-            float_array(e["lqr"]["sigma_min"])[pos],
-            color="tab:blue",
-            label="LQR gain of the assigned Q",
-        )
-        ax.loglog(
-            w[pos],
-            float_array(e["place"]["sigma_min"])[pos],
-            "--",
-            color="tab:orange",
-            label="scipy place_poles",
-        )
-        ax.axhline(1.0, color="k", lw=0.7, ls=":")
-        ax.set_xlabel("frequency w (rad/s)")
-        ax.set_ylabel("sigma_min(I + K (jwI - A)^-1 B)")
-        ax.set_title(EXAMPLE_TITLES.get(name, name))
-        ax = axes[1, col]
-        t = float_array(e["time"])
-        ax.semilogy(t, np.maximum(float_array(e["lqr"]["state_norm"]), 1e-12), color="tab:blue")
-        ax.semilogy(
-            t, np.maximum(float_array(e["place"]["state_norm"]), 1e-12), "--", color="tab:orange"
-        )
-        ax.set_xlabel("time t (s)")
-        ax.set_ylabel("||x(t)|| after an input impulse")
-    axes[0, 0].legend(loc="lower right", framealpha=0.9)
-    fig.suptitle(
-        "Same poles, different robustness: the return difference stays >= 1 only for "
-        "the LQR gain (dotted line: 1)",
-        fontsize=9,
-    )
-    return fig
-
-
 def plot_sweep(table: dict):
     """Assigned fractions per system size (complete method vs step-wise alone), refusals of
     the infeasible requests, and the achieved pole errors."""
     apply_style()
     fams = table["families"]
-    keys = list(fams)
+    keys = [f"{n}x{m}" for n, m in table["sizes"]]
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained")
     ax = axes[0]
     x = np.arange(len(keys))
@@ -163,9 +117,13 @@ def plot_sweep(table: dict):
     ax.set_xlabel("log10 relative pole error of the assigned requests (bound: -8)")
     ax.set_ylabel("count")
     ax.legend(loc="upper left", fontsize=7)
+    ok = sum(fams[k]["lqr"]["assigned"] for k in keys)
+    tried = sum(fams[k]["lqr"]["tried"] for k in keys)
+    ref = sum(fams[k]["infeasible"]["refused_with_certificate"] for k in keys)
+    bad = sum(fams[k]["infeasible"]["tried"] for k in keys)
     fig.suptitle(
-        "Pole-assignment sweep: every LQR-reachable request found, every request below the "
-        "bound refused, none returned wrong",
+        f"Pole-assignment sweep: {ok}/{tried} LQR-reachable requests assigned, {ref}/{bad} "
+        f"requests below the bound refused with a certificate, {table['total_wrong']} wrong",
         fontsize=9,
     )
     return fig
@@ -207,9 +165,11 @@ def plot_reach(table: dict):
         ax.set_ylabel("min over w of sigma_min(I + L(jw))")
     axes[0, 0].legend(loc="upper left", fontsize=7)
     axes[1, 0].legend(loc="lower left", fontsize=7)
+    ok = sum(r["assigned"] for f in fams.values() for r in f["rows"])
+    total = sum(len(f["rows"]) for f in fams.values())
     fig.suptitle(
-        f"Structural damping reach on {table['plant']}: every level assigned; the LQR gain "
-        "keeps sigma_min(I + L) >= 1 (dotted)",
+        f"Structural damping reach on {table['plant']}: {ok}/{total} levels assigned; "
+        f"sigma_min(I + L) of the LQR gains >= {table['worst_sigma_min']:.6f} (dotted: 1)",
         fontsize=9,
     )
     return fig

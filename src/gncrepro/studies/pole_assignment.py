@@ -7,7 +7,6 @@ Numerics on top of :mod:`gncrepro.lq.poles` and :mod:`gncrepro.lq.margins`; figu
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 from scipy.signal import place_poles
 
 from gncrepro.lq.margins import frequency_grid, return_difference_minimum, state_feedback_margins
@@ -78,32 +77,14 @@ def targets_from_spec(spec: dict, A: np.ndarray, omega=None, zeta=None) -> np.nd
     return modal_targets(omega, zeta, spec["target_damping"], "damped_frequency")
 
 
-def _impulse_response(Acl, B, K, t):
-    """State and input norms after a unit impulse on every input channel / sqrt(m)."""
-    w0 = B @ np.ones(B.shape[1]) / np.sqrt(B.shape[1])
-    Phi = sla.expm(Acl * (t[1] - t[0]))
-    x = np.zeros((t.size, Acl.shape[0]))
-    x[0] = w0
-    for k in range(1, t.size):
-        x[k] = Phi @ x[k - 1]
-    return np.linalg.norm(x, axis=1), np.linalg.norm(x @ K.T, axis=1)
-
-
-def _feedback_summary(A, B, K, omega, t):
+def _feedback_summary(A, B, K, omega):
     mg = state_feedback_margins(A, B, K, omega=omega)
-    xn, un = _impulse_response(A - B @ K, B, K, t)
-    dt = t[1] - t[0]
     return {
         "K": K,
         "gain_norm": float(np.linalg.norm(K)),
-        "sigma_min": mg.sigma_curve,
         "sigma_min_return_difference": mg.sigma_min,
         "omega_sigma_min": mg.omega_sigma_min,
         "loops": [lp.to_dict() for lp in mg.loops],
-        "state_norm": xn,
-        "input_norm": un,
-        "state_energy": float(np.sum(xn**2) * dt),
-        "input_energy": float(np.sum(un**2) * dt),
     }
 
 
@@ -117,7 +98,7 @@ def _lqr_margins_met(summary) -> bool:
     )
 
 
-def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int = 801) -> dict:
+def run_example(A, B, targets, *, name: str) -> dict:
     """Assign ``targets`` with Q >= 0, compare with ``scipy.signal.place_poles``.
 
     Returns
@@ -125,11 +106,10 @@ def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int 
     dict
         ``Q`` (n, n), ``eig_q``, ``K`` (m, n), ``poles_open``, ``targets``, ``poles_achieved``,
         ``pole_error``, ``min_eig_q_rel`` (``min eig(Q) / ||Q||``), ``method``, ``criterion``,
-        ``lqr`` and ``place`` summaries (gain norm, ``sigma_min(I + L(jw))`` on ``omega`` and
-        its refined minimum, per-loop margins, impulse-response norms and energies),
-        ``margins_met`` (the LQR guarantees, computed), and for a single input
-        ``spectral_factor_gain_error`` (against the closed form) and ``place_gain_error``
-        (the single-input gain is unique).
+        ``lqr`` and ``place`` summaries (gain norm, the refined minimum of ``sigma_min(I +
+        L(jw))``, per-loop margins), ``margins_met`` (the LQR guarantees, computed), and for a
+        single input ``spectral_factor_gain_error`` (against the closed form) and
+        ``place_gain_error`` (the single-input gain is unique).
     """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
@@ -137,9 +117,8 @@ def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int 
     Q, K, info = lqr_pole_assignment(A, B, targets)
     Kp = place_poles(A, B, targets).gain_matrix
     omega = frequency_grid(np.linalg.eigvals(A), targets)
-    t = np.linspace(0.0, t_final, n_time)
-    lq = _feedback_summary(A, B, K, omega, t)
-    pl = _feedback_summary(A, B, Kp, omega, t)
+    lq = _feedback_summary(A, B, K, omega)
+    pl = _feedback_summary(A, B, Kp, omega)
     q_norm = float(np.linalg.norm(Q))
     out = {
         "name": name,
@@ -154,8 +133,6 @@ def run_example(A, B, targets, *, name: str, t_final: float = 20.0, n_time: int 
         "targets": targets,
         "poles_achieved": info.poles,
         "pole_error": info.pole_error,
-        "omega": omega,
-        "time": t,
         "lqr": lq,
         "place": pl,
         "margins_met": _lqr_margins_met(lq),
@@ -224,6 +201,7 @@ def damping_reach(model, levels, families=REACH_FAMILIES, trace_level=None) -> d
         out["families"][fam] = {
             "rows": rows,
             "assigned_fraction": sum(r["assigned"] for r in rows) / max(len(rows), 1),
+            "stepwise_assigned": sum(r.get("method") == "stepwise" for r in rows),
         }
     out["trace"] = None
     if trace_level is not None:
