@@ -83,7 +83,7 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     assert jobs["pole_examples"] == 1 and jobs["pole_reach"] == 1 and jobs["pole_sweep"] == 1
-    assert jobs["plot_pole_assignment"] == 4
+    assert jobs["plot_pole_assignment"] == 2 and jobs["plot_pole_reach"] == 1
     for rule in (
         "check",
         "report",
@@ -152,7 +152,7 @@ def test_pole_reach_edit_reruns_that_study_only(project):
     _edit_config(project, lambda c: c["pole_assignment"]["damping_reach"].update(trace_level=0.03))
     assert _planned_jobs(project) == {
         "pole_reach": 1,
-        "plot_pole_assignment": 2,
+        "plot_pole_reach": 1,
         "check": 1,
         "provenance": 1,
         "report": 1,

@@ -3,8 +3,8 @@
 PA = config["pole_assignment"]
 PA_EXAMPLES = {k: PA[k] for k in ("single_input", "multi_input_real", "multi_input_structural")}
 PA_PLANTS = sorted({s["plant"] for s in PA_EXAMPLES.values() if "plant" in s})
-# figure -> the table it reads
-PA_FIGURES = {"examples": "examples", "sweep": "sweep", "reach": "reach", "path": "reach"}
+# figures: one plot job per table; the reach table's two figures come from one job
+PA_FIGURES = ["examples", "sweep", "reach", "path"]
 
 
 rule pole_examples:
@@ -62,12 +62,12 @@ rule pole_sweep:
 
 rule plot_pole_assignment:
     input:
-        table=lambda wc: f"results/tables/pole_assignment/{PA_FIGURES[wc.figure]}.json",
+        table="results/tables/pole_assignment/{figure}.json",
         code=lambda wc: code(f"plot_pole_{wc.figure}.py"),
     output:
         "results/figures/pole_assignment_{figure}.svg",
     wildcard_constraints:
-        figure="|".join(PA_FIGURES),
+        figure="examples|sweep",
     conda:
         "../envs/gncrepro.yaml"
     log:
@@ -76,3 +76,20 @@ rule plot_pole_assignment:
         "results/benchmarks/plot_pole_{figure}.tsv"
     script:
         "../scripts/plot_pole_{wildcards.figure}.py"
+
+
+rule plot_pole_reach:
+    input:
+        table="results/tables/pole_assignment/reach.json",
+        code=code("plot_pole_reach.py"),
+    output:
+        reach="results/figures/pole_assignment_reach.svg",
+        path="results/figures/pole_assignment_path.svg",
+    conda:
+        "../envs/gncrepro.yaml"
+    log:
+        "results/logs/plot_pole_reach.log",
+    benchmark:
+        "results/benchmarks/plot_pole_reach.tsv"
+    script:
+        "../scripts/plot_pole_reach.py"
