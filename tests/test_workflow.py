@@ -149,16 +149,22 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
 
 
 def test_pole_reach_edit_reruns_that_study_only(project):
-    _edit_config(project, lambda c: c["pole_assignment"]["damping_reach"].update(trace_level=0.03))
-    assert _planned_jobs(project) == {
-        "pole_reach": 1,
-        "plot_pole_reach": 1,
-        "check": 1,
-        "provenance": 1,
-        "report": 1,
-        "all": 1,
-    }
-    _snakemake(project)
+    good = (project / "config" / "config.yaml").read_text()
+    try:
+        _edit_config(
+            project, lambda c: c["pole_assignment"]["damping_reach"].update(trace_level=0.03)
+        )
+        assert _planned_jobs(project) == {
+            "pole_reach": 1,
+            "plot_pole_reach": 1,
+            "check": 1,
+            "provenance": 1,
+            "report": 1,
+            "all": 1,
+        }
+    finally:  # a dry run only: restoring the config leaves nothing to do
+        (project / "config" / "config.yaml").write_text(good)
+    assert _planned_jobs(project) == {}
 
 
 def test_tether_study_edit_reruns_that_study_only(project):
