@@ -66,6 +66,7 @@ __all__ = [
     "unknowns_from",
     "gauss_newton",
     "levenberg_marquardt",
+    "converged",
     "newton_weight",
 ]
 
@@ -219,7 +220,8 @@ class Problem:
         return Jr.reshape(len(self.sel), -1), floor
 
 
-def _converged(r, floor, loose=1.0):
+def converged(r, floor, loose=1.0):
+    """Every residual at its rounding floor (``loose`` times it), or below 1e-13."""
     return bool(np.all(np.abs(r) <= np.maximum(loose * floor, 1e-13)))
 
 
@@ -279,18 +281,18 @@ def _iterate(prob, M, max_iter, trace, step):
     for it in range(max_iter):
         if trace is not None:
             trace.append({"residual": float(np.abs(r).max()), "L": state["L"]})
-        if _converged(r, floor):
+        if converged(r, floor):
             return M, True, it, float(np.abs(r).max())
         history.append(f)
         if len(history) > STALL_WINDOW and f > 0.5 * history[-STALL_WINDOW - 1]:
             return M, False, it, float(np.abs(r).max())
         out = step(prob, M, r, J, f, state)
         if out is None:  # no step lowers the residual: converged to rounding, or stuck
-            return M, _converged(r, floor, loose=10.0), it, float(np.abs(r).max())
+            return M, converged(r, floor, loose=10.0), it, float(np.abs(r).max())
         M, r, state = out
         J, floor = prob.complete(state)
         f = r @ r
-    return M, _converged(r, floor), max_iter, float(np.abs(r).max())
+    return M, converged(r, floor), max_iter, float(np.abs(r).max())
 
 
 def gauss_newton(prob, M, max_iter, trace=None):
