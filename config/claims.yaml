@@ -548,6 +548,100 @@
   tolerance: 1.0e-3
   reason: "Fitted over the bottom two decades; the noncollocated plant (g_yw zero at +4.4, nonminimum phase) is excluded here and shown in the report."
 
+
+# --- Campbell & Crawley at scale: structure families with 10-200 modes -----------------------
+- id: scale-eq14-spaced
+  paper: campbell-crawley
+  equation: "Eqs. 13-14"
+  statement: "\"Assuming the system is lightly damped, and the modal spacing is large, P1 becomes block diagonal\""
+  kind: paper
+  reading: "on the widely spaced family (pinned-pinned beam, mode i is 1/(zeta i) half-power bandwidths from its neighbours, down to 0.998 at 200 modes; 10 to 200 modes) Eq. 14's whole expensive-control gain, compared in energy coordinates (omega q, qdot), stays within 5% of the exact LQR gain at every size."
+  result:
+    files: [results/tables/scale/beam.json]
+    key: summary.eq14.max_error
+  range: [0.0, 0.05]
+  reason: "Largest over the sizes of ||K14 - K|| / ||K|| in energy coordinates at the weight whose largest crossover parameter is kappa = 0.1 (isolated-mode error kappa^2/4 = 0.25%)."
+- id: scale-eq14-dense
+  paper: campbell-crawley
+  equation: "Eqs. 13-14"
+  statement: "The premise of Eq. 13 (large modal spacing) at scale: on the modally dense family Eq. 14 stops being usable."
+  kind: paper
+  reading: "on the dense family (simply supported plate, side ratio 1.1, nearly repeated pairs) the whole-gain error of Eq. 14 at the largest size exceeds 5%: the block-diagonal gramian fails where modes overlap."
+  result:
+    files: [results/tables/scale/plate.json]
+    key: summary.eq14.error_at_largest
+  range: [0.05, null]
+  reason: "Same measure as scale-eq14-spaced; the size where it first exceeds 5% and the closest spacing there are in the table (summary.eq14.unusable_from_modes, min_spacing_where_unusable)."
+- id: scale-eq15-spaced
+  paper: campbell-crawley
+  equation: "Eq. 15"
+  statement: "\"sigma_i^2 ... is the Hankel singular value for the ith mode\" (Eq. 15), on a widely spaced structure with 10-200 modes."
+  kind: paper
+  reading: "the vector of Eq. 15 values, sorted, against every second exact Hankel singular value (one per lightly damped mode): within 5% at every size of the beam."
+  result:
+    files: [results/tables/scale/beam.json]
+    key: summary.eq15.max_error
+  range: [0.0, 0.05]
+  reason: "Exact values from the gramians (Bartels-Stewart with the recursive triangular stage) of (A, Bu, Cz)."
+- id: scale-eq15-dense
+  paper: campbell-crawley
+  equation: "Eq. 15"
+  statement: "Eq. 15 mode by mode where modes overlap (spacing below one half-power bandwidth)."
+  kind: paper
+  reading: "for the overlapping modes of both families the median per-mode error of Eq. 15 exceeds 5%: nearly repeated modes share their Hankel singular values (one actuator excites a combination), so the per-mode formula fails there."
+  result:
+    files: [results/tables/scale/plate.json]
+    key: summary.eq15.median_mode_error_dense
+  range: [0.05, null]
+  reason: "Median over the plate's modes with spacing < 1 half-power bandwidth, all sizes; the beam's few such modes (at 200 modes) are in its table."
+- id: scale-eq17
+  paper: campbell-crawley
+  equation: "Eq. 17"
+  statement: "\"H -> theta^-1/2 Bw W\" (low-noise Kalman gain), on both families, 10-200 modes."
+  kind: paper
+  reading: "Eq. 17 assumes no modal spacing: at theta = 1e-8 its whole gain (energy coordinates) is within 5% of the exact Kalman gain on the beam and on the plate at every size."
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.eq17.max_error
+    reduce: max
+  range: [0.0, 0.05]
+  reason: "Collocated rate sensor and disturbance: Cy Bw > 0 and g_yw minimum phase, Eq. 17's conditions."
+- id: scale-schur-vs-qz
+  paper: campbell-crawley
+  equation: "Eq. 6"
+  statement: "The exact LQR gain of a 50-mode structure from the Hamiltonian Schur path equals the one from scipy's QZ solver (both refined)."
+  kind: independent
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.schur_vs_qz_gain_difference
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-10
+  reason: "Two independent initial solves of the same ARE; after Newton refinement both are accurate to the problem's conditioning (measured 3e-16 and 1.3e-15); 1e-10 would catch a wrongly separated subspace or a failed refinement."
+- id: scale-residual
+  paper: campbell-crawley
+  equation: "Eq. 6"
+  statement: "Normalised residual of every exact LQR solve of the scale study (up to 400 states)."
+  kind: closed-form
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.max_lqr_residual
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-13
+  reason: "The exact residual is 0; a backward-stable solve leaves O(eps); 1e-13 (450 eps) is far below the solver's own failure bound (1e-10)."
+- id: scale-kalman-residual
+  paper: campbell-crawley
+  equation: "Eq. 7"
+  statement: "Normalised residual of every exact low-noise Kalman solve of the scale study (up to 400 states, theta = 1e-8)."
+  kind: closed-form
+  result:
+    files: [results/tables/scale/beam.json, results/tables/scale/plate.json]
+    key: summary.max_kalman_residual
+    reduce: max
+  reference: 0.0
+  tolerance: 1.0e-13
+  reason: "As scale-residual; the low noise makes the quadratic term ~1/theta larger, the residual is still normalised by it."
 # --- Campbell & Crawley Section IV: the LQG compensator ------------------------------------
 - id: lqg-eq24-identity
   paper: campbell-crawley
@@ -605,6 +699,17 @@
     key: summary.eq27_as_printed_error_min
   range: [0.01, null]
   reason: "Smallest over plants of the median relative difference."
+- id: lqg-eq30-closed-loop
+  paper: campbell-crawley
+  equation: "Eq. 30"
+  statement: "(g_zw)_CL = (g_zw + (g_zw g_yu - g_zu g_yw) K) / (1 + g_yu K): the SISO closed-loop disturbance-to-performance response, checked against the state-space closed loop of plant and LQG compensator on every Section IV plant, low- and high-gain designs, on the whole frequency grid."
+  kind: closed-form
+  result:
+    files: [results/tables/lqg/bode.json]
+    key: summary.eq30_error_over_rounding_max
+  reference: 0.0
+  tolerance: 10.0
+  reason: "An algebraic identity, so the only difference is rounding. The value is the largest relative difference divided by eps times its first-order rounding bound (cancellation in Eq. 30's sums times the condition of the plant and compensator resolvents, plus the closed-loop resolvent's condition; gncrepro.lq.lqg.eq30_rounding_bound); an identity that holds stays O(1) (measured 1.2), a wrong formula or sign is off by orders of magnitude more. The raw largest difference is summary.eq30_error_max (1.5e-8, where the high-gain loop cancels its numerator by a factor 3e3)."
 - id: lqg-high-gain-rate
   paper: campbell-crawley
   equation: "Eq. 29"
@@ -649,17 +754,50 @@
     key: summary.plants.two_mode_collocated_rate.high_gain_min_return_difference
   range: [null, 0.5]
   reason: "min |1 + g_yu K| on the grid (to 1e4 rad/s, past every crossover); the low-gain designs stay near 1."
-- id: lqg-selection-insight
+- id: selection-today
   paper: campbell-crawley
   equation: "Sec. IV.B, Conclusions"
-  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator ... it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
+  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator of the closed-loop disturbance to performance transfer function. Because this type of control is quite nonrobust, it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
   kind: paper
-  reading: "over the nine actuator/sensor pairs of the beam, the determinant size (median of |g_zw g_yu - g_zu g_yw| / |g_zw| over the modal band omega_min/10 .. 10 omega_max) ranks the pairs like their achieved LQG performance (closed-loop H2, rho = theta = 1e-2): Spearman correlation >= 0.5."
+  reading: "the reading of earlier sessions, now on the beam's candidate grid: at the moderate design (first weight) the determinant size (median of |g_zw g_yu - g_zu g_yw| / |g_zw| over the modal band) ranks the pairs like their nominal closed-loop H2 (small determinant, better H2): Spearman correlation >= 0.5."
   result:
-    files: [results/tables/lqg/selection.json]
-    key: summary.spearman
+    files: [results/tables/selection/study.json]
+    key: summary.today_spearman
   range: [0.5, null]
-  reason: "Positive correlation means: small determinant, better (smaller) closed-loop H2."
+  reason: "Positive correlation means small determinant, better (smaller) H2; the bootstrap interval is in the table (summary.today_ci)."
+- id: selection-seed-reading
+  paper: campbell-crawley
+  equation: "Sec. IV.B, Conclusions"
+  statement: "\"If this determinate is large (the most common system) the asymptote achieves performance by creating a subtraction in the numerator of the closed-loop disturbance to performance transfer function. Because this type of control is quite nonrobust, it is unlikely that the input-output pair would achieve very good performance. This insight can be used to choose specific input(s) and output(s)\""
+  kind: paper
+  reading: "the reading the seed's words support: in the high-gain regime (last weight, cheap control and low noise) and under model uncertainty (modal frequencies +-delta), pairs with a larger determinant perform worse; the rank correlation between determinant size and robust score is positive with its whole 90% bootstrap interval above 0."
+  result:
+    files: [results/tables/selection/study.json]
+    key: summary.seed_reading_ci_low
+  range: [0.0, null]
+  reason: "The lower end of the percentile bootstrap interval over pairs; the correlation itself is summary.seed_reading_spearman. Robust score: destabilising perturbations plus the worst stable peak squashed into [0, 1)."
+- id: selection-pick
+  paper: campbell-crawley
+  equation: "Sec. IV.B, Conclusions"
+  statement: "\"This insight can be used to choose specific input(s) and output(s)\": the designer's question."
+  kind: paper
+  reading: "the pair with the smallest determinant lands within the best 10% of pairs by robust score in the high-gain regime (fewer than 10% of the pairs strictly better)."
+  result:
+    files: [results/tables/selection/study.json]
+    key: summary.seed_reading_smallest_better_fraction
+  range: [0.0, 0.1]
+  reason: "Fraction of pairs with a strictly better robust score than the smallest-determinant pair."
+- id: selection-eq29-regime
+  paper: campbell-crawley
+  equation: "Eq. 29"
+  statement: "The regime of the insight: the high-gain asymptote Eq. 29 describes the LQG compensator below crossover."
+  kind: paper
+  reading: "at the last (high-gain) weight, Eq. 29 matches the exact compensator within 5% (median relative error below crossover) for at least half of the candidate pairs."
+  result:
+    files: [results/tables/selection/study.json]
+    key: summary.eq29_holds_fraction_high_gain
+  range: [0.5, 1.0]
+  reason: "Eq. 29 needs g_zu and g_yw minimum phase (Sec. IV); on the beam only pairs with the sensor near the disturbance and the actuator near the performance point have both."
 
 # --- Kokubun, Anazawa & Fujii: tethered subsatellite (issue 5) ---------------------------
 - id: tether-stationkeeping-tension

@@ -10,10 +10,12 @@ sections:
       block modal form (Eq. 1; states ordered [q<sub>1</sub>, q&#x307;<sub>1</sub>, q<sub>2</sub>, ...]).
       LQR weights follow Eq. 4 (R<sub>xx</sub> = C<sub>z</sub><sup>T</sup>C<sub>z</sub>, R<sub>uu</sub> = &rho;),
       Kalman covariances Eq. 7 (E{ww<sup>T</sup>} = I, E{vv<sup>T</sup>} = &theta;).</p>
-      <p>Every Riccati solve scales the input weight out (B/&radic;&rho;, R = I), solves with scipy's
-      balanced Hamiltonian-Schur method, refines with two Newton steps in defect-correction form, and
-      checks its normalised residual, closed-loop stability and P &ge; 0, raising an error instead
-      of returning a wrong answer. Against the cancellation-free closed form of the single-mode ARE
+      <p>Every Riccati solve scales the input weight out (B/&radic;&rho;, R = I), balances the Hamiltonian
+      by a symplectic diagonal similarity, takes its stable invariant subspace from one ordered real Schur
+      decomposition (scipy's QZ solver is the fallback), refines with a Newton and a chord step in
+      defect-correction form, and checks its normalised residual, closed-loop stability, P &ge; 0 and the
+      size of the last correction (an a-posteriori estimate of the error), raising an error instead of
+      returning a wrong answer. Against the cancellation-free closed form of the single-mode ARE
       the largest relative gain error over &rho;, &theta; in [10<sup>-10</sup>, 10<sup>10</sup>] and
       damping 0&ndash;10% is {{ value('riccati-lqr-gain-closed-form') | sci }}
       (Kalman: {{ value('riccati-kalman-gain-closed-form') | sci }}); the largest residual is
@@ -26,7 +28,7 @@ sections:
           Schur solution is not.</b> Relative error of the LQR gain of one mode against the
           closed form, gncrepro's <code>lqr</code> (solid, largest
           {{ value('riccati-lqr-gain-closed-form') | sci }}) and <code>control.lqr</code> (dashed,
-          the call a user would make; without slycot it is scipy's Schur solve, unrefined; largest error
+          the call a user would make, with its scipy method, the default without slycot: scipy's solve, unrefined; largest error
           {{ [result('results/tables/riccati_check/single_mode_position.json', 'summary.max_python_control_gain_error'),
               result('results/tables/riccati_check/single_mode_velocity.json', 'summary.max_python_control_gain_error'),
               result('results/tables/riccati_check/single_mode_mixed.json', 'summary.max_python_control_gain_error')] | max | sci }}),
@@ -329,10 +331,6 @@ sections:
       <td class="num">{{ a.phase_margin_deg | sci if a.phase_margin_deg is not none else 'inf' }}</td></tr>
       {% endfor %}{% endfor %}
       </table>
-      <p>The actuator/sensor insight is weak here: over the beam's nine pairs the determinant ranks the achieved
-      closed-loop H2 with a Spearman correlation of only {{ value('lqg-selection-insight') | sci }} (band median;
-      {{ result('results/tables/lqg/selection.json', 'summary.spearman_at_modes') | sci }} with the determinant taken at the
-      natural frequencies).</p>
     figures:
       - id: lqg_bode
         alt: "Bode magnitude of the exact LQG compensator and its asymptotes with errors in dB"
@@ -360,14 +358,168 @@ sections:
           1 + g<sub>yu</sub>K and the determinant. Where the determinant is small the reduction comes from the high loop
           gain; where it is large, from the subtraction in the numerator, the nonrobust mechanism the seed warns of.
         code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
-      - id: lqg_selection
-        alt: "determinant size against achieved closed-loop H2 for nine actuator/sensor pairs"
+  - id: campbell-crawley-scale
+    title: "Campbell & Crawley at scale: structures with tens to hundreds of modes"
+    paper: campbell-crawley
+    claim_prefix: "scale-"
+    intro: |
+      {% set beam = 'results/tables/scale/beam.json' %}{% set plate = 'results/tables/scale/plate.json' %}
+      <p>The asymptotes are meant for large, lightly damped structures, where an exact design needs a Riccati
+      equation of twice the number of modes. Two families from <code>gncrepro.models.structures</code>, each with
+      {{ result(beam, 'summary.n_modes') | join(', ') }} modes and 0.5% damping: a pinned-pinned beam
+      (&omega;<sub>i</sub> = i<sup>2</sup>: mode i is 1/(&zeta;i) half-power bandwidths from its neighbours,
+      widely spaced except near the top of the largest model, where the closest is
+      {{ result(beam, 'summary.min_spacing') | last | sci }}) and a
+      simply supported plate with side ratio 1.1 (nearly repeated pairs: the closest spacing falls to
+      {{ result(plate, 'summary.min_spacing') | last | sci }}). One point force actuator, a rate performance
+      output at it, a rate sensor with the disturbance at it (Eq. 17's conditions). The expensive weight puts the
+      largest crossover parameter at &kappa; = {{ result(beam, 'kappa') }}; the filter's noise is &theta; =
+      {{ result(beam, 'theta') | sci }}. Gains are compared in energy coordinates (&omega;q, q&#x307;), where no mode
+      dominates a norm only because its displacement is small.</p>
+      <p><b>Findings.</b> On the beam Eq. 14's gain stays within
+      {{ (100 * value('scale-eq14-spaced')) | round(2) }}% of the exact LQR gain up to
+      {{ result(beam, 'summary.n_modes') | last }} modes; on the plate its error grows with the number of modes,
+      {% if result(plate, 'summary.eq14.unusable_from_modes') is not none %}passes 5% at
+      {{ result(plate, 'summary.eq14.unusable_from_modes') }} modes (closest spacing
+      {{ result(plate, 'summary.eq14.min_spacing_where_unusable') | sci }} half-power bandwidths) and reaches{% else %}reaching{% endif %}
+      {{ (100 * value('scale-eq14-dense')) | round(1) }}% at {{ result(plate, 'summary.n_modes') | last }}: the
+      premise "the modal spacing is large" is what fails. Mode by mode, a weakly controlled mode's exact gain is
+      dominated by its coupling to strong modes even when it is widely spaced (the small markers in the first
+      figure); those gains are small, so they barely move the whole gain. Eq. 15 tracks the exact Hankel singular
+      values to {{ (100 * value('scale-eq15-spaced')) | round(2) }}% on the beam, but overlapping modes share their
+      values (median per-mode error {{ value('scale-eq15-dense') | sci }} for the plate's modes closer than one
+      bandwidth). Eq. 17 assumes nothing about spacing and holds on both families
+      (whole-gain error at most {{ (100 * value('scale-eq17')) | round(2) }}%), its error growing only as the
+      highest modes approach the filter's bandwidth.</p>
+      <p><b>The exact solve at the floor.</b> Every exact LQR and Kalman design here is one ordered Schur
+      decomposition of the balanced Hamiltonian plus two refinement steps (module docstring of
+      <code>gncrepro.lq.riccati</code>); it agrees with scipy's QZ solver to {{ value('scale-schur-vs-qz') | sci }}
+      at {{ result(beam, 'summary.check_modes') }} modes, every residual is at most
+      {{ [value('scale-residual'), value('scale-kalman-residual')] | max | sci }}. The cost of a design, measured
+      in this build: at {{ result(beam, 'summary.n_modes') | last }} modes an exact LQR design took
+      {{ result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last | sci }} s
+      (beam; growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.lqr_exponent') | sci }}</sup>
+      from {{ result('results/timings/scale/beam.json', 'growth.fitted_from_modes') }} to
+      {{ result(beam, 'summary.n_modes') | last }} modes, below the dense O(n<sup>3</sup>) because the
+      smaller sizes are not yet compute-bound) and Eq. 14
+      {{ result('results/timings/scale/beam.json', 'points') | map(attribute='eq14') | list | last | sci }} s
+      (growth n<sup>{{ result('results/timings/scale/beam.json', 'growth.eq14_exponent') | sci }}</sup>: its
+      O(n) arithmetic is hidden under the fixed cost of a numpy call at these sizes). Timings vary from build to
+      build; they are kept apart from the tables (<code>results/timings/</code>).</p>
+    figures:
+      - id: scale_asymptotes
+        alt: "per-mode asymptote error against the modal spacing, beam and plate, three panels"
         caption: |
-          <b>Actuator/sensor selection by the determinant: a weak guide here.</b> Each point is an actuator/sensor pair
-          of the pinned beam (a: actuator, s: sensor): the size of the determinant g<sub>zw</sub>g<sub>yu</sub> &minus;
-          g<sub>zu</sub>g<sub>yw</sub> against the closed-loop H2 norm an LQG design achieves at &rho; = &theta; = 10<sup>-2</sup>
-          (relative to open loop). Spearman rank correlation {{ value('lqg-selection-insight') | sci }}.
-        code: [workflow/scripts/lqg_study.py, src/gncrepro/studies/lqg.py, src/gncrepro/figures/lqg.py]
+          <b>Eq. 14 and Eq. 15 fail mode by mode where the spacing falls to a few half-power bandwidths;
+          Eq. 17 does not depend on it.</b> Each point is one mode of the largest structure of each family
+          ({{ result('results/tables/scale/beam.json', 'summary.n_modes') | last }} modes): the relative error of its
+          Eq. 14 velocity gain (marker size: the mode's share of the exact velocity gain), of its Eq. 15 Hankel
+          singular value and of its Eq. 17 Kalman row, against its distance to the nearest mode in half-power
+          bandwidths 2&zeta;&omega; (grey: resonances overlap; dashed: 5%). The beam's Eq. 17 error grows with
+          frequency, not spacing: its highest modes (&omega; up to
+          {{ (result('results/tables/scale/beam.json', 'points') | last)['omega'] | last | sci }} rad/s) approach
+          the filter's bandwidth.
+        code: [workflow/scripts/scale_study.py, src/gncrepro/studies/scale.py,
+               src/gncrepro/models/structures.py, src/gncrepro/figures/scale.py]
+      - id: scale_design
+        alt: "whole-gain error of each asymptote and time per design against the number of modes"
+        caption: |
+          <b>On the widely spaced beam the asymptotes are design-grade at every size; on the dense plate Eq. 14
+          {% if result('results/tables/scale/plate.json', 'summary.eq14.unusable_from_modes') is not none %}stops
+          being usable at {{ result('results/tables/scale/plate.json', 'summary.eq14.unusable_from_modes') }}
+          modes{% else %}stays usable here{% endif %}, and an exact design costs {{ (result('results/timings/scale/beam.json', 'points') | map(attribute='lqr') | list | last
+          / result('results/timings/scale/beam.json', 'points') | map(attribute='eq14') | list | last) | round(-3) | int }}
+          times the asymptotic one at {{ result('results/tables/scale/beam.json', 'summary.n_modes') | last }} modes.</b>
+          Left: whole-gain error (energy coordinates) of Eq. 14, the uniform gain, Eq. 15 and Eq. 17 against the
+          number of modes (beam blue, plate red). Right: seconds per design, exact Riccati solves (solid) and the
+          asymptotic formulae (dashed), with the exponents fitted from
+          {{ result('results/timings/scale/beam.json', 'growth.fitted_from_modes') }} modes up (timings of this build).
+        code: [workflow/scripts/scale_study.py, src/gncrepro/studies/scale.py, src/gncrepro/lq/riccati.py,
+               src/gncrepro/figures/scale.py]
+  - id: campbell-crawley-selection
+    title: "Campbell & Crawley, Section IV.B: the actuator/sensor selection insight, tested as argued"
+    paper: campbell-crawley
+    claim_prefix: "selection-"
+    intro: |
+      {% set t = 'results/tables/selection/study.json' %}{% set s = result(t, 'summary') %}
+      <p>The seed argues that where the determinant g<sub>zw</sub>g<sub>yu</sub> &minus; g<sub>zu</sub>g<sub>yw</sub>
+      is large, the high-gain asymptote achieves performance by a subtraction in the numerator of Eq. 30, which
+      is "quite nonrobust", so that the pair is unlikely to perform well. The argument rests on the cheap,
+      low-noise regime and on robustness, so both are tested: a pinned-pinned beam of
+      {{ result(t, 'beam.n_modes') }} modes ({{ (100 * result(t, 'beam.zeta')) | round(1) }}% damping), disturbance
+      at x = {{ result(t, 'beam.disturbance') }}, rate performance at x = {{ result(t, 'beam.performance') }},
+      {{ result(t, 'actuator_candidates') | length }} candidate force actuators and
+      {{ result(t, 'sensor_candidates') | length }} rate sensors from x = {{ result(t, 'actuator_candidates') | first | round(3) }}
+      to {{ result(t, 'actuator_candidates') | last | round(3) }};
+      {% for e in result(t, 'excluded') %}{{ e.reason }}{% if not loop.last %}; {% endif %}{% endfor %}{% if result(t, 'excluded') %}, so
+      those pairs are left out{% endif %}: {{ s.pairs }} pairs. For every pair, LQG designs with
+      &rho; = &theta; = {{ result(t, 'weights') | map('sci') | join(', ') }} (moderate to high gain); nominal
+      performance (closed-loop H2 and the peak of |g<sub>zw,CL</sub>|, each over the open loop); robust
+      performance with the nominal compensator on plants whose modal frequencies are off by
+      &plusmn;{{ (100 * result(t, 'delta')) | round(1) }}% (each mode alone up and down, all together up and
+      down), a loop that loses stability counting as a failure, ranked by a robust score (the number of
+      destabilising perturbations plus the worst stable peak ratio squashed into [0, 1)). All pairs and
+      frequencies are evaluated in batched array operations.</p>
+      {% set ids = ['selection-today', 'selection-seed-reading', 'selection-pick'] %}
+      {% set rep = namespace(n=0) %}{% for i in ids %}{% if claim(i).verdict != 'not reproduced' %}{% set rep.n = rep.n + 1 %}{% endif %}{% endfor %}
+      <p><b>Findings.</b> {% if rep.n == 0 %}The determinant does not pick good pairs on this beam under any
+      of the readings.{% else %}{{ rep.n }} of the {{ ids | length }} readings reproduce the insight.{% endif %}
+      Today's reading (moderate design, nominal H2): Spearman {{ s.today_spearman | sci }}
+      [{{ s.today_ci | map('sci') | join(', ') }}]{% if s.today_ci[1] < 0 %}, the opposite sign of the claim
+      (larger determinants go with better H2){% endif %}. The reading the seed's words support (high-gain
+      design, robust performance): {{ s.seed_reading_spearman | sci }}
+      [{{ s.seed_reading_ci | map('sci') | join(', ') }}]; the smallest-determinant pair is beaten by
+      {{ (100 * s.seed_reading_smallest_better_fraction) | round(0) | int }}% of the pairs. That pair puts the
+      actuator at x = {{ s.smallest_determinant_pair.actuator | round(3) }} and the sensor at
+      x = {{ s.smallest_determinant_pair.sensor | round(3) }}{% if (s.smallest_determinant_pair.actuator - result(t, 'beam.disturbance')) | abs < 0.1
+      and (s.smallest_determinant_pair.sensor - result(t, 'beam.performance')) | abs < 0.1 %}, next to the disturbance and the
+      performance point, where the determinant vanishes (g<sub>yu</sub> &asymp; g<sub>zu</sub> &asymp; g<sub>yw</sub>
+      &asymp; g<sub>zw</sub>): the case the seed says achieves performance "using very high gain"{% endif %};
+      {{ s.smallest_determinant_pair.unstable_perturbations }} of the {{ s.perturbations }} perturbations destabilise
+      it. The most robust pair (actuator at x = {{ s.best_robust_pair.actuator | round(3) }}, sensor at
+      x = {{ s.best_robust_pair.sensor | round(3) }}) loses stability under
+      {{ s.best_robust_pair.unstable_perturbations }} of them. The high-gain regime
+      itself is rare: Eq. 29 holds within 5% below crossover for only
+      {{ (100 * s.eq29_holds_fraction_high_gain) | round(0) | int }}% of the pairs at the last weight (it needs
+      g<sub>zu</sub> and g<sub>yw</sub> minimum phase: actuator near the performance point, sensor near the
+      disturbance){% if s.eq29_regime_spearman is not none %}, and among those {{ s.eq29_regime_pairs }}
+      pairs the correlation is {{ s.eq29_regime_spearman | sci }}{% else %} ({{ s.eq29_regime_pairs }} pairs:
+      too few to correlate){% endif %}.
+      Robustness to {{ (100 * result(t, 'delta')) | round(1) }}% frequency errors is lost by
+      {{ s.robust_failures_per_weight | join(', ') }} of the {{ s.pairs }} pairs at the successive weights{% if
+      s.robust_failures_per_weight[-1] > 0.9 * s.pairs %}: high gain is nonrobust for almost every pair, whatever
+      its determinant{% endif %}. Every reading, per weight:</p>
+      <table>
+      <tr><th>&rho; = &theta;</th><th>reading</th><th>determinant measure</th><th>performance</th><th>pairs</th>
+      <th>Spearman</th><th>90% interval</th><th>pairs beating the smallest-determinant pair</th><th>Eq. 29 holds</th></tr>
+      {% for v in result(t, 'verdicts') %}
+      <tr><td class="num">{{ v.weight | sci }}</td><td>{{ v.reading }}</td><td>{{ v.determinant_measure }}</td>
+      <td>{{ v.performance }}</td><td class="num">{{ v.pairs }}</td><td class="num">{{ v.spearman | sci }}</td>
+      <td class="num">{% if v.ci_low is not none %}[{{ v.ci_low | sci }}, {{ v.ci_high | sci }}]{% else %}n/a{% endif %}</td>
+      <td class="num">{% if v.smallest_determinant_better_fraction is not none %}{{ (100 * v.smallest_determinant_better_fraction) | round(0) | int }}%{% else %}n/a{% endif %}</td>
+      <td class="num">{{ (100 * v.eq29_holds_fraction) | round(0) | int }}%</td></tr>
+      {% endfor %}
+      </table>
+    figures:
+      - id: selection_scatter
+        alt: "determinant against nominal and robust performance for every pair, one column per design weight"
+        caption: |
+          <b>Larger determinants do not mean worse pairs here, nominally or robustly.</b> Each point is one
+          actuator/sensor pair: its determinant size (band median of |det| / |g<sub>zw</sub>|) against the
+          nominal closed-loop peak (top) and the robust score (bottom), one column per design weight
+          (&rho; = &theta;); red: pairs for which Eq. 29 holds within 5% below crossover. Titles: Spearman rank
+          correlation with its 90% bootstrap interval over the pairs.
+        code: [workflow/scripts/selection_study.py, src/gncrepro/studies/selection.py,
+               src/gncrepro/figures/selection.py]
+      - id: selection_map
+        alt: "robust score and determinant over the actuator and sensor positions with the best pairs marked"
+        caption: |
+          <b>The best pairs by robust performance and the smallest-determinant pair are different pairs.</b>
+          Left: the robust score of the high-gain design over actuator (horizontal) and sensor (vertical)
+          positions; right: the determinant size. Squares: the best 10% by robust score; star: the pair the
+          determinant would pick.
+        code: [workflow/scripts/selection_study.py, src/gncrepro/studies/selection.py,
+               src/gncrepro/figures/selection.py]
   - id: tether
     title: "Kokubun, Anazawa & Fujii: real-time optimal control of a tethered subsatellite"
     paper: tether

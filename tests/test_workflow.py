@@ -36,6 +36,14 @@ def _planned_jobs(cwd) -> dict[str, int]:
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
 
 
+def _planned_jobs_with(cwd, *args) -> dict[str, int]:
+    out = _snakemake(cwd, "-n", *args).stdout
+    if "Nothing to be done" in out:
+        return {}
+    table = out.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
 def _edit_config(cwd, edit):
     path = cwd / "config" / "config.yaml"
     cfg = yaml.safe_load(path.read_text())
@@ -67,6 +75,14 @@ def project(root, tmp_path_factory):
         cfg["tether"]["orbits"] = 0.5
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
         cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
+        cfg["scale"].update(modes=[5, 10], check_modes=5)
+        cfg["selection"].update(
+            beam={"n_modes": 4, "zeta": 0.01, "disturbance": 0.6913, "performance": 0.4137},
+            actuators={"min": 0.1, "max": 0.9, "count": 4},
+            sensors={"min": 0.1, "max": 0.9, "count": 4},
+            weights=[1e-2, 1e-6],
+            bootstrap={"samples": 100, "seed": 1},
+        )
 
     _edit_config(dst, small)
     return dst
@@ -74,16 +90,18 @@ def project(root, tmp_path_factory):
 
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
-    assert jobs["model"] == 13
-    assert jobs["lqg_study"] == 2 and jobs["plot_lqg"] == 4
+    assert jobs["model"] == 12
     assert jobs["tether_run"] == 4 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
     assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
     assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
     assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
-    assert jobs["asymptote_study"] == 6 and jobs["plot_asymptotes"] == 6
+    # Sections III and IV: 6 + 1 studies, 6 + 3 figures (gncrepro.studies.registry)
+    assert jobs["study"] == 7 and jobs["plot_study"] == 9
+    assert jobs["selection_study"] == 1 and jobs["plot_selection"] == 2
     assert jobs["root_locus"] == 3 and jobs["riccati_check"] == 3
     assert jobs["pole_examples"] == 1 and jobs["pole_reach"] == 1 and jobs["pole_sweep"] == 1
     assert jobs["plot_pole_assignment"] == 2 and jobs["plot_pole_reach"] == 1
+    assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 2
     for rule in (
         "check",
         "report",
@@ -138,8 +156,8 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     # three_mode_dense feeds the multimode and Hankel studies of Section III
     assert _planned_jobs(project) == {
         "model": 1,
-        "asymptote_study": 2,
-        "plot_asymptotes": 2,
+        "study": 2,
+        "plot_study": 2,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -212,7 +230,7 @@ def test_module_edit_reruns_its_dependants(project):
         "plot_root_locus": 1,
         "plot_root_locus_rates": 1,
         "plot_riccati_check": 1,
-        "plot_asymptotes": 6,
+        "plot_study": 6,
         "report": 1,
         "all": 1,
     }
@@ -236,6 +254,11 @@ def test_bad_config_stops_before_any_job_and_keeps_results(project):
         ),
         (lambda c: c["root_locus"]["plants"].append("nope"), "root_locus.plants[3]"),
         (lambda c: c["riccati_check"].update(zeta=["abc"]), "riccati_check.zeta[0]"),
+        (
+            lambda c: c["plants"]["single_mode_mixed"].update(zeta=[float("nan")]),
+            "plants.single_mode_mixed.zeta[0] = nan: must be a finite number",
+        ),
+        (lambda c: c["tether"].update(N=20.0), "tether.N = 20.0: must be an integer"),
     ]
     good = (project / "config" / "config.yaml").read_text()
     try:
@@ -251,6 +274,52 @@ def test_bad_config_stops_before_any_job_and_keeps_results(project):
         (project / "config" / "config.yaml").write_text(good)
     assert (report.read_bytes(), report.stat().st_mtime_ns) == before
     assert [t.stat().st_mtime_ns for t in tables] == stamps
+
+
+def test_duplicate_key_is_refused_with_its_line(project):
+    path = project / "config" / "config.yaml"
+    good = path.read_text()
+    try:
+        path.write_text(good.replace("scale:\n", "scale:\n  kappa: 0.2\n", 1))
+        proc = _snakemake(project, "-n", check=False)
+        msg = proc.stdout + proc.stderr
+        assert proc.returncode != 0 and "duplicate key 'kappa'" in msg, msg
+        assert "config/config.yaml:" in msg and "Nothing was run" in msg
+    finally:
+        path.write_text(good)
+
+
+def test_nested_override_and_a_no_value_edit(project):
+    _snakemake(project)  # up to date first (a no-op after the earlier tests)
+    # 'tether={N: ...}' arrives as strings: typed and accepted (only the tether jobs rerun)
+    override = "tether={fixed_final_time: {N: [10, 20, 30]}}"
+    jobs = _planned_jobs_with(project, "--config", override)
+    assert jobs.get("tether_fixed_final_time") == 1 and "model" not in jobs, (
+        jobs,
+        _snakemake(project, "-n", "--config", override).stdout[-3000:],
+    )
+    # key order and 1 for 1.0 change no value: nothing reruns
+    path = project / "config" / "config.yaml"
+    good = path.read_text()
+    try:
+        cfg = yaml.safe_load(good)
+        cfg["plants"]["single_mode_mixed"]["omega"] = [1]
+        cfg["scale"] = dict(reversed(list(cfg["scale"].items())))
+        path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+        assert _planned_jobs(project) == {}
+    finally:
+        path.write_text(good)
+
+
+def test_deleted_figure_and_table_are_rebuilt(project):
+    fig = project / "results" / "figures" / "lqg_bode.svg"
+    table = project / "results" / "tables" / "tether" / "physics.json"
+    fig.unlink()
+    table.unlink()
+    jobs = _planned_jobs(project)
+    assert jobs.get("plot_study") == 1 and jobs.get("tether_physics") == 1, jobs
+    _snakemake(project)
+    assert fig.is_file() and table.is_file()
 
 
 def test_lint_is_clean(project):

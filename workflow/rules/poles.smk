@@ -93,3 +93,6 @@ rule plot_pole_reach:
         "results/benchmarks/plot_pole_reach.tsv"
     script:
         "../scripts/plot_pole_reach.py"
+
+
+TARGETS += [f"results/tables/pole_assignment/{t}.json" for t in ("examples", "reach", "sweep")]

@@ -6,10 +6,12 @@ FIGURES = {
     "root_locus_rates": "results/figures/root_locus_rates.svg",
     **{f"pole_assignment_{f}": f"results/figures/pole_assignment_{f}.svg" for f in PA_FIGURES},
     **{
-        f"asymptotes_{s}": f"results/figures/asymptotes_{s}.svg"
-        for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
+        f"{area}_{f}": f"results/figures/{area}_{f}.svg"
+        for area in STUDY_AREAS
+        for f in registry.figures(area)
     },
-    **{f"lqg_{f}": f"results/figures/lqg_{f}.svg" for f in LQG_FIGURES},
+    **{f"scale_{f}": f"results/figures/scale_{f}.svg" for f in SC_FIGURES},
+    **{f"selection_{f}": f"results/figures/selection_{f}.svg" for f in SEL_FIGURES},
     "tether_runs": "results/figures/tether_runs.svg",
     "tether_feedback": "results/figures/tether_feedback.svg",
     "tether_sensitivity": "results/figures/tether_sensitivity.svg",
@@ -45,6 +47,7 @@ rule report:
         models=expand("results/models/{plant}.json", plant=PLANTS),
         figures=list(FIGURES.values()),
         tables=claim_inputs(load_claims(CLAIMS_FILE)),
+        timings=expand("results/timings/scale/{family}.json", family=SC_FAMILIES),
         code=code("build_report.py"),
     output:
         "report/index.html",
@@ -61,3 +64,6 @@ rule report:
         "results/benchmarks/report.tsv"
     script:
         "../scripts/build_report.py"
+
+
+TARGETS += list(FIGURES.values())

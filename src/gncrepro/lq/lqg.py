@@ -14,6 +14,7 @@ in a Python loop over frequencies.
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg as sla
 
 from gncrepro.lq.riccati import kalman, lqr
 from gncrepro.models.modal import ModalModel
@@ -27,6 +28,11 @@ __all__ = [
     "low_gain_asymptote",
     "high_gain_asymptote",
     "closed_loop_performance",
+    "siso_response",
+    "high_gain_asymptote_from_responses",
+    "closed_loop_state_space",
+    "closed_loop_response",
+    "eq30_rounding_bound",
     "determinant",
 ]
 
@@ -76,6 +82,43 @@ def plant_responses(model: ModalModel, omega) -> dict:
     zw, zu = (model.Cz[:1] @ X)[:, 0, 0], (model.Cz[:1] @ X)[:, 0, 1]
     yw, yu = (model.Cy[:1] @ X)[:, 0, 0], (model.Cy[:1] @ X)[:, 0, 1]
     return {"g_zw": zw, "g_zu": zu, "g_yw": yw, "g_yu": yu}
+
+
+def siso_response(A, b, c, omega) -> np.ndarray:
+    """``c (j w I - A)^-1 b`` on the grid by one complex Schur decomposition of ``A`` and a
+    back substitution vectorised over the frequencies, shape (nw,).
+
+    ``A = Z T Z^H`` (``T`` upper triangular): ``(jwI - T) y = Z^H b`` is solved row by row for
+    all ``w`` at once, ``O(n^3 + n^2 nw)`` instead of one ``O(n^3)`` solve per frequency.
+    Backward stable like the solves it replaces (a triangular solve with the same matrix).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+    b : array_like, shape (n,) or (n, 1)
+    c : array_like, shape (n,) or (1, n)
+    omega : array_like, shape (nw,)
+    """
+    T, Z = sla.schur(np.asarray(A, dtype=float), output="complex")
+    rhs = Z.conj().T @ np.ravel(b)
+    cz = np.ravel(c) @ Z
+    s = 1j * np.asarray(omega, dtype=float)
+    n = T.shape[0]
+    y = np.zeros((n, s.size), dtype=complex)
+    for k in range(n - 1, -1, -1):
+        y[k] = (rhs[k] + T[k, k + 1 :] @ y[k + 1 :]) / (s - T[k, k])
+    return cz @ y
+
+
+def high_gain_asymptote_from_responses(g: dict, czbu: float, cybw: float, rho, theta):
+    """Eq. 29 (:func:`high_gain_asymptote`) from given responses ``g`` (arrays (nw,)) and the
+    signs' sources ``Cz Bu`` and ``Cy Bw`` (both nonzero: relative degree one)."""
+    if czbu == 0 or cybw == 0:
+        raise ValueError("Eq. 29 needs Cz Bu != 0 and Cy Bw != 0 (relative degree one)")
+    det = g["g_zu"] * g["g_yw"] - g["g_yu"] * g["g_zw"]
+    return g["g_zw"] / (
+        np.sign(czbu) * np.sqrt(rho) * g["g_yw"] + np.sign(cybw) * np.sqrt(theta) * g["g_zu"] + det
+    )
 
 
 def compensator_response(model: ModalModel, F, H, omega) -> np.ndarray:
@@ -143,15 +186,71 @@ def high_gain_asymptote(model: ModalModel, rho: float, theta: float, omega) -> n
     if czbu == 0 or cybw == 0:
         raise ValueError("Eq. 29 needs Cz Bu != 0 and Cy Bw != 0 (relative degree one)")
     g = plant_responses(model, omega)
-    det = g["g_zu"] * g["g_yw"] - g["g_yu"] * g["g_zw"]
-    return g["g_zw"] / (
-        np.sign(czbu) * np.sqrt(rho) * g["g_yw"] + np.sign(cybw) * np.sqrt(theta) * g["g_zu"] + det
-    )
+    return high_gain_asymptote_from_responses(g, czbu, cybw, rho, theta)
 
 
 def determinant(g: dict) -> np.ndarray:
     """``g_zw g_yu - g_zu g_yw``: the determinant of the transfer matrix of seed Eq. 2."""
     return g["g_zw"] * g["g_yu"] - g["g_zu"] * g["g_yw"]
+
+
+def closed_loop_state_space(model: ModalModel, F, H):
+    """The LQG closed loop of plant and compensator (u = -K(s) y, seed Eq. 18) in state space.
+
+    States ``[x; x_hat]``; from the disturbance ``w`` (first column of ``Bw``) to the
+    performance ``z`` (first row of ``Cz``).
+
+    Returns
+    -------
+    Acl : ndarray, shape (2n, 2n)
+        ``[[A, -Bu F], [H Cy, A - Bu F - H Cy]]``.
+    Bcl : ndarray, shape (2n, 1)
+    Ccl : ndarray, shape (1, 2n)
+    """
+    n = model.n_states
+    Ak = model.A - model.Bu @ F - H @ model.Cy
+    Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
+    Bcl = np.vstack([model.Bw[:, :1], np.zeros((n, 1))])
+    Ccl = np.hstack([model.Cz[:1], np.zeros((1, n))])
+    return Acl, Bcl, Ccl
+
+
+def closed_loop_response(model: ModalModel, F, H, omega) -> np.ndarray:
+    """``Ccl (j w I - Acl)^-1 Bcl`` of :func:`closed_loop_state_space` on ``omega``, shape (nw,).
+
+    The independent check of Eq. 30 (:func:`closed_loop_performance`).
+    """
+    Acl, Bcl, Ccl = closed_loop_state_space(model, F, H)
+    return (Ccl[None] @ _resolvent_times(Acl, Bcl, omega))[:, 0, 0]
+
+
+def _resolvent_condition(A, omega) -> np.ndarray:
+    """2-norm condition number of ``j w I - A`` on the grid, shape (nw,)."""
+    n = A.shape[0]
+    S = 1j * np.asarray(omega, dtype=float)[:, None, None] * np.eye(n)[None] - A[None]
+    return np.linalg.cond(S)
+
+
+def eq30_rounding_bound(model: ModalModel, F, H, omega, g: dict, K) -> np.ndarray:
+    """First-order bound, in units of ``eps``, on the relative difference between Eq. 30 and
+    :func:`closed_loop_response` that rounding alone can cause, shape (nw,).
+
+    Eq. 30's numerator ``g_zw + det K`` and denominator ``1 + g_yu K`` lose
+    ``(|a| + |b|) / |a + b|`` digits to cancellation; its ingredients come from solves with
+    ``j w I - A`` (plant) and ``j w I - A_K`` (compensator), the state-space side from one with
+    ``j w I - A_cl``, each accurate to its condition number times ``eps``::
+
+        bound = cancel (1 + cond(jwI - A) + cond(jwI - A_K)) + cond(jwI - A_cl).
+    """
+    det = determinant(g)
+    num, den = g["g_zw"] + det * K, 1 + g["g_yu"] * K
+    cancel = (np.abs(g["g_zw"]) + np.abs(det * K)) / np.abs(num) + (
+        1 + np.abs(g["g_yu"] * K)
+    ) / np.abs(den)
+    Ak = model.A - model.Bu @ F - H @ model.Cy
+    Acl, _, _ = closed_loop_state_space(model, F, H)
+    cond = 1 + _resolvent_condition(model.A, omega) + _resolvent_condition(Ak, omega)
+    return cancel * cond + _resolvent_condition(Acl, omega)
 
 
 def closed_loop_performance(g: dict, K) -> np.ndarray:

@@ -9,13 +9,19 @@ from __future__ import annotations
 
 import numpy as np
 
+from gncrepro.linsys import fit_slope, log_sweep, no_rhp_zero, rel_error, siso_zeros
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import single_mode
 from gncrepro.lq.riccati import RiccatiError, kalman, lqr
 from gncrepro.models.modal import ModalModel
-from gncrepro.studies.root_locus import fit_slope
 
 __all__ = [
+    "run_expensive",
+    "run_readings",
+    "run_multimode",
+    "run_hankel",
+    "run_cheap",
+    "run_low_noise",
     "expensive_gain_sweep",
     "damping_readings",
     "multimode_study",
@@ -38,29 +44,9 @@ def _single(model: ModalModel):
     )
 
 
-def _asymptotic_gains(w, z, b, cq, cd, rho):
-    """Eq. 11, Eq. 14 and the uniform approximation for one mode, vectorised over rho.
-
-    Returns arrays of shape (len(rho), 2): [K_q, K_qdot] (u = -K x).
-    """
-    s = cq**2 / w**2 + cd**2
-    rho = np.asarray(rho, dtype=float)
-    beta = b**2 / rho
-    k11 = np.stack([np.zeros_like(rho), np.sign(b) * np.sqrt(s / rho)], axis=-1)
-    if z > 0:
-        k14 = np.stack([np.zeros_like(rho), b * s / (4 * z * w * rho)], axis=-1)
-    else:
-        k14 = np.full((rho.size, 2), np.nan)
-    vel = beta * s / (np.sqrt((2 * z * w) ** 2 + beta * s) + 2 * z * w) / b
-    ku = np.stack([b * cq**2 / (2 * w**2 * rho), vel], axis=-1)
-    return k11, k14, ku
-
-
 def _errors(K, Kref):
     """Gain-vector relative error and velocity-gain relative error, shape (len,)."""
-    vec = np.linalg.norm(K - Kref, axis=-1) / np.linalg.norm(Kref, axis=-1)
-    vel = np.abs(K[..., 1] - Kref[..., 1]) / np.abs(Kref[..., 1])
-    return vec, vel
+    return rel_error(K, Kref, axis=-1), rel_error(K[..., 1], Kref[..., 1], axis=())
 
 
 def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
@@ -79,51 +65,14 @@ def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
     zetas = np.asarray(zetas, dtype=float)
     rhos = np.asarray(rhos, dtype=float)
     shape = (zetas.size, rhos.size)
-    out = {
-        k: np.full(shape, np.nan)
-        for k in (
-            "kappa",
-            "zeta_cl",
-            "err_eq11_vec",
-            "err_eq11_vel",
-            "err_eq14_vec",
-            "err_eq14_vel",
-            "err_uniform_vec",
-            "err_uniform_vel",
-        )
-    }
-    cross = []
-    pos_ratio = []
-    hsv_err = []
+    out = {k: np.full(shape, np.nan) for k in _SWEEP_KEYS}
+    cross, pos_ratio, hsv_err = [], [], []
     for i, z in enumerate(zetas):
-        K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-        a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
-        out["zeta_cl"][i] = a1 / (2 * np.sqrt(a0))
-        s = cq**2 / w**2 + cd**2
-        with np.errstate(divide="ignore"):
-            out["kappa"][i] = abs(b) * np.sqrt(s) / (2 * z * w * np.sqrt(rhos))
-        k11, k14, ku = _asymptotic_gains(w, z, b, cq, cd, rhos)
-        out["err_eq11_vec"][i], out["err_eq11_vel"][i] = _errors(k11, K)
-        out["err_uniform_vec"][i], out["err_uniform_vel"][i] = _errors(ku, K)
-        if z > 0:
-            out["err_eq14_vec"][i], out["err_eq14_vel"][i] = _errors(k14, K)
-            d = np.log(out["err_eq11_vel"][i]) - np.log(out["err_eq14_vel"][i])
-            j = np.nonzero(np.diff(np.sign(d)))[0]
-            if j.size:  # interpolate the sign change in log(kappa)
-                lk = np.log(out["kappa"][i][j[0] : j[0] + 2])
-                dd = d[j[0] : j[0] + 2]
-                cross.append(float(np.exp(lk[0] - dd[0] * (lk[1] - lk[0]) / (dd[1] - dd[0]))))
-            else:
-                cross.append(None)
-        else:
-            cross.append(None)
+        K = _sweep_row(out, i, (w, z, b, cq, cd), rhos)
+        cross.append(_crossover_kappa(out, i) if z > 0 else None)
         pos_ratio.append(float(abs(K[-1, 0]) / (abs(K[-1, 1]) * w)))
         if z > 0:  # Hankel singular values: Lyapunov solves vs the closed-form gramians
-            mz = model.with_damping(z)
-            Wc = np.diag([b**2 / (4 * z * w**3), b**2 / (4 * z * w)])
-            Wo = asy.gramian_single_mode_exact(w, z, cq, cd)
-            cf = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Wc @ Wo))))[::-1]
-            hsv_err.append(float(np.max(np.abs(asy.hankel_singular_values(mz) - cf) / cf)))
+            hsv_err.append(_hsv_closed_form_error(model, w, z, b, cq, cd))
     out.update(
         {
             "plant": model.name,
@@ -136,41 +85,88 @@ def expensive_gain_sweep(model: ModalModel, zetas, rhos) -> dict:
             ],
         }
     )
-    # Regime checks: where each asymptote must hold.
+    out["summary"] = _sweep_summary(out, (w, b, cq, cd), zetas, rhos, cross, pos_ratio, hsv_err)
+    return out
+
+
+_SWEEP_KEYS = (
+    "kappa",
+    "zeta_cl",
+    "err_eq11_vec",
+    "err_eq11_vel",
+    "err_eq14_vec",
+    "err_eq14_vel",
+    "err_uniform_vec",
+    "err_uniform_vel",
+)
+
+
+def _sweep_row(out: dict, i: int, mode: tuple, rhos) -> np.ndarray:
+    """Fill row ``i`` (one damping) of the sweep's arrays; return the exact gains (nr, 2)."""
+    w, z, b, cq, cd = mode
+    K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
+    a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
+    out["zeta_cl"][i] = a1 / (2 * np.sqrt(a0))
+    s = cq**2 / w**2 + cd**2
+    with np.errstate(divide="ignore"):
+        out["kappa"][i] = abs(b) * np.sqrt(s) / (2 * z * w * np.sqrt(rhos))
+    k11, k14, ku = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
+    out["err_eq11_vec"][i], out["err_eq11_vel"][i] = _errors(k11, K)
+    out["err_uniform_vec"][i], out["err_uniform_vel"][i] = _errors(ku, K)
+    if z > 0:
+        out["err_eq14_vec"][i], out["err_eq14_vel"][i] = _errors(k14, K)
+    return K
+
+
+def _crossover_kappa(out: dict, i: int) -> float | None:
+    """Where the Eq. 11 and Eq. 14 velocity-gain errors of row ``i`` are equal (interpolated
+    in log kappa), or ``None`` if they never cross."""
+    d = np.log(out["err_eq11_vel"][i]) - np.log(out["err_eq14_vel"][i])
+    j = np.nonzero(np.diff(np.sign(d)))[0]
+    if not j.size:
+        return None
+    lk = np.log(out["kappa"][i][j[0] : j[0] + 2])
+    dd = d[j[0] : j[0] + 2]
+    return float(np.exp(lk[0] - dd[0] * (lk[1] - lk[0]) / (dd[1] - dd[0])))
+
+
+def _hsv_closed_form_error(model: ModalModel, w, z, b, cq, cd) -> float:
+    mz = model.with_damping(z)
+    Wc = np.diag([b**2 / (4 * z * w**3), b**2 / (4 * z * w)])
+    Wo = asy.gramian_single_mode_exact(w, z, cq, cd)
+    cf = np.sort(np.sqrt(np.abs(np.linalg.eigvals(Wc @ Wo))))[::-1]
+    return float(np.max(np.abs(asy.hankel_singular_values(mz) - cf) / cf))
+
+
+def _sweep_summary(out, mode, zetas, rhos, cross, pos_ratio, hsv_err) -> dict:
+    """Regime checks: where each asymptote must hold, and the crossover's spread."""
+    w, b, cq, cd = mode
+    shape = (zetas.size, rhos.size)
     kap = out["kappa"]
     exp_ok = (b**2 / rhos * (cq**2 / w**2 + cd**2) <= 1e-4 * w**2)[None, :] & np.ones(shape, bool)
     m14 = exp_ok & (kap <= 0.1) & (zetas[:, None] > 0)
     m11 = exp_ok & (zetas[:, None] == 0)
-    out["summary"] = {
-        "max_eq14_vel_error_kappa_le_0p1": float(
-            np.nanmax(np.where(m14, out["err_eq14_vel"], np.nan))
-        )
-        if m14.any()
-        else None,
-        "max_eq11_error_undamped_expensive": float(
-            np.nanmax(np.where(m11, out["err_eq11_vec"], np.nan))
-        )
-        if m11.any()
-        else None,
+    found = [c for c in cross if c is not None]
+    predicted = out["position_gain_ratio_predicted"]
+    return {
+        "max_eq14_vel_error_kappa_le_0p1": _masked_max(out["err_eq14_vel"], m14),
+        "max_eq11_error_undamped_expensive": _masked_max(out["err_eq11_vec"], m11),
         "max_uniform_error_expensive": float(
             np.nanmax(np.where(exp_ok, out["err_uniform_vec"], np.nan))
         ),
-        "crossover_kappa_spread": _spread([c for c in cross if c is not None]),
+        "crossover_kappa_spread": _spread(found),
         "max_hsv_closed_form_error": float(max(hsv_err)) if hsv_err else None,
-        "crossover_kappa_mean": float(np.mean([c for c in cross if c is not None]))
-        if any(c is not None for c in cross)
-        else None,
+        "crossover_kappa_mean": float(np.mean(found)) if found else None,
         "max_position_gain_ratio_error": float(
-            max(
-                abs(r - p) / p
-                for r, p in zip(pos_ratio, out["position_gain_ratio_predicted"], strict=True)
-                if p > 0
-            )
-            if any(p > 0 for p in out["position_gain_ratio_predicted"])
+            max(abs(r - p) / p for r, p in zip(pos_ratio, predicted, strict=True) if p > 0)
+            if any(p > 0 for p in predicted)
             else 0.0
         ),
     }
-    return out
+
+
+def _masked_max(values, mask) -> float | None:
+    return float(np.nanmax(np.where(mask, values, np.nan))) if mask.any() else None
 
 
 def _spread(vals):
@@ -220,86 +216,95 @@ def damping_readings(models: list[ModalModel], rhos, zeta_grid, zeta_light: floa
         "rho": rhos[::-1],
     }
     for err in ("vel", "vec"):
-        # --- closed-loop damping -----------------------------------------------------------
-        a_rng, b_rng = [], []
-        for m in models:
-            w, b, cq, cd = _single(m)
-            for z, store in ((0.0, a_rng), (zeta_light, b_rng)):
-                K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-                a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
-                zcl = a1 / (2 * np.sqrt(a0))
-                k11, k14, _ = _asymptotic_gains(w, z, b, cq, cd, rhos)
-                e = _errors(k11 if z == 0 else k14, K)[0 if err == "vec" else 1]
-                hi = _range_below(zcl, e)
-                store.append({"plant": m.name, "lo": float(zcl[0]), "hi": hi})
-        res["A"][f"closed_loop_{err}"] = {
-            "ranges": a_rng,
-            "hi_min": _min_or_none([r["hi"] for r in a_rng]),
-        }
-        res["B"][f"closed_loop_{err}"] = {
-            "ranges": b_rng,
-            "hi_max": _max_or_none([r["hi"] for r in b_rng]),
-            "hi_min": _min_or_none([r["hi"] for r in b_rng]),
-        }
-        # --- open-loop damping at fixed rho ------------------------------------------------
-        a_best, b_best = [], []
-        for m in models:
-            w, b, cq, cd = _single(m)
-            e11 = np.zeros((rhos.size, zeta_grid.size))
-            e14 = np.zeros((rhos.size, zeta_grid.size))
-            for j, z in enumerate(zeta_grid):
-                K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-                k11, k14, _ = _asymptotic_gains(w, z, b, cq, cd, rhos)
-                e11[:, j] = _errors(k11, K)[0 if err == "vec" else 1]
-                e14[:, j] = _errors(k14, K)[0 if err == "vec" else 1] if z > 0 else np.inf
-            # A: the widest damping range [0, hi] with Eq. 11 accurate, over rho
-            his = [_range_below(zeta_grid, e11[r]) for r in range(rhos.size)]
-            hi_a = _max_or_none(his)
-            a_best.append(
-                {
-                    "plant": m.name,
-                    "hi": hi_a,
-                    "rho": float(
-                        rhos[int(np.nanargmax([h if h is not None else -1 for h in his]))]
-                    ),
-                }
-            )
-            # B: at the rho where Eq. 14 first becomes accurate at zeta_light (scanning rho
-            # upward), the window of open-loop damping around zeta_light with error < 5%.
-            jl = int(np.argmin(np.abs(zeta_grid - zeta_light)))
-            ok = e14[::-1, jl] < THRESHOLD  # rho ascending
-            if ok.any():
-                r = rhos.size - 1 - int(np.argmax(ok))
-                good = e14[r] < THRESHOLD
-                lo_idx, hi_idx = jl, jl
-                while lo_idx > 0 and good[lo_idx - 1]:
-                    lo_idx -= 1
-                while hi_idx < zeta_grid.size - 1 and good[hi_idx + 1]:
-                    hi_idx += 1
-                b_best.append(
-                    {
-                        "plant": m.name,
-                        "rho": float(rhos[r]),
-                        "lo": float(zeta_grid[lo_idx]),
-                        "hi": float(zeta_grid[hi_idx]),
-                        "open_ended": bool(hi_idx == zeta_grid.size - 1),
-                    }
-                )
-            else:
-                b_best.append(
-                    {"plant": m.name, "rho": None, "lo": None, "hi": None, "open_ended": None}
-                )
-        res["A"][f"open_loop_{err}"] = {
-            "ranges": a_best,
-            "hi_min": _min_or_none([r["hi"] for r in a_best]),
-        }
-        res["B"][f"open_loop_{err}"] = {
-            "ranges": b_best,
-            "hi_max": _max_or_none([r["hi"] for r in b_best if not r["open_ended"]]),
-            "hi_min": _min_or_none([r["hi"] for r in b_best]),
-            "any_open_ended": any(bool(r["open_ended"]) for r in b_best),
-        }
+        a_cl, b_cl = _closed_loop_readings(models, rhos, zeta_light, err)
+        res["A"][f"closed_loop_{err}"] = a_cl
+        res["B"][f"closed_loop_{err}"] = b_cl
+        a_ol, b_ol = _open_loop_readings(models, rhos, zeta_grid, zeta_light, err)
+        res["A"][f"open_loop_{err}"] = a_ol
+        res["B"][f"open_loop_{err}"] = b_ol
     return res
+
+
+def _reading_error(err: str, K, Kref):
+    """The relative error of one reading: ``vec`` (gain vector) or ``vel`` (velocity gain)."""
+    return _errors(K, Kref)[0 if err == "vec" else 1]
+
+
+def _closed_loop_readings(models, rhos, zeta_light, err):
+    """Closed-loop damping as rho decreases, plant damping 0 (A) and ``zeta_light`` (B)."""
+    a_rng, b_rng = [], []
+    for m in models:
+        w, b, cq, cd = _single(m)
+        for z, store in ((0.0, a_rng), (zeta_light, b_rng)):
+            K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
+            a0, a1, _, _ = single_mode.closed_loop_coefficients(w, z, b, cq, cd, rhos)
+            zcl = a1 / (2 * np.sqrt(a0))
+            k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
+            e = _reading_error(err, k11 if z == 0 else k14, K)
+            hi = _range_below(zcl, e)
+            store.append({"plant": m.name, "lo": float(zcl[0]), "hi": hi})
+    a = {"ranges": a_rng, "hi_min": _min_or_none([r["hi"] for r in a_rng])}
+    b = {
+        "ranges": b_rng,
+        "hi_max": _max_or_none([r["hi"] for r in b_rng]),
+        "hi_min": _min_or_none([r["hi"] for r in b_rng]),
+    }
+    return a, b
+
+
+def _open_loop_readings(models, rhos, zeta_grid, zeta_light, err):
+    """Open-loop (plant) damping varied at fixed rho: A's widest accurate range of Eq. 11 over
+    rho, B's window of Eq. 14 around ``zeta_light`` where it first becomes accurate."""
+    a_best, b_best = [], []
+    for m in models:
+        w, b, cq, cd = _single(m)
+        e11 = np.zeros((rhos.size, zeta_grid.size))
+        e14 = np.zeros((rhos.size, zeta_grid.size))
+        for j, z in enumerate(zeta_grid):
+            K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
+            k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
+            e11[:, j] = _reading_error(err, k11, K)
+            e14[:, j] = _reading_error(err, k14, K) if z > 0 else np.inf
+        # A: the widest damping range [0, hi] with Eq. 11 accurate, over rho
+        his = [_range_below(zeta_grid, e11[r]) for r in range(rhos.size)]
+        a_best.append(
+            {
+                "plant": m.name,
+                "hi": _max_or_none(his),
+                "rho": float(rhos[int(np.nanargmax([h if h is not None else -1 for h in his]))]),
+            }
+        )
+        b_best.append({"plant": m.name, **_eq14_window(e14, rhos, zeta_grid, zeta_light)})
+    a = {"ranges": a_best, "hi_min": _min_or_none([r["hi"] for r in a_best])}
+    b = {
+        "ranges": b_best,
+        "hi_max": _max_or_none([r["hi"] for r in b_best if not r["open_ended"]]),
+        "hi_min": _min_or_none([r["hi"] for r in b_best]),
+        "any_open_ended": any(bool(r["open_ended"]) for r in b_best),
+    }
+    return a, b
+
+
+def _eq14_window(e14, rhos, zeta_grid, zeta_light) -> dict:
+    """At the rho where Eq. 14 first becomes accurate at ``zeta_light`` (scanning rho upward),
+    the window of open-loop damping around ``zeta_light`` with error < 5%."""
+    jl = int(np.argmin(np.abs(zeta_grid - zeta_light)))
+    ok = e14[::-1, jl] < THRESHOLD  # rho ascending
+    if not ok.any():
+        return {"rho": None, "lo": None, "hi": None, "open_ended": None}
+    r = rhos.size - 1 - int(np.argmax(ok))
+    good = e14[r] < THRESHOLD
+    lo_idx, hi_idx = jl, jl
+    while lo_idx > 0 and good[lo_idx - 1]:
+        lo_idx -= 1
+    while hi_idx < zeta_grid.size - 1 and good[hi_idx + 1]:
+        hi_idx += 1
+    return {
+        "rho": float(rhos[r]),
+        "lo": float(zeta_grid[lo_idx]),
+        "hi": float(zeta_grid[hi_idx]),
+        "open_ended": bool(hi_idx == zeta_grid.size - 1),
+    }
 
 
 def _min_or_none(v):
@@ -389,10 +394,8 @@ def hankel_study(model: ModalModel, rhos, factor: float = 2.0) -> dict:
     eq15 = asy.hankel_singular_values_asymptotic(model)
     # pair the exact values (two per lightly damped mode) with the modes by sorted order
     order15 = np.argsort(eq15)[::-1]
-    pair_mean = np.zeros(model.n_modes)
-    for k, i in enumerate(order15):
-        pair_mean[i] = 0.5 * (exact[2 * k] + exact[2 * k + 1])
-    rel = np.abs(eq15 - pair_mean) / pair_mean
+    pair_mean = asy.pair_hankel_values(exact, eq15)
+    rel = rel_error(eq15, pair_mean, axis=())
     rhos = np.sort(np.asarray(rhos, dtype=float))[::-1]
     Q = model.Cz.T @ model.Cz
     ol = np.array(
@@ -502,27 +505,6 @@ def cheap_control_study(model: ModalModel, rhos) -> dict:
     return out
 
 
-def siso_zeros(A, B, C):
-    """Finite zeros of ``C (sI - A)^-1 B`` for one input and one output (empty otherwise)."""
-    if B.shape[1] != 1 or C.shape[0] != 1:
-        return np.zeros(0, dtype=complex)
-    import warnings
-
-    from scipy.signal import BadCoefficients, ss2zpk
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", BadCoefficients)
-        z, _, _ = ss2zpk(A, B, C, np.zeros((1, 1)))
-    return np.asarray(z, dtype=complex)
-
-
-def no_rhp_zero(zeros) -> bool:
-    """No zero in the open right half-plane (relative tolerance for rounding; s = 0 allowed)."""
-    z = np.asarray(zeros, dtype=complex)
-    scale = max(1.0, float(np.max(np.abs(z)))) if z.size else 1.0
-    return bool(np.all(z.real <= 1e-9 * scale))
-
-
 def low_noise_study(model: ModalModel, thetas) -> dict:
     """Study 6: sqrt(theta) H vs +-Bw (Eq. 17) as theta -> 0, and the fitted rate of ||H||.
 
@@ -597,8 +579,6 @@ def low_noise_study(model: ModalModel, thetas) -> dict:
 
 
 def _sweep_grid(r: dict) -> np.ndarray:
-    from gncrepro.studies.root_locus import log_sweep
-
     return log_sweep(r["min"], r["max"], r["points_per_decade"])
 
 
@@ -607,107 +587,81 @@ def _agg(tables: dict, key: str, fn=max):
     return float(fn(vals)) if vals else None
 
 
-def run_study(name: str, models: dict[str, ModalModel], cfg: dict) -> dict:
-    """Run one Section III study for the configured plants (the workflow's entry point).
+def _plants(models, names):
+    return {p: models[p] for p in names}
 
-    Parameters
-    ----------
-    name : {"expensive", "readings", "multimode", "hankel", "cheap", "low_noise"}
-    models : dict
-        Plant name -> model, for the plants the study lists.
-    cfg : dict
-        The config's ``asymptotes`` section.
 
-    Returns
-    -------
-    dict
-        ``plants`` (name -> table) and ``summary`` (maxima/minima over plants, read by the
-        claims ledger).
-    """
-    if name == "expensive":
-        rh = _sweep_grid(cfg["rho"])
-        tabs = {
-            p: expensive_gain_sweep(models[p], cfg["zeta"], rh) for p in cfg["single_mode_plants"]
-        }
-        keys = list(next(iter(tabs.values()))["summary"])
-        summ = {k: _agg({p: t["summary"] for p, t in tabs.items()}, k) for k in keys}
-        summ["crossover_kappa_min"] = _agg(
-            {p: t["summary"] for p, t in tabs.items()}, "crossover_kappa_mean", min
-        )
-        return {"plants": tabs, "summary": summ}
-    if name == "readings":
-        zg = np.linspace(0.0, cfg["readings_zeta_max"], cfg["readings_zeta_points"])
-        res = damping_readings(
-            [models[p] for p in cfg["single_mode_plants"]],
-            _sweep_grid(cfg["readings_rho"]),
-            zg,
-            cfg["zeta_light"],
-        )
-        return {"plants": {}, "readings": res, "summary": {}}
-    if name == "multimode":
-        rh = _sweep_grid(cfg["multimode_rho"])
-        tabs = {p: multimode_study(models[p], rh) for p in cfg["multimode_plants"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                p: {
-                    k: tabs[p][k]
-                    for k in (
-                        "max_offdiag_ratio",
-                        "max_diag_block_error",
-                        "eq14_velocity_error_at_rho_max",
-                    )
-                }
-                for p in tabs
-            },
-        }
-    if name == "hankel":
-        rh = _sweep_grid(cfg["hankel_rho"])
-        tabs = {p: hankel_study(models[p], rh) for p in cfg["hankel_plants"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                p: {
-                    "max_hsv_rel_error": tabs[p]["max_hsv_rel_error"],
-                    "order_agrees": tabs[p]["order_agrees"],
-                }
-                for p in tabs
-            },
-        }
-    if name == "cheap":
-        rh = _sweep_grid(cfg["cheap_rho"])
-        tabs = {p: cheap_control_study(models[p], rh) for p in cfg["cheap_plants"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                "max_slope_error": _agg(tabs, "max_slope_error"),
-                "max_eq16_error_at_rho_min_minimum_phase": _agg(
-                    {p: t for p, t in tabs.items() if not t["nonminimum_phase"]},
-                    "eq16_error_at_rho_min",
-                ),
-                "eq16_error_at_rho_min_nonminimum_phase": _agg(
-                    {p: t for p, t in tabs.items() if t["nonminimum_phase"]},
-                    "eq16_error_at_rho_min",
-                ),
-                "P_limit_error_at_rho_min": _agg(tabs, "P_limit_error_at_rho_min"),
-            },
-        }
-    if name == "low_noise":
-        th = _sweep_grid(cfg["theta"])
-        tabs = {p: low_noise_study(models[p], th) for p in cfg["low_noise_plants"]}
-        mp = {p: t for p, t in tabs.items() if t["minimum_phase"]}
-        return {
-            "plants": tabs,
-            "summary": {
-                "max_slope_error_minimum_phase": _agg(mp, "slope_error"),
-                "nonminimum_phase_plants": sorted(p for p in tabs if p not in mp),
-                "max_eq17_error_at_theta_min": _agg(tabs, "eq17_error_at_theta_min"),
-                "relative_degree_one_plants": sorted(
-                    p for p, t in tabs.items() if t["relative_degree_one"]
-                ),
-            },
-        }
-    raise ValueError(
-        f"unknown study {name!r} (allowed: expensive, readings, multimode, "
-        "hankel, cheap, low_noise)"
+def run_expensive(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 1 for every single-mode plant; ``summary``: maxima over plants (the claims')."""
+    rh = _sweep_grid(cfg["rho"])
+    tabs = {
+        p: expensive_gain_sweep(m, cfg["zeta"], rh)
+        for p, m in _plants(models, cfg["single_mode_plants"]).items()
+    }
+    summaries = {p: t["summary"] for p, t in tabs.items()}
+    summ = {k: _agg(summaries, k) for k in next(iter(summaries.values()))}
+    summ["crossover_kappa_min"] = _agg(summaries, "crossover_kappa_mean", min)
+    return {"plants": tabs, "summary": summ}
+
+
+def run_readings(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 2 (the readings of the seed's damping statements)."""
+    zg = np.linspace(0.0, cfg["readings_zeta_max"], cfg["readings_zeta_points"])
+    res = damping_readings(
+        [models[p] for p in cfg["single_mode_plants"]],
+        _sweep_grid(cfg["readings_rho"]),
+        zg,
+        cfg["zeta_light"],
     )
+    return {"plants": {}, "readings": res, "summary": {}}
+
+
+def run_multimode(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 3 for every multi-mode plant."""
+    rh = _sweep_grid(cfg["multimode_rho"])
+    tabs = {p: multimode_study(m, rh) for p, m in _plants(models, cfg["multimode_plants"]).items()}
+    keys = ("max_offdiag_ratio", "max_diag_block_error", "eq14_velocity_error_at_rho_max")
+    return {"plants": tabs, "summary": {p: {k: t[k] for k in keys} for p, t in tabs.items()}}
+
+
+def run_hankel(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 4 for every Hankel plant."""
+    rh = _sweep_grid(cfg["hankel_rho"])
+    tabs = {p: hankel_study(m, rh) for p, m in _plants(models, cfg["hankel_plants"]).items()}
+    keys = ("max_hsv_rel_error", "order_agrees")
+    return {"plants": tabs, "summary": {p: {k: t[k] for k in keys} for p, t in tabs.items()}}
+
+
+def run_cheap(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 5 for every cheap-control plant."""
+    rh = _sweep_grid(cfg["cheap_rho"])
+    tabs = {p: cheap_control_study(m, rh) for p, m in _plants(models, cfg["cheap_plants"]).items()}
+    mp = {p: t for p, t in tabs.items() if not t["nonminimum_phase"]}
+    nmp = {p: t for p, t in tabs.items() if t["nonminimum_phase"]}
+    return {
+        "plants": tabs,
+        "summary": {
+            "max_slope_error": _agg(tabs, "max_slope_error"),
+            "max_eq16_error_at_rho_min_minimum_phase": _agg(mp, "eq16_error_at_rho_min"),
+            "eq16_error_at_rho_min_nonminimum_phase": _agg(nmp, "eq16_error_at_rho_min"),
+            "P_limit_error_at_rho_min": _agg(tabs, "P_limit_error_at_rho_min"),
+        },
+    }
+
+
+def run_low_noise(models: dict[str, ModalModel], cfg: dict) -> dict:
+    """Study 6 for every low-noise plant."""
+    th = _sweep_grid(cfg["theta"])
+    tabs = {p: low_noise_study(m, th) for p, m in _plants(models, cfg["low_noise_plants"]).items()}
+    mp = {p: t for p, t in tabs.items() if t["minimum_phase"]}
+    return {
+        "plants": tabs,
+        "summary": {
+            "max_slope_error_minimum_phase": _agg(mp, "slope_error"),
+            "nonminimum_phase_plants": sorted(p for p in tabs if p not in mp),
+            "max_eq17_error_at_theta_min": _agg(tabs, "eq17_error_at_theta_min"),
+            "relative_degree_one_plants": sorted(
+                p for p, t in tabs.items() if t["relative_degree_one"]
+            ),
+        },
+    }

@@ -1,4 +1,4 @@
-"""Campbell & Crawley Section IV: LQG compensator, SISO form, asymptotes, Eq. 30, selection.
+"""Campbell & Crawley Section IV: LQG compensator, SISO form, asymptotes, Eq. 30.
 
 Numerics only (figures in :mod:`gncrepro.figures.lqg`).  Compensators are used as
 ``u = -K(s) y``; loop gain ``L = g_yu K``.
@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from gncrepro.linsys import fit_slope, no_rhp_zero, rel_error, siso_zeros
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import lqg
 from gncrepro.lq.margins import loop_margins, siso_margins
-from gncrepro.models.modal import ModalModel, modal_model
-from gncrepro.studies.asymptotes import no_rhp_zero, siso_zeros
-from gncrepro.studies.root_locus import fit_slope
+from gncrepro.models.modal import ModalModel
 
-__all__ = ["mode_dense_grid", "bode_study", "selection_study", "loop_realisation", "eq27_response"]
+__all__ = ["mode_dense_grid", "bode_study", "loop_realisation", "eq27_response", "run_bode"]
 
 
 def mode_dense_grid(
@@ -68,10 +67,6 @@ def _design(model, rho, theta, omega, g):
     return F, H, K18, K24, L
 
 
-def _rel(a, b):
-    return np.abs(a - b) / np.abs(b)
-
-
 def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     """Study 1, 2 and 4 for one plant.
 
@@ -98,107 +93,12 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
     omega = np.asarray(omega, dtype=float)
     g = lqg.plant_responses(model, omega)
     out = {"plant": model.name, "omega": omega, "g": g, "determinant": lqg.determinant(g)}
-    # identity, on both designs and on random gains
     for key, d in (("low", low), ("high", high)):
-        F, H, K18, K24, L = _design(model, d["rho"], d["theta"], omega, g)
-        wc = _crossover(omega, L)
-        if key == "low":
-            F14 = asy.expensive_gain_damped(model, d["rho"])
-            Ka = lqg.low_gain_asymptote(model, F14, omega)
-            Ka28 = lqg.low_gain_asymptote(model, F14, omega, dominant_only=True)
-            out["low_eq28"] = Ka28
-            F_lqg = lqg.lqg_gains(model, d["rho"], d["theta"])[0]
-            Ka25 = lqg.low_gain_asymptote(model, F_lqg, omega, form="eq25")
-            out["low_eq25_err_db"] = 20 * np.log10(np.abs(Ka25) / np.abs(K18))
-            out["low_eq25_median_error"] = float(np.median(_rel(Ka25, K18)))
-            out["low_eq28_err_db"] = 20 * np.log10(np.abs(Ka28) / np.abs(K18))
-        else:
-            Ka = lqg.high_gain_asymptote(model, d["rho"], d["theta"], omega)
-        err = _rel(Ka, K18)
-        above = omega > wc if np.isfinite(wc) else np.zeros_like(omega, bool)
-        below = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
-        cl = lqg.closed_loop_performance(g, K18)
-        cl_asym = lqg.closed_loop_performance(g, Ka)
-        out[key] = {
-            "rho": d["rho"],
-            "theta": d["theta"],
-            "K": K18,
-            "K_eq24": K24,
-            "K_asym": Ka,
-            "identity_error": float(np.max(_rel(K24, K18))),
-            "err_db": 20 * np.log10(np.abs(Ka) / np.abs(K18)),
-            "phase_deg": np.degrees(np.angle(K18)),
-            "phase_asym_deg": np.degrees(np.angle(Ka)),
-            "phase_err_deg": np.degrees(np.angle(Ka / K18)),
-            "crossover": wc,
-            "median_error_above_crossover": float(np.median(err[above])) if above.any() else None,
-            "median_error_below_crossover": float(np.median(err[below])) if below.any() else None,
-            "g_zw_cl": cl,
-            "g_zw_cl_asym": cl_asym,
-            "numerator": g["g_zw"] + out["determinant"] * K18,
-            "return_difference": 1 + L,
-            # exact margins from the loop's realisation (the grid only as a safety net)
-            "margins": siso_margins(*loop_realisation(model, F, H), omega=omega).to_dict(),
-            # min |1 + L|: distance of the Nyquist curve from -1 (1 / peak sensitivity); LQR
-            # state feedback guarantees >= 1, an LQG loop does not.
-            "min_return_difference": float(np.min(np.abs(1 + L))),
-            # the asymptote is known only on the grid: interpolated margins
-            "margins_asym": loop_margins(omega, g["g_yu"] * Ka).to_dict(),
-        }
-    # Eq. 18's sign: with F = K_lqr (u = -F x) the loop has the LQG poles; with Eq. 5's
-    # F = -K_lqr the compensator matrix sI - A + Bu F + H Cy is a different (here unstable) one.
-    F, H = lqg.lqg_gains(model, 1.0, 1.0)
-    Ak = model.A - model.Bu @ F - H @ model.Cy
-    Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
-    want = np.concatenate(
-        [np.linalg.eigvals(model.A - model.Bu @ F), np.linalg.eigvals(model.A - H @ model.Cy)]
-    )
-    got = np.linalg.eigvals(Acl)
-    out["eq18_pole_mismatch"] = float(
-        max(np.min(np.abs(got - p)) for p in want) / np.max(np.abs(want))
-    )
-    out["eq18_eq5_sign_spectral_abscissa"] = float(
-        np.max(np.linalg.eigvals(model.A + model.Bu @ F - H @ model.Cy).real)
-    )
-    # Eq. 27 (dominant-mode form precursor) against Eq. 26, with the product's indices
-    F14 = asy.expensive_gain_damped(model, low["rho"])
-    k26 = lqg.low_gain_asymptote(model, F14, omega)
-    out["eq27_error"] = float(np.max(_rel(eq27_response(model, F14, omega), k26)))
-    out["eq27_as_printed_error"] = float(
-        np.median(_rel(eq27_response(model, F14, omega, as_printed=True), k26))
-    )
-    rng = np.random.default_rng(1)
-    F = rng.normal(size=(1, model.n_states))
-    H = rng.normal(size=(model.n_states, 1))
-    out["identity_error_random_gains"] = float(
-        np.max(
-            _rel(
-                lqg.siso_compensator_form(model, F, H, omega),
-                lqg.compensator_response(model, F, H, omega),
-            )
-        )
-    )
-    # convergence toward the limits
-    sweep = np.asarray(sweep, dtype=float)
-    conv_low, conv_high = [], []
-    for w in sweep:
-        F, H, K18, _, L = _design(model, 1.0 / w, w, omega, g)
-        Ka = lqg.low_gain_asymptote(model, asy.expensive_gain_damped(model, 1.0 / w), omega)
-        wc = _crossover(omega, L)
-        sel = omega > wc if np.isfinite(wc) else np.ones_like(omega, bool)
-        conv_low.append(float(np.median(_rel(Ka, K18)[sel])))
-        F, H, K18, _, L = _design(model, w, w, omega, g)
-        Ka = lqg.high_gain_asymptote(model, w, w, omega)
-        wc = _crossover(omega, L)
-        sel = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
-        conv_high.append(float(np.median(_rel(Ka, K18)[sel])))
-    out["convergence"] = {
-        "weight": sweep,
-        "low_gain_error": conv_low,
-        "high_gain_error": conv_high,
-        "low_gain_slope": fit_slope(sweep[-3:], np.array(conv_low[-3:])),
-        "high_gain_slope": fit_slope(sweep[-3:], np.array(conv_high[-3:])),
-    }
+        out.update(_design_block(model, key, d, omega, g, out["determinant"]))
+    out.update(_eq18_sign_checks(model))
+    out.update(_eq27_checks(model, low["rho"], omega))
+    out["identity_error_random_gains"] = _identity_error_random_gains(model, omega)
+    out["convergence"] = _convergence(model, omega, g, sweep)
     out["identity_error_max"] = float(
         max(
             out["low"]["identity_error"],
@@ -207,6 +107,138 @@ def bode_study(model: ModalModel, omega, low: dict, high: dict, sweep) -> dict:
         )
     )
     return out
+
+
+def _design_block(model, key: str, d: dict, omega, g: dict, determinant) -> dict:
+    """One design (``key`` "low" or "high"): responses, asymptote errors, Eq. 30, margins.
+
+    Returns the entries to merge into the Bode study's table (``key`` and, for the low-gain
+    design, the Eq. 25 / Eq. 28 entries).
+    """
+    out = {}
+    F, H, K18, K24, L = _design(model, d["rho"], d["theta"], omega, g)
+    wc = _crossover(omega, L)
+    if key == "low":
+        F14 = asy.expensive_gain_damped(model, d["rho"])
+        Ka = lqg.low_gain_asymptote(model, F14, omega)
+        Ka28 = lqg.low_gain_asymptote(model, F14, omega, dominant_only=True)
+        out["low_eq28"] = Ka28
+        F_lqg = lqg.lqg_gains(model, d["rho"], d["theta"])[0]
+        Ka25 = lqg.low_gain_asymptote(model, F_lqg, omega, form="eq25")
+        out["low_eq25_err_db"] = 20 * np.log10(np.abs(Ka25) / np.abs(K18))
+        out["low_eq25_median_error"] = float(np.median(rel_error(Ka25, K18, axis=())))
+        out["low_eq28_err_db"] = 20 * np.log10(np.abs(Ka28) / np.abs(K18))
+    else:
+        Ka = lqg.high_gain_asymptote(model, d["rho"], d["theta"], omega)
+    err = rel_error(Ka, K18, axis=())
+    above = omega > wc if np.isfinite(wc) else np.zeros_like(omega, bool)
+    below = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
+    cl = lqg.closed_loop_performance(g, K18)
+    cl_ss = lqg.closed_loop_response(model, F, H, omega)
+    cl_asym = lqg.closed_loop_performance(g, Ka)
+    out[key] = {
+        "rho": d["rho"],
+        "theta": d["theta"],
+        "K": K18,
+        "K_eq24": K24,
+        "K_asym": Ka,
+        "identity_error": float(np.max(rel_error(K24, K18, axis=()))),
+        "err_db": 20 * np.log10(np.abs(Ka) / np.abs(K18)),
+        "phase_deg": np.degrees(np.angle(K18)),
+        "phase_asym_deg": np.degrees(np.angle(Ka)),
+        "phase_err_deg": np.degrees(np.angle(Ka / K18)),
+        "crossover": wc,
+        "median_error_above_crossover": float(np.median(err[above])) if above.any() else None,
+        "median_error_below_crossover": float(np.median(err[below])) if below.any() else None,
+        "g_zw_cl": cl,
+        # Eq. 30 against the state-space closed loop of plant and compensator: the error,
+        # and the error over its first-order rounding bound (<= O(1) for an identity)
+        "eq30_error": float(np.max(rel_error(cl, cl_ss, axis=()))),
+        "eq30_error_over_rounding": float(
+            np.max(
+                rel_error(cl, cl_ss, axis=())
+                / (np.finfo(float).eps * lqg.eq30_rounding_bound(model, F, H, omega, g, K18))
+            )
+        ),
+        "g_zw_cl_asym": cl_asym,
+        "numerator": g["g_zw"] + determinant * K18,
+        "return_difference": 1 + L,
+        # exact margins from the loop's realisation (the grid only as a safety net)
+        "margins": siso_margins(*loop_realisation(model, F, H), omega=omega).to_dict(),
+        # min |1 + L|: distance of the Nyquist curve from -1 (1 / peak sensitivity); LQR
+        # state feedback guarantees >= 1, an LQG loop does not.
+        "min_return_difference": float(np.min(np.abs(1 + L))),
+        # the asymptote is known only on the grid: interpolated margins
+        "margins_asym": loop_margins(omega, g["g_yu"] * Ka).to_dict(),
+    }
+    return out
+
+
+def _eq18_sign_checks(model) -> dict:
+    """Eq. 18's sign: with F = K_lqr (u = -F x) the loop has the LQG poles; with Eq. 5's
+    F = -K_lqr the compensator matrix sI - A + Bu F + H Cy is a different (here unstable) one."""
+    F, H = lqg.lqg_gains(model, 1.0, 1.0)
+    Ak = model.A - model.Bu @ F - H @ model.Cy
+    Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
+    want = np.concatenate(
+        [np.linalg.eigvals(model.A - model.Bu @ F), np.linalg.eigvals(model.A - H @ model.Cy)]
+    )
+    got = np.linalg.eigvals(Acl)
+    mismatch = float(max(np.min(np.abs(got - p)) for p in want) / np.max(np.abs(want)))
+    abscissa = float(np.max(np.linalg.eigvals(model.A + model.Bu @ F - H @ model.Cy).real))
+    return {"eq18_pole_mismatch": mismatch, "eq18_eq5_sign_spectral_abscissa": abscissa}
+
+
+def _eq27_checks(model, rho_low: float, omega) -> dict:
+    """Eq. 27 against Eq. 26 with the product's indices (as derived, and as printed)."""
+    F14 = asy.expensive_gain_damped(model, rho_low)
+    k26 = lqg.low_gain_asymptote(model, F14, omega)
+    return {
+        "eq27_error": float(np.max(rel_error(eq27_response(model, F14, omega), k26, axis=()))),
+        "eq27_as_printed_error": float(
+            np.median(rel_error(eq27_response(model, F14, omega, as_printed=True), k26, axis=()))
+        ),
+    }
+
+
+def _identity_error_random_gains(model, omega) -> float:
+    """Eq. 24 = Eq. 18 for arbitrary (not LQG) gains: the identity is algebraic."""
+    rng = np.random.default_rng(1)
+    F = rng.normal(size=(1, model.n_states))
+    H = rng.normal(size=(model.n_states, 1))
+    return float(
+        np.max(
+            rel_error(
+                lqg.siso_compensator_form(model, F, H, omega),
+                lqg.compensator_response(model, F, H, omega),
+                axis=(),
+            )
+        )
+    )
+
+
+def _convergence(model, omega, g: dict, sweep) -> dict:
+    """Median asymptote errors (after / before crossover) along the weight sweep, and rates."""
+    sweep = np.asarray(sweep, dtype=float)
+    conv_low, conv_high = [], []
+    for w in sweep:
+        F, H, K18, _, L = _design(model, 1.0 / w, w, omega, g)
+        Ka = lqg.low_gain_asymptote(model, asy.expensive_gain_damped(model, 1.0 / w), omega)
+        wc = _crossover(omega, L)
+        sel = omega > wc if np.isfinite(wc) else np.ones_like(omega, bool)
+        conv_low.append(float(np.median(rel_error(Ka, K18, axis=())[sel])))
+        F, H, K18, _, L = _design(model, w, w, omega, g)
+        Ka = lqg.high_gain_asymptote(model, w, w, omega)
+        wc = _crossover(omega, L)
+        sel = omega < wc if np.isfinite(wc) else np.ones_like(omega, bool)
+        conv_high.append(float(np.median(rel_error(Ka, K18, axis=())[sel])))
+    return {
+        "weight": sweep,
+        "low_gain_error": conv_low,
+        "high_gain_error": conv_high,
+        "low_gain_slope": fit_slope(sweep[-3:], np.array(conv_low[-3:])),
+        "high_gain_slope": fit_slope(sweep[-3:], np.array(conv_high[-3:])),
+    }
 
 
 def eq27_response(model: ModalModel, F, omega, as_printed: bool = False) -> np.ndarray:
@@ -233,93 +265,6 @@ def eq27_response(model: ModalModel, F, omega, as_printed: bool = False) -> np.n
                 prod_true = prod_true * d[j]
         nyw = nyw + (model.c_yq[0, i] + model.c_yqd[0, i] * s) * model.Bw[2 * i + 1, 0] * prod_true
     return num / nyw
-
-
-def _h2_closed_loop(model: ModalModel, rho, theta) -> float:
-    """H2 norm from w to z of the LQG closed loop (u = -K(s) y), by a Lyapunov solve."""
-    F, H = lqg.lqg_gains(model, rho, theta)
-    n = model.n_states
-    Ak = model.A - model.Bu @ F - H @ model.Cy
-    Acl = np.block([[model.A, -model.Bu @ F], [H @ model.Cy, Ak]])
-    Bcl = np.vstack([model.Bw, np.zeros_like(model.Bw)])
-    Ccl = np.hstack([model.Cz, np.zeros((model.Cz.shape[0], n))])
-    Wo = asy.observability_gramian(Acl, Ccl)
-    return float(np.sqrt(np.trace(Bcl.T @ Wo @ Bcl)))
-
-
-def selection_study(model: ModalModel, omega, rho: float, theta: float) -> dict:
-    """Study 3: rank actuator/sensor pairs by the determinant and by achieved LQG performance.
-
-    ``model`` carries every candidate: inputs = candidate actuators (columns of ``b_u``),
-    sensors = candidate sensors (rows of ``c_y*``); one disturbance and one performance.
-    The determinant's size relative to the disturbance path, ``|g_zw g_yu - g_zu g_yw| / |g_zw|``,
-    is measured two ways that do not depend on the Bode grid: its median over the modal band
-    ``[omega_min / 10, 10 omega_max]`` (2000 log-spaced points, plus ``omega`` restricted to the
-    band) and its mean at the natural frequencies.  Performance is the closed-loop H2 norm from
-    w to z at the same ``rho`` and ``theta`` (smaller is better), relative to the open loop.
-
-    Returns
-    -------
-    dict
-        ``pairs`` (list of dicts), the Spearman rank correlations between each determinant
-        measure and the closed-loop H2 (``spearman`` for the band median, ``spearman_at_modes``),
-        and ``insight_holds`` (positive: small determinant, better performance).
-    """
-    from scipy.stats import spearmanr
-
-    lo, hi = model.omega.min() / 10, model.omega.max() * 10
-    band = np.logspace(np.log10(lo), np.log10(hi), 2000)
-    om = np.asarray(omega, dtype=float)
-    band = np.unique(np.concatenate([band, om[(om >= lo) & (om <= hi)]]))
-    pairs = []
-    ol = None
-    for a in range(model.b_u.shape[1]):
-        for s in range(model.c_yq.shape[0]):
-            m = modal_model(
-                model.omega,
-                model.zeta,
-                model.b_u[:, a],
-                b_w=model.b_w[:, 0],
-                c_zq=model.c_zq[0],
-                c_zqd=model.c_zqd[0],
-                c_yq=model.c_yq[s],
-                c_yqd=model.c_yqd[s],
-                name=f"a{a + 1}s{s + 1}",
-            )
-            g = lqg.plant_responses(m, band)
-            rel = np.abs(lqg.determinant(g)) / np.abs(g["g_zw"])
-            gm = lqg.plant_responses(m, model.omega)
-            at_modes = np.mean(np.abs(lqg.determinant(gm)) / np.abs(gm["g_zw"]))
-            if ol is None:
-                ol = float(np.sqrt(np.trace(m.Bw.T @ asy.observability_gramian(m.A, m.Cz) @ m.Bw)))
-            h2 = _h2_closed_loop(m, rho, theta)
-            pairs.append(
-                {
-                    "actuator": a + 1,
-                    "sensor": s + 1,
-                    "determinant": float(np.median(rel)),
-                    "determinant_at_modes": float(at_modes),
-                    "h2_closed_loop": h2,
-                    "h2_ratio": h2 / ol,
-                }
-            )
-    h = [p["h2_ratio"] for p in pairs]
-
-    def rank_corr(key):
-        rs = spearmanr([p[key] for p in pairs], h)
-        return float(rs.statistic if hasattr(rs, "statistic") else rs[0])
-
-    corr = rank_corr("determinant")
-    return {
-        "plant": model.name,
-        "rho": rho,
-        "theta": theta,
-        "pairs": pairs,
-        "h2_open_loop": ol,
-        "spearman": corr,
-        "spearman_at_modes": rank_corr("determinant_at_modes"),
-        "insight_holds": bool(corr > 0),
-    }
 
 
 def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
@@ -363,6 +308,13 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
         "plants": per,
         "identity_error_max": max(t["identity_error_max"] for t in tabs.values()),
         "eq18_pole_mismatch_max": max(t["eq18_pole_mismatch"] for t in tabs.values()),
+        "eq30_error_max": max(
+            max(t["low"]["eq30_error"], t["high"]["eq30_error"]) for t in tabs.values()
+        ),
+        "eq30_error_over_rounding_max": max(
+            max(t["low"]["eq30_error_over_rounding"], t["high"]["eq30_error_over_rounding"])
+            for t in tabs.values()
+        ),
         "eq18_eq5_sign_spectral_abscissa_min": min(
             t["eq18_eq5_sign_spectral_abscissa"] for t in tabs.values()
         ),
@@ -380,17 +332,3 @@ def run_bode(models: dict[str, ModalModel], cfg: dict) -> dict:
         max(abs(p["high_gain_slope"] - 0.5) for p in mp) if mp else None
     )
     return {"plants": tabs, "summary": summary}
-
-
-def run_selection(model: ModalModel, cfg: dict) -> dict:
-    """The actuator/sensor selection study for the configured candidate plant."""
-    om = cfg["omega"]
-    grid = mode_dense_grid(model, om["min"], om["max"], om["points"], om["per_mode"])
-    t = selection_study(model, grid, cfg["selection"]["rho"], cfg["selection"]["theta"])
-    t["summary"] = {
-        "spearman": t["spearman"],
-        "spearman_at_modes": t["spearman_at_modes"],
-        "insight_holds": t["insight_holds"],
-        "pairs": len(t["pairs"]),
-    }
-    return t
