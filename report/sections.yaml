@@ -322,8 +322,8 @@ sections:
       {% for name, t in result('results/tables/lqg/bode.json', 'plants').items() %}{% for key in ('low', 'high') %}
       {% set m = t[key].margins %}{% set a = t[key].margins_asym %}
       <tr><td><code>{{ name }}</code></td><td>{{ key }} gain</td>
-      <td class="num">{{ m.gain_margin_up | sci if m.gain_margin_up is not none else 'inf' }}</td>
-      <td class="num">{{ m.gain_margin_down | sci }}</td>
+      <td class="num">{{ m.gain_margin_up | sci(4) if m.gain_margin_up is not none else 'inf' }}</td>
+      <td class="num">{{ m.gain_margin_down | sci(3) }}</td>
       <td class="num">{{ m.phase_margin_deg | sci if m.phase_margin_deg is not none else 'inf' }}</td>
       <td class="num">{{ t[key].min_return_difference | sci }}</td>
       <td class="num">{{ a.gain_margin_up | sci if a.gain_margin_up is not none else 'inf' }}</td>
@@ -331,6 +331,11 @@ sections:
       <td class="num">{{ a.phase_margin_deg | sci if a.phase_margin_deg is not none else 'inf' }}</td></tr>
       {% endfor %}{% endfor %}
       </table>
+      {% set nc = result('results/tables/lqg/bode.json', 'plants.two_mode_noncollocated_rate.high.margins') %}
+      <p>The exact crossings include some below the grid's lowest frequency (rate sensing makes
+      g<sub>yu</sub> vanish at s = 0): the non-collocated high-gain loop loses stability when its gain rises by a
+      factor {{ nc.gain_margin_up | sci(4) }}, at the phase crossover &omega; = {{ nc.omega_gain_margin_up | sci(3) }} rad/s,
+      a crossing a grid-based margin computation on this grid would miss.</p>
     figures:
       - id: lqg_bode
         alt: "Bode magnitude of the exact LQG compensator and its asymptotes with errors in dB"

@@ -63,6 +63,8 @@ class LoopMargins:
         The gain-crossover frequencies (rad/s).
     phase_crossover_w : list of float
         The frequencies (rad/s) where ``L(jw)`` is real and negative.
+    omega_gain_margin_up, omega_gain_margin_down : float or None
+        The phase crossovers that set the two gain margins (None where there is none).
     stable : bool
         Whether the loop is stable at ``k = 1`` (always True for the grid version, which
         cannot tell).
@@ -74,6 +76,8 @@ class LoopMargins:
     gain_crossover_w: list = field(default_factory=list)
     phase_crossover_w: list = field(default_factory=list)
     stable: bool = True
+    omega_gain_margin_up: float | None = None
+    omega_gain_margin_down: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -241,21 +245,21 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     singular = bool(np.abs(ev).min() <= 1e-12 * scale)
     wp = _refine_roots(lambda w: _response(A, B, C, w).imag, cand_p, grid)
     wp = [w for w in wp if w > 0 or not singular]  # L(0) is infinite when A is singular
-    up, down, wneg = np.inf, 0.0, []
+    up, down, wneg, w_up, w_down = np.inf, 0.0, [], None, None
     for w in wp:
         Lw = _response(A, B, C, w)[0]
         if not np.isfinite(Lw) or Lw.real >= 0 or abs(Lw.imag) > 1e-6 * abs(Lw):
             continue
         k = -1.0 / Lw.real
         wneg.append(w)
-        if k > 1:
-            up = min(up, k)
-        else:
-            down = max(down, k)
+        if 1 < k < up:
+            up, w_up = k, w
+        elif down < k <= 1:
+            down, w_down = k, w
     pm = np.inf
     for w in wg:
         pm = min(pm, 180.0 - abs(np.angle(_response(A, B, C, w)[0], deg=True)))
-    return LoopMargins(float(up), float(down), float(pm), wg, wneg, True)
+    return LoopMargins(float(up), float(down), float(pm), wg, wneg, True, w_up, w_down)
 
 
 def loop_margins(omega, L) -> LoopMargins:
@@ -279,25 +283,26 @@ def loop_margins(omega, L) -> LoopMargins:
     L = np.asarray(L)
     ph = np.unwrap(np.angle(L))
     mag = np.abs(L)
-    up, down, wneg = np.inf, 0.0, []
+    up, down, wneg, w_up, w_down = np.inf, 0.0, [], None, None
     k = (ph + np.pi) / (2 * np.pi)
     for j in np.nonzero(np.floor(k[:-1]) != np.floor(k[1:]))[0]:
         target = max(np.floor(k[j]), np.floor(k[j + 1]))  # the crossed multiple
         t = (target - k[j]) / (k[j + 1] - k[j])
         m = np.exp(np.log(mag[j]) + t * (np.log(mag[j + 1]) - np.log(mag[j])))
-        wneg.append(float(omega[j] + t * (omega[j + 1] - omega[j])))
+        wj = float(omega[j] + t * (omega[j + 1] - omega[j]))
+        wneg.append(wj)
         factor = 1.0 / max(m, 1e-300)
-        if factor > 1:
-            up = min(up, factor)
-        else:
-            down = max(down, factor)
+        if 1 < factor < up:
+            up, w_up = factor, wj
+        elif down < factor <= 1:
+            down, w_down = factor, wj
     pm, wg = np.inf, []
     for j in np.nonzero(np.diff(np.sign(mag - 1.0)))[0]:
         t = -np.log(mag[j]) / (np.log(mag[j + 1]) - np.log(mag[j]))
         phase = np.angle(L[j]) + t * np.angle(L[j + 1] / L[j])
         wg.append(float(omega[j] + t * (omega[j + 1] - omega[j])))
         pm = min(pm, 180.0 - abs(np.degrees(np.angle(np.exp(1j * phase)))))
-    return LoopMargins(float(up), float(down), float(pm), wg, wneg, True)
+    return LoopMargins(float(up), float(down), float(pm), wg, wneg, True, w_up, w_down)
 
 
 def _sigma_min(A, B, K, w):
