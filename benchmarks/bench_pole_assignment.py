@@ -21,6 +21,7 @@ against place's).
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import time
@@ -63,6 +64,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="one problem per size, one repeat")
     args = ap.parse_args()
+    load0 = os.getloadavg()[0]  # the machine is shared: say how busy it was
     rows = []
     for n, m in SIZES:
         problems = 1 if args.quick or n >= 100 else 3
@@ -110,7 +112,12 @@ def main():
             f"{row['worst_pole_error']:.1e}",
             flush=True,
         )
-    out = {"machine": machine(), "results": rows, "quick": args.quick}
+    out = {
+        "machine": machine(),
+        "load_average_1min_start_end": [load0, os.getloadavg()[0]],
+        "results": rows,
+        "quick": args.quick,
+    }
     path = Path(__file__).resolve().parent / "results" / "pole_assignment.json"
     path.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
     print(f"wrote {path}")
