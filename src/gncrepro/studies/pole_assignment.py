@@ -194,8 +194,8 @@ def damping_reach(model, levels, families=REACH_FAMILIES, trace_level=None) -> d
                 gain_norm_first=info.gain_norm_first,
                 refinement=info.refinement,
                 place_gain_norm=float(np.linalg.norm(Kp)),
-                sigma_min=return_difference_minimum(A, B, K)[0],
-                place_sigma_min=return_difference_minimum(A, B, Kp)[0],
+                sigma_min=return_difference_minimum(A, B, K, _sweep_grid(A, B, K))[0],
+                place_sigma_min=return_difference_minimum(A, B, Kp, _sweep_grid(A, B, Kp))[0],
             )
             rows.append(row)
         out["families"][fam] = {
@@ -400,7 +400,8 @@ def _attempt(A, B, targets, family, pole_tol):
 
 
 def _sweep_grid(A, B, K):
-    """A coarser grid for the sweep's many cases (the minimum is refined between points)."""
+    """A coarser grid for the many cases of the sweep and the reach (the minimum is refined
+    between points, and the grid holds every pole's imaginary part and magnitude)."""
     grid = frequency_grid(np.linalg.eigvals(A), np.linalg.eigvals(A - B @ K), points=100)
     return grid if np.abs(np.linalg.eigvals(A)).min() > 1e-12 else grid[grid > 0]
 
