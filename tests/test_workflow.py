@@ -70,7 +70,8 @@ def project(root, tmp_path_factory):
         cfg["riccati_check"]["zeta"] = [0.0, 0.01]
         cfg["root_locus"]["rho"]["points_per_decade"] = 5
         cfg["root_locus"]["zeta"] = [0.0, 0.01, 0.1]
-        cfg["pole_assignment"]["sweep"]["samples"] = 20
+        cfg["pole_assignment"]["sweep"]["samples"] = 10
+        cfg["pole_assignment"]["damping_reach"]["levels"]["points"] = 3
         cfg["tether"]["orbits"] = 0.5
         cfg["tether"]["sensitivity"] = {"R": [1.0], "horizon": [1.0, 2.0]}
         cfg["tether"]["fixed_final_time"].update(t_final=1.0, N=[10, 20, 40])
@@ -106,6 +107,8 @@ def test_dry_run_lists_every_rule(project):
     assert jobs["rhc_compile"] == 2 and jobs["rhc_lq_check"] == 1
     assert jobs["root_locus"] == 1 and jobs["riccati_check"] == 1  # one job over the plants
     assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 1
+    assert jobs["pole_examples"] == 1 and jobs["pole_reach"] == 1 and jobs["pole_sweep"] == 1
+    assert jobs["plot_pole_assignment"] == 2 and jobs["plot_pole_reach"] == 1
     for rule in (
         "check",
         "report",
@@ -194,6 +197,25 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
         "all": 1,
     }
     _snakemake(project)
+
+
+def test_pole_reach_edit_reruns_that_study_only(project):
+    good = (project / "config" / "config.yaml").read_text()
+    try:
+        _edit_config(
+            project, lambda c: c["pole_assignment"]["damping_reach"].update(trace_level=0.03)
+        )
+        assert _planned_jobs(project) == {
+            "pole_reach": 1,
+            "plot_pole_reach": 1,
+            "check": 1,
+            "provenance": 1,
+            "report": 1,
+            "all": 1,
+        }
+    finally:  # a dry run only: restoring the config leaves nothing to do
+        (project / "config" / "config.yaml").write_text(good)
+    assert _planned_jobs(project) == {}
 
 
 def test_tether_study_edit_reruns_that_study_only(project):

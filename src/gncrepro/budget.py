@@ -316,18 +316,34 @@ def _tether(cfg: dict) -> list[Estimate]:
 
 
 def _pole_assignment(cfg: dict) -> list[Estimate]:
-    sw = cfg["pole_assignment"]["sweep"]
-    n = int(sw.get("n_states", 4))
-    secs = int(sw["samples"]) * 40 * _riccati(n)
-    return [
+    # one request: about 60 Riccati-sized solves (step-wise attempt, Newton iterations, the
+    # verification), each Newton iteration also an n^4 Jacobian; infeasible requests are cheap
+    pa = cfg["pole_assignment"]
+    sw = pa["sweep"]
+    sizes = [(int(n), int(m)) for n, m in sw["sizes"]]
+    per = sum(60 * (_riccati(n) + COSTS["dense_n3"] * n**4) for n, _ in sizes)
+    out = [
         Estimate(
             "pole_sweep",
-            ("pole_assignment.sweep.samples", "pole_assignment.sweep.n_states"),
-            secs,
-            1e-6,
-            f"{sw['samples']} assignments of {n} states",
+            ("pole_assignment.sweep.samples", "pole_assignment.sweep.sizes"),
+            int(sw["samples"]) * per,
+            max(8 * n**4 * 16 for n, _ in sizes) / 1e9,
+            f"{sw['samples']} systems of each size {sizes}, two requests each",
         )
     ]
+    reach = pa["damping_reach"]
+    n = 2 * len(cfg["plants"][reach["plant"]]["omega"])
+    levels = int(reach["levels"]["points"])
+    out.append(
+        Estimate(
+            "pole_reach",
+            ("pole_assignment.damping_reach.levels", "pole_assignment.damping_reach.plant"),
+            2 * levels * 300 * (_riccati(n) + COSTS["dense_n3"] * n**4),
+            8 * n**4 * 16 / 1e9,
+            f"{levels} damping levels x 2 families on {n} states",
+        )
+    )
+    return out
 
 
 _ESTIMATORS = (
