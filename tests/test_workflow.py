@@ -327,7 +327,7 @@ def test_duplicate_key_is_refused_with_its_line(project):
 def test_nested_override_and_a_no_value_edit(project):
     _snakemake(project)  # up to date first (a no-op after the earlier tests)
     # 'tether={N: ...}' arrives as strings: typed and accepted (only the tether jobs rerun)
-    override = "tether={fixed_final_time: {N: [10, 20, 30]}}"
+    override = "tether={fixed_final_time: {N: [10, 20, 50]}}"
     jobs = _planned_jobs_with(project, "--config", override)
     assert jobs.get("tether_fixed_final_time") == 1 and "model" not in jobs, (
         jobs,
