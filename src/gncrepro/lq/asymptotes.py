@@ -16,6 +16,7 @@ import scipy.linalg as sla
 
 from gncrepro.lq.lyapunov import SchurLyapunov
 from gncrepro.models.modal import ModalModel
+from gncrepro.validation import real_matrix, square_matrix
 
 __all__ = [
     "mode_energy",
@@ -50,8 +51,8 @@ def observability_gramian(A, C) -> np.ndarray:
     Solved by :func:`gncrepro.lq.lyapunov.solve_lyapunov` (Bartels-Stewart with a recursive
     triangular stage: 400 states in tens of milliseconds for a modal ``A``).
     """
-    A = np.asarray(A, dtype=float)
-    C = np.atleast_2d(np.asarray(C, dtype=float))
+    A = square_matrix("A", A)
+    C = real_matrix("C", C, cols=A.shape[0])
     lyap = SchurLyapunov(A.T)
     if np.max(lyap.eigenvalues_real_part) >= 0:
         raise ValueError("A must be asymptotically stable (every mode damped) for a gramian")

@@ -22,6 +22,8 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.linalg import lapack
 
+from gncrepro.validation import square_matrix, symmetric_matrix
+
 __all__ = ["solve_lyapunov", "SchurLyapunov"]
 
 #: Below this size the quasi-triangular equation goes to ``dtrsyl`` directly.
@@ -111,7 +113,6 @@ def solve_lyapunov(M, C) -> np.ndarray:
     >>> bool(np.allclose(A @ W + W @ A.T, -B @ B.T))
     True
     """
-    C = np.asarray(C, dtype=float)
-    if C.shape != np.shape(M) or C.ndim != 2 or C.shape[0] != C.shape[1]:
-        raise ValueError(f"M and C must be square of the same shape, got {np.shape(M)}, {C.shape}")
+    M = square_matrix("M", M)
+    C = symmetric_matrix("C", C, M.shape[0])
     return SchurLyapunov(M).solve(C)

@@ -34,6 +34,8 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import brentq, minimize_scalar
 
+from gncrepro.validation import real_matrix, square_matrix
+
 __all__ = [
     "LoopMargins",
     "FeedbackMargins",
@@ -212,9 +214,9 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     >>> m.gain_margin_down, m.gain_margin_up, round(m.phase_margin_deg, 6)
     (0.0, inf, 90.0)
     """
-    A = np.atleast_2d(np.asarray(A, dtype=float))
-    B = np.asarray(B, dtype=float).reshape(-1, 1)
-    C = np.asarray(C, dtype=float).reshape(1, -1)
+    A = square_matrix("A", A)
+    B = real_matrix("B", np.reshape(B, (-1, 1)) if np.ndim(B) == 1 else B, rows=A.shape[0])
+    C = real_matrix("C", np.reshape(C, (1, -1)) if np.ndim(C) == 1 else C, cols=A.shape[0])
     n = A.shape[0]
     if B.shape[0] != n or C.shape[1] != n:
         raise ValueError(f"B must be ({n}, 1) and C (1, {n}); got {B.shape} and {C.shape}")
@@ -336,9 +338,9 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
     curve : ndarray
         ``sigma_min`` on ``omega``.
     """
-    A = np.asarray(A, dtype=float)
-    B = np.asarray(B, dtype=float)
-    K = np.asarray(K, dtype=float)
+    A = square_matrix("A", A)
+    B = real_matrix("B", B, rows=A.shape[0])
+    K = real_matrix("K", K, rows=B.shape[1], cols=A.shape[0])
     ev = np.linalg.eigvals(A)
     if omega is None:
         omega = frequency_grid(ev, np.linalg.eigvals(A - B @ K))
@@ -385,9 +387,9 @@ def state_feedback_margins(A, B, K, omega=None) -> FeedbackMargins:
         ``sigma_min >= 1``, hence ``gain_margin_down <= 1/2``, ``gain_margin_up = inf`` and
         ``phase_margin_deg >= 60`` in every loop.
     """
-    A = np.asarray(A, dtype=float)
-    B = np.asarray(B, dtype=float)
-    K = np.asarray(K, dtype=float)
+    A = square_matrix("A", A)
+    B = real_matrix("B", B, rows=A.shape[0])
+    K = real_matrix("K", K, rows=B.shape[1], cols=A.shape[0])
     n, m = B.shape
     if A.shape != (n, n) or K.shape != (m, n):
         raise ValueError(f"need A ({n}, {n}), K ({m}, {n}); got {A.shape}, {K.shape}")

@@ -50,6 +50,7 @@ from gncrepro.lq.poles_stepwise import (
     stepwise_weight,
 )
 from gncrepro.lq.riccati import RiccatiError, lqr
+from gncrepro.validation import finite_values, real_matrix, square_matrix, symmetric_matrix
 
 __all__ = [
     "PoleAssignmentError",
@@ -155,28 +156,19 @@ def _canonical_targets(p, scale):
 
 
 def _check_inputs(A, B, poles, R):
-    A = np.array(A, dtype=float)
-    B = np.array(B, dtype=float)
-    if A.ndim != 2 or A.shape[0] != A.shape[1]:
-        raise ValueError(f"A must be square, got shape {A.shape}")
+    A = square_matrix("A", A)
     n = A.shape[0]
+    B = np.asarray(B) if np.iscomplexobj(B) else np.array(B, dtype=float)
     if B.ndim == 1:
         B = B[:, None]
-    if B.ndim != 2 or B.shape[0] != n:
-        raise ValueError(f"B must have shape ({n}, m), got {B.shape}")
-    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
-        raise ValueError("A and B must be finite")
+    B = real_matrix("B", B, rows=n)
     m = B.shape[1]
-    R = np.eye(m) if R is None else np.atleast_2d(np.array(R, dtype=float))
-    if R.shape != (m, m):
-        raise ValueError(f"R must have shape ({m}, {m}), got {R.shape}")
-    if not np.allclose(R, R.T) or np.linalg.eigvalsh(0.5 * (R + R.T)).min() <= 0:
+    R = np.eye(m) if R is None else symmetric_matrix("R", R, m)
+    if np.linalg.eigvalsh(R).min() <= 0:
         raise ValueError("R must be symmetric positive definite")
-    p = np.array(poles, dtype=complex).ravel()
+    p = finite_values("poles", poles)
     if p.size != n:
         raise ValueError(f"poles must have {n} entries (one per state), got {p.size}")
-    if not np.all(np.isfinite(p)):
-        raise ValueError("poles must be finite")
     scale = max(1.0, np.abs(p).max())
     return A, B, 0.5 * (R + R.T), p, _canonical_targets(p, scale)
 

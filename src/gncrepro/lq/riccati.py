@@ -62,6 +62,7 @@ import scipy.linalg as sla
 from scipy.linalg import lapack
 
 from gncrepro.lq.lyapunov import SchurLyapunov
+from gncrepro.validation import real_matrix
 
 __all__ = [
     "RiccatiError",
@@ -149,22 +150,8 @@ def _check_square(name: str, M: np.ndarray, n: int) -> None:
 
 def _as_matrix(name: str, M) -> np.ndarray:
     """``M`` as a non-empty, finite, real 2-D float array (a scalar as 1 x 1), or a
-    ``ValueError`` naming it."""
-    if np.iscomplexobj(M):
-        raise ValueError(f"{name} must be real, got a complex array")
-    try:
-        arr = np.array(M, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be a real numeric matrix") from exc
-    if arr.ndim == 0:
-        arr = arr.reshape(1, 1)
-    if arr.ndim != 2:
-        raise ValueError(f"{name} must be 2-D, got shape {arr.shape}")
-    if arr.size == 0:
-        raise ValueError(f"{name} must not be empty, got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite (it has NaN or infinite entries)")
-    return arr
+    ``ValueError`` naming it (:func:`gncrepro.validation.real_matrix`)."""
+    return real_matrix(name, M)
 
 
 def _check_symmetric(name: str, M: np.ndarray, rtol: float = 1e-12) -> None:

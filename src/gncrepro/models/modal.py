@@ -173,6 +173,8 @@ def _per_mode_vector(value, name: str, m: int | None) -> np.ndarray:
 
 
 def _as_float(value, name: str) -> np.ndarray:
+    if np.iscomplexobj(value):
+        raise ValueError(f"{name} must be real, got {value!r}")
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError) as exc:
