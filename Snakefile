@@ -60,6 +60,7 @@ include: "workflow/rules/studies.smk"
 include: "workflow/rules/scale.smk"
 include: "workflow/rules/selection.smk"
 include: "workflow/rules/tether.smk"
+include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
 

@@ -94,27 +94,24 @@ def project(root, tmp_path_factory):
 def test_dry_run_lists_every_rule(project):
     jobs = _planned_jobs(project)
     assert jobs["model"] == 12
-    assert jobs["tether_run"] == 2 and jobs["tether_physics"] == 1 and jobs["plot_tether"] == 1
-    assert jobs["tether_feedback"] == 1 and jobs["plot_tether_feedback"] == 1
-    assert jobs["tether_sensitivity"] == 1 and jobs["plot_tether_sensitivity"] == 1
-    assert jobs["tether_fixed_final_time"] == 1 and jobs["plot_tether_fixed_final_time"] == 1
-    # Sections III and IV: 6 + 1 studies, 6 + 3 figures (gncrepro.studies.registry)
+    assert jobs["tether_run"] == 2 and jobs["tether_physics"] == 1
+    assert jobs["tether_feedback"] == 1 and jobs["tether_sensitivity"] == 1
+    assert jobs["tether_fixed_final_time"] == 1
+    # Sections III and IV: 6 + 1 studies (gncrepro.studies.registry)
     assert jobs["study"] == 7
-    # one figure job per study (its figures draw the same table with the same module)
-    assert sum(v for k, v in jobs.items() if k.startswith(("plot_asymptotes_", "plot_lqg_"))) == 7
-    assert jobs["plot_lqg_bode"] == 1
-    assert jobs["selection_study"] == 1 and jobs["plot_selection"] == 1
+    # one figure job per area draws all of the area's figures (figures.smk)
+    for area in ("backbone", "pole_assignment", "asymptotes", "lqg", "scale", "selection",
+                 "tether"):  # fmt: skip
+        assert jobs[f"plot_{area}"] == 1, area
+    assert jobs["selection_study"] == 1
     assert jobs["rhc_compile"] == 2 and jobs["rhc_lq_check"] == 1
     assert jobs["root_locus"] == 1 and jobs["riccati_check"] == 1  # one job over the plants
-    assert jobs["scale_study"] == 2 and jobs["plot_scale"] == 1
+    assert jobs["scale_study"] == 2
     assert jobs["pole_examples"] == 1 and jobs["pole_reach"] == 1 and jobs["pole_sweep"] == 1
-    assert jobs["plot_pole_assignment"] == 2 and jobs["plot_pole_reach"] == 1
     for rule in (
         "check",
         "report",
         "provenance",
-        "plot_root_locus",
-        "plot_riccati_check",
     ):
         assert jobs[rule] == 1, rule
 
@@ -177,7 +174,7 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     # provenance records the config hash, so it (and the report) legitimately rerun.
     assert jobs == {
         "root_locus": 1,
-        "plot_root_locus": 1,
+        "plot_backbone": 1,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -189,8 +186,7 @@ def test_config_edit_reruns_exactly_the_affected_jobs(project):
     assert _planned_jobs(project) == {
         "model": 1,
         "study": 2,
-        "plot_asymptotes_multimode": 1,
-        "plot_asymptotes_hankel": 1,
+        "plot_asymptotes": 1,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -207,7 +203,7 @@ def test_pole_reach_edit_reruns_that_study_only(project):
         )
         assert _planned_jobs(project) == {
             "pole_reach": 1,
-            "plot_pole_reach": 1,
+            "plot_pole_assignment": 1,
             "check": 1,
             "provenance": 1,
             "report": 1,
@@ -222,7 +218,7 @@ def test_tether_study_edit_reruns_that_study_only(project):
     _edit_config(project, lambda c: c["tether"]["fixed_final_time"].update(N=[10, 20, 30]))
     assert _planned_jobs(project) == {
         "tether_fixed_final_time": 1,
-        "plot_tether_fixed_final_time": 1,
+        "plot_tether": 1,
         "check": 1,
         "provenance": 1,
         "report": 1,
@@ -257,15 +253,11 @@ def test_module_edit_reruns_its_dependants(project):
     mod = project / "src" / "gncrepro" / "figures" / "root_locus.py"
     mod.write_text(mod.read_text() + "\n# edited by the test\n")
     jobs = _planned_jobs(project)
-    # figures.root_locus is imported by both root-locus figures and (for its labels) by the
-    # Riccati and Section III figures; no study, model or check job imports it.
+    # figures.root_locus is imported by the backbone figures and (for its labels) by the
+    # Section III figures; no study, model or check job imports it.
     assert jobs == {
-        "plot_root_locus": 1,
-        "plot_riccati_check": 1,
-        **{
-            f"plot_asymptotes_{s}": 1
-            for s in ("expensive", "readings", "multimode", "hankel", "cheap", "low_noise")
-        },
+        "plot_backbone": 1,
+        "plot_asymptotes": 1,
         "report": 1,
         "all": 1,
     }
@@ -352,7 +344,7 @@ def test_deleted_figure_and_table_are_rebuilt(project):
     fig.unlink()
     table.unlink()
     jobs = _planned_jobs(project)
-    assert jobs.get("plot_lqg_bode") == 1 and jobs.get("tether_physics") == 1, jobs
+    assert jobs.get("plot_lqg") == 1 and jobs.get("tether_physics") == 1, jobs
     _snakemake(project)
     assert fig.is_file() and table.is_file()
 
@@ -382,9 +374,6 @@ def test_kernel_template_edit_reruns_every_compiled_job(project):
         "tether_fixed_final_time": 1,
         "tether_physics": 1,
         "plot_tether": 1,
-        "plot_tether_feedback": 1,
-        "plot_tether_sensitivity": 1,
-        "plot_tether_fixed_final_time": 1,
         "check": 1,
         "report": 1,
         "all": 1,

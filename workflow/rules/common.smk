@@ -10,6 +10,9 @@ PLANTS = sorted(config["plants"])
 # that a deleted intermediate file is rebuilt (Snakemake does not rebuild a missing file whose
 # dependants are up to date unless it is a target).  Each rules file adds its own.
 TARGETS = [f"results/models/{p}.json" for p in PLANTS]
+# The figure job of each area (figures.smk): area -> {"inputs": {name: (kind, files)},
+# "figures": {figure id: (module:function, [input names])}}; kinds: one, list, stems.
+FIGURE_JOBS = {}
 CLAIMS_FILE = "config/claims.yaml"
 GIT = git_state(workflow.basedir)
 CONFIG_HASH = config_hash(config)

@@ -25,22 +25,6 @@ rule riccati_check:
         "../scripts/riccati_check.py"
 
 
-rule plot_riccati_check:
-    input:
-        tables=expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS),
-        code=code("plot_riccati_check.py"),
-    output:
-        "results/figures/riccati_accuracy.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_riccati_check.log",
-    benchmark:
-        "results/benchmarks/plot_riccati_check.tsv"
-    script:
-        "../scripts/plot_riccati_check.py"
-
-
 rule root_locus:
     input:
         models=expand("results/models/{plant}.json", plant=RL_PLANTS),
@@ -60,21 +44,17 @@ rule root_locus:
         "../scripts/root_locus.py"
 
 
-rule plot_root_locus:
-    input:
-        tables=expand("results/tables/root_locus/{plant}.json", plant=RL_PLANTS),
-        code=code("plot_root_locus.py"),
-    output:
-        locus="results/figures/root_locus.svg",
-        rates="results/figures/root_locus_rates.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_root_locus.log",
-    benchmark:
-        "results/benchmarks/plot_root_locus.tsv"
-    script:
-        "../scripts/plot_root_locus.py"
+FIGURE_JOBS["backbone"] = {
+    "inputs": {
+        "riccati": ("list", expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS)),
+        "locus": ("list", expand("results/tables/root_locus/{plant}.json", plant=RL_PLANTS)),
+    },
+    "figures": {
+        "riccati_accuracy": ("gncrepro.figures.riccati_check:plot_riccati_accuracy", ["riccati"]),
+        "root_locus": ("gncrepro.figures.root_locus:plot_root_locus", ["locus"]),
+        "root_locus_rates": ("gncrepro.figures.root_locus:plot_root_locus_rates", ["locus"]),
+    },
+}
 
 
 TARGETS += expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS)

@@ -60,39 +60,16 @@ rule pole_sweep:
         "../scripts/pole_sweep.py"
 
 
-rule plot_pole_assignment:
-    input:
-        table="results/tables/pole_assignment/{figure}.json",
-        code=lambda wc: code(f"plot_pole_{wc.figure}.py"),
-    output:
-        "results/figures/pole_assignment_{figure}.svg",
-    wildcard_constraints:
-        figure="examples|sweep",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_pole_{figure}.log",
-    benchmark:
-        "results/benchmarks/plot_pole_{figure}.tsv"
-    script:
-        "../scripts/plot_pole_{wildcards.figure}.py"
-
-
-rule plot_pole_reach:
-    input:
-        table="results/tables/pole_assignment/reach.json",
-        code=code("plot_pole_reach.py"),
-    output:
-        reach="results/figures/pole_assignment_reach.svg",
-        path="results/figures/pole_assignment_path.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_pole_reach.log",
-    benchmark:
-        "results/benchmarks/plot_pole_reach.tsv"
-    script:
-        "../scripts/plot_pole_reach.py"
+FIGURE_JOBS["pole_assignment"] = {
+    "inputs": {t: ("one", f"results/tables/pole_assignment/{t}.json")
+               for t in ("examples", "sweep", "reach")},
+    "figures": {
+        "pole_assignment_examples": ("gncrepro.figures.pole_assignment:plot_examples", ["examples"]),
+        "pole_assignment_sweep": ("gncrepro.figures.pole_assignment:plot_sweep", ["sweep"]),
+        "pole_assignment_reach": ("gncrepro.figures.pole_assignment:plot_reach", ["reach"]),
+        "pole_assignment_path": ("gncrepro.figures.pole_assignment:plot_path", ["reach"]),
+    },
+}
 
 
 TARGETS += [f"results/tables/pole_assignment/{t}.json" for t in ("examples", "reach", "sweep")]

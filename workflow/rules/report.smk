@@ -1,22 +1,5 @@
 # Provenance and the self-contained HTML report.
 
-FIGURES = {
-    "riccati_accuracy": "results/figures/riccati_accuracy.svg",
-    "root_locus": "results/figures/root_locus.svg",
-    "root_locus_rates": "results/figures/root_locus_rates.svg",
-    **{f"pole_assignment_{f}": f"results/figures/pole_assignment_{f}.svg" for f in PA_FIGURES},
-    **{
-        f"{area}_{f}": f"results/figures/{area}_{f}.svg"
-        for area in STUDY_AREAS
-        for f in registry.figures(area)
-    },
-    **{f"scale_{f}": f"results/figures/scale_{f}.svg" for f in SC_FIGURES},
-    **{f"selection_{f}": f"results/figures/selection_{f}.svg" for f in SEL_FIGURES},
-    "tether_runs": "results/figures/tether_runs.svg",
-    "tether_feedback": "results/figures/tether_feedback.svg",
-    "tether_sensitivity": "results/figures/tether_sensitivity.svg",
-    "tether_fixed_final_time": "results/figures/tether_fixed_final_time.svg",
-}
 
 
 rule provenance:

@@ -30,24 +30,16 @@ rule scale_study:
         "../scripts/scale_study.py"
 
 
-rule plot_scale:
-    input:
-        tables=expand("results/tables/scale/{family}.json", family=SC_FAMILIES),
-        timings=expand("results/timings/scale/{family}.json", family=SC_FAMILIES),
-        code=code("plot_scale.py"),
-    output:
-        [f"results/figures/scale_{f}.svg" for f in SC_FIGURES],
-    params:
-        figures=list(SC_FIGURES),
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_scale.log",
-    benchmark:
-        "results/benchmarks/plot_scale.tsv"
-    script:
-        "../scripts/plot_scale.py"
-
+FIGURE_JOBS["scale"] = {
+    "inputs": {
+        "tables": ("stems", expand("results/tables/scale/{family}.json", family=SC_FAMILIES)),
+        "timings": ("stems", expand("results/timings/scale/{family}.json", family=SC_FAMILIES)),
+    },
+    "figures": {
+        f"scale_{f}": (f"gncrepro.figures.scale:FIGURES.{f}", ["tables", "timings"])
+        for f in SC_FIGURES
+    },
+}
 
 TARGETS += expand("results/tables/scale/{family}.json", family=SC_FAMILIES)
 TARGETS += expand("results/timings/scale/{family}.json", family=SC_FAMILIES)

@@ -20,22 +20,12 @@ rule selection_study:
         "../scripts/selection_study.py"
 
 
-rule plot_selection:
-    input:
-        table="results/tables/selection/study.json",
-        code=code("plot_selection.py"),
-    output:
-        [f"results/figures/selection_{f}.svg" for f in SEL_FIGURES],
-    params:
-        figures=list(SEL_FIGURES),
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_selection.log",
-    benchmark:
-        "results/benchmarks/plot_selection.tsv"
-    script:
-        "../scripts/plot_selection.py"
-
+FIGURE_JOBS["selection"] = {
+    "inputs": {"table": ("one", "results/tables/selection/study.json")},
+    "figures": {
+        f"selection_{f}": (f"gncrepro.figures.selection:FIGURES.{f}", ["table"])
+        for f in SEL_FIGURES
+    },
+}
 
 TARGETS += ["results/tables/selection/study.json"]

@@ -25,29 +25,17 @@ rule study:
         "../scripts/study.py"
 
 
-# One figure job per study: its figures draw the same table with the same module, so they
-# always rebuild together anyway; one process saves the start-up and imports of the others.
-for _s in registry.STUDIES:
-
-    rule:
-        name:
-            f"plot_{_s.area}_{_s.name}"
-        input:
-            table=f"results/tables/{_s.area}/{_s.name}.json",
-            code=sorted({*code("plot_study.py"), *module_deps(f"gncrepro.figures.{_s.area}")}),
-        output:
-            [f"results/figures/{_s.area}_{f}.svg" for f in _s.figures],
-        params:
-            area=_s.area,
-            figures=list(_s.figures),
-        conda:
-            "../envs/gncrepro.yaml"
-        log:
-            f"results/logs/plot_study/{_s.area}_{_s.name}.log",
-        benchmark:
-            f"results/benchmarks/plot_study/{_s.area}_{_s.name}.tsv"
-        script:
-            "../scripts/plot_study.py"
-
+for _area in STUDY_AREAS:
+    FIGURE_JOBS[_area] = {
+        "inputs": {
+            s.name: ("one", f"results/tables/{_area}/{s.name}.json")
+            for s in registry.studies(_area).values()
+        },
+        "figures": {
+            f"{_area}_{f}": (f"gncrepro.figures.{_area}:FIGURES.{f}", [s.name])
+            for s in registry.studies(_area).values()
+            for f in s.figures
+        },
+    }
 
 TARGETS += [f"results/tables/{s.area}/{s.name}.json" for s in registry.STUDIES]

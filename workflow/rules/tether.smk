@@ -83,26 +83,6 @@ rule tether_physics:
         "../scripts/tether_physics.py"
 
 
-rule plot_tether:
-    input:
-        runs=expand(
-            "results/tables/tether/{case}_{formulation}.json",
-            case=["deployment", "retrieval"],
-            formulation=config["tether"]["formulations"],
-        ),
-        code=code("plot_tether.py"),
-    output:
-        "results/figures/tether_runs.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_tether.log",
-    benchmark:
-        "results/benchmarks/plot_tether.tsv"
-    script:
-        "../scripts/plot_tether.py"
-
-
 rule tether_feedback:
     input:
         compiled=COMPILED.format(bound=TETHER_BOUND),
@@ -121,22 +101,6 @@ rule tether_feedback:
         "results/benchmarks/tether_feedback.tsv"
     script:
         "../scripts/tether_feedback.py"
-
-
-rule plot_tether_feedback:
-    input:
-        table="results/tables/tether/feedback.json",
-        code=code("plot_tether_feedback.py"),
-    output:
-        "results/figures/tether_feedback.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_tether_feedback.log",
-    benchmark:
-        "results/benchmarks/plot_tether_feedback.tsv"
-    script:
-        "../scripts/plot_tether_feedback.py"
 
 
 rule tether_sensitivity:
@@ -160,22 +124,6 @@ rule tether_sensitivity:
         "../scripts/tether_sensitivity.py"
 
 
-rule plot_tether_sensitivity:
-    input:
-        table="results/tables/tether/sensitivity.json",
-        code=code("plot_tether_sensitivity.py"),
-    output:
-        "results/figures/tether_sensitivity.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_tether_sensitivity.log",
-    benchmark:
-        "results/benchmarks/plot_tether_sensitivity.tsv"
-    script:
-        "../scripts/plot_tether_sensitivity.py"
-
-
 rule tether_fixed_final_time:
     input:
         compiled=COMPILED.format(bound=TETHER_BOUND),
@@ -195,22 +143,6 @@ rule tether_fixed_final_time:
         "../scripts/tether_fixed_final_time.py"
 
 
-rule plot_tether_fixed_final_time:
-    input:
-        table="results/tables/tether/fixed_final_time.json",
-        code=code("plot_tether_fixed_final_time.py"),
-    output:
-        "results/figures/tether_fixed_final_time.svg",
-    conda:
-        "../envs/gncrepro.yaml"
-    log:
-        "results/logs/plot_tether_fixed_final_time.log",
-    benchmark:
-        "results/benchmarks/plot_tether_fixed_final_time.tsv"
-    script:
-        "../scripts/plot_tether_fixed_final_time.py"
-
-
 rule rhc_lq_check:
     input:
         code=code("rhc_lq_check.py"),
@@ -226,6 +158,23 @@ rule rhc_lq_check:
         "results/benchmarks/rhc_lq_check.tsv"
     script:
         "../scripts/rhc_lq_check.py"
+
+
+FIGURE_JOBS["tether"] = {
+    "inputs": {
+        "runs": ("list", expand("results/tables/tether/{case}_{formulation}.json",
+                                case=["deployment", "retrieval"], formulation=TETHER_FORMULATIONS)),
+        **{t: ("one", f"results/tables/tether/{t}.json")
+           for t in ("feedback", "sensitivity", "fixed_final_time")},
+    },
+    "figures": {
+        "tether_runs": ("gncrepro.figures.tether:plot_runs", ["runs"]),
+        "tether_feedback": ("gncrepro.figures.tether:plot_feedback", ["feedback"]),
+        "tether_sensitivity": ("gncrepro.figures.tether:plot_sensitivity", ["sensitivity"]),
+        "tether_fixed_final_time": ("gncrepro.figures.tether:plot_fixed_final_time",
+                                    ["fixed_final_time"]),
+    },
+}
 
 
 TARGETS += expand(
