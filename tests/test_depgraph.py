@@ -20,10 +20,17 @@ def test_script_deps_are_transitive(root):
     assert "src/gncrepro/figures/root_locus.py" not in deps
 
 
-def test_figure_scripts_do_not_depend_on_numerics(root):
-    deps = script_deps(root / "workflow" / "scripts" / "plot_root_locus.py")
-    assert "src/gncrepro/figures/root_locus.py" in deps
-    assert "src/gncrepro/lq/riccati.py" not in deps
+def test_figure_modules_do_not_depend_on_numerics():
+    # a figure job's inputs are its script's and its figure modules' dependencies
+    # (workflow/rules/figures.smk): a change to the Riccati layer never reruns a figure
+    for area in ("root_locus", "riccati_check", "asymptotes", "lqg", "scale", "selection",
+                 "pole_assignment", "tether"):  # fmt: skip
+        deps = module_deps(f"gncrepro.figures.{area}")
+        assert f"src/gncrepro/figures/{area}.py" in deps
+        assert not any(d.startswith(("src/gncrepro/lq/", "src/gncrepro/rhc/")) for d in deps), (
+            area,
+            deps,
+        )
 
 
 def test_every_listed_file_exists(root):

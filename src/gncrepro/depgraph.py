@@ -28,7 +28,8 @@ def _module_path(name: str) -> Path | None:
     return None
 
 
-def _imports(path: Path, modname: str | None) -> set[str]:
+@cache
+def _imports(path: Path, modname: str | None) -> frozenset[str]:
     tree = ast.parse(path.read_text(), filename=str(path))
     found: set[str] = set()
     pkg = None
@@ -46,7 +47,7 @@ def _imports(path: Path, modname: str | None) -> set[str]:
                 mod = node.module or ""
             found.add(mod)
             found.update(f"{mod}.{a.name}" for a in node.names)  # "from pkg import submodule"
-    return {m for m in found if m == _PKG or m.startswith(_PKG + ".")}
+    return frozenset(m for m in found if m == _PKG or m.startswith(_PKG + "."))
 
 
 def _with_parents(name: str) -> list[str]:
