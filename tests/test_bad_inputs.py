@@ -99,3 +99,19 @@ def test_uncontrollable_single_input_request_is_refused_with_a_certificate():
     # the uncontrollable eigenvalue -2 cannot move: a target set without it is infeasible
     with pytest.raises(InfeasiblePolesError):
         lqr_pole_assignment(np.diag([-1.0, -2.0]), np.array([[1.0], [0.0]]), [-1.5, -3.0])
+
+
+@pytest.mark.parametrize("arg, value", [("x0", [np.nan, 0.0]), ("x0", [1 + 1j, 0.0]),
+                                        ("u0", [np.inf])])  # fmt: skip
+def test_simulate_refuses_bad_states_and_inputs_by_name(arg, value):
+    import sympy as sp
+
+    from gncrepro.rhc import OCP, CGMRESSettings, simulate
+
+    q, v, u = sp.symbols("q v u")
+    ocp = OCP.from_sympy(x=[q, v], u=[u], f=[v, -q + u], l=(q**2 + v**2 + u**2) / 2,
+                         phi=q**2 + v**2)  # fmt: skip
+    st = CGMRESSettings(N=5, horizon=1.0, alpha=0.0, kmax=3, zeta=100.0)
+    kwargs = {"x0": [1.0, 0.0], "u0": None, arg: value}
+    with pytest.raises(ValueError, match=arg):
+        simulate(ocp, kwargs["x0"], 0.1, 0.01, st, u0=kwargs["u0"], backend="numpy")

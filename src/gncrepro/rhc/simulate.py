@@ -17,6 +17,7 @@ import numpy as np
 
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
 from gncrepro.rhc.settings import CGMRESSettings
+from gncrepro.validation import real_array
 
 __all__ = [
     "BACKENDS",
@@ -258,9 +259,11 @@ def simulate(
     >>> bool(abs(run.x[-1]).max() < 1e-2)
     True
     """
-    x0 = np.asarray(x0, dtype=float)
+    x0 = real_array("x0", x0, allow_empty=True)
     if x0.shape != (ocp.nx,):
         raise ValueError(f"x0 must have shape ({ocp.nx},), got {x0.shape}")
+    if u0 is not None:
+        real_array("u0", u0)
     if not (t_final > 0 and dt > 0):
         raise ValueError(f"t_final and dt must be > 0, got t_final = {t_final}, dt = {dt}")
     n = int(round(t_final / dt))
@@ -328,8 +331,8 @@ def simulate_law(law, ocp, x0, t_final: float, dt: float, plant=None) -> ClosedL
     """Closed loop of a state-feedback law ``law(k, x) -> u`` (a number or (nu,)) on the same
     plant as :func:`simulate` (``plant``: :class:`InputPlant` or a callable), for baselines
     and open-loop replays; ``residual_norm`` is zero."""
-    x0 = np.asarray(x0, dtype=float)
-    n = int(round(t_final / dt))
+    x0 = real_array("x0", x0, allow_empty=True)
+    n = int(round(t_final / dt)) if np.isfinite(t_final / dt) else 0
     if x0.shape != (ocp.nx,) or n < 1:
         raise ValueError(f"x0 must have shape ({ocp.nx},) and t_final >= dt")
     plant = plant or InputPlant()
