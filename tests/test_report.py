@@ -226,3 +226,26 @@ def test_report_refuses_unknown_claim(tmp_path, root, table):
     (tmp_path / "sections.yaml").write_text(text)
     with pytest.raises(KeyError, match="nope"):
         _build(tmp_path, root)
+
+
+def test_log_tick_labels_are_plain_text(tmp_path):
+    """Log and symlog tick labels are written as plain text with superscript digits (no
+    mathtext: its parser took about a third of the figure jobs' time), the same ticks
+    labelled as matplotlib's own formatter labels them."""
+    from gncrepro.figures.style import plain_log_label
+
+    apply_style()
+    assert plain_log_label(r"$\mathdefault{10^{-2}}$") == "10\u207b\u00b2"
+    assert plain_log_label(r"$\mathdefault{2\times10^{-1}}$") == "2\u00d710\u207b\u00b9"
+    assert plain_log_label(r"$\mathdefault{-10^{3}}$") == "\u221210\u00b3"
+    assert plain_log_label(r"$\mathdefault{0}$") == "0"
+    assert plain_log_label("1.5") == "1.5"
+    fig, (a, b) = plt.subplots(1, 2, layout="constrained")
+    a.loglog([1e-2, 1e3], [1.0, 2.0])
+    b.plot([-100.0, 100.0], [0.0, 1.0])
+    b.set_xscale("symlog")
+    save_svg(fig, tmp_path / "f.svg")
+    text = (tmp_path / "f.svg").read_text()
+    assert "mathdefault" not in text
+    for label in ("10\u207b\u00b2", "10\u00b3", "\u221210\u00b2", ">0<"):
+        assert label in text, label

@@ -275,3 +275,52 @@ def test_readme_notebook_example_runs(root):
     assert scope["run"].x.shape == (1886, 4)
     assert abs(scope["run"].x[-1, 0] - 1.0) < 1e-3  # the tether deployed (measured 6.5e-9)
     assert max(r["bound_ratio"] for r in scope["rows"]) < 1.0
+
+
+def test_compiled_slices_do_not_change_the_run(tether_fb, monkeypatch):
+    """The compiled loop returns to Python every ~0.1 s (so that Ctrl-C is honoured): the
+    slicing must not change a single bit of the run (the kernel keeps its state between
+    calls)."""
+    sim = sys.modules["gncrepro.rhc.simulate"]  # the module (gncrepro.rhc.simulate is the function)
+    x0 = np.array([0.2, 0.0, 0.0, 0.0])
+    kw = dict(u0=[0.6], plant=InputPlant(low=0.0), start="newton")
+    whole = simulate(tether_fb, x0, 1.0, 0.01, ST, **kw)
+    monkeypatch.setattr(sim, "SLICE_SECONDS", 1e-9)  # one step per slice after the first 16
+    sliced = simulate(tether_fb, x0, 1.0, 0.01, ST, **kw)
+    assert np.array_equal(sliced.x, whole.x) and np.array_equal(sliced.u, whole.u)
+    assert np.array_equal(sliced.residual_norm, whole.residual_norm)
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, tmp_path):
+    """A run of about a minute (1e7 updates) in the compiled kernel stops within 3 s of SIGINT
+    (Python's handler runs between slices of ~0.1 s; 3 s leaves room for a loaded machine) or
+    SIGTERM (the default action)."""
+    import signal
+    import time
+
+    code = (
+        "import sys, sympy as sp; from gncrepro.rhc import OCP, CGMRESSettings, simulate;"
+        "q, v, u = sp.symbols('q v u');"
+        "o = OCP.from_sympy([q, v], [u], [v, -q - 0.02 * v + u], (q**2 + v**2 + u**2) / 2,"
+        " 5 * (q**2 + v**2), cache_dir=sys.argv[1]);"
+        "s = CGMRESSettings(N=10, horizon=1.0, alpha=1.0, kmax=3, zeta=100.0);"
+        "simulate(o, [1.0, 0.0], 0.1, 0.01, s);"  # compile (or load) before the mark
+        "print('running', flush=True);"
+        "simulate(o, [1.0, 0.0], 1e5, 0.01, s)"
+    )
+    proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    try:
+        assert proc.stdout.readline().strip() == "running"
+        time.sleep(1.0)  # well inside the long run
+        t0 = time.perf_counter()
+        proc.send_signal(getattr(signal, sig))
+        proc.wait(timeout=30)
+        stopped = time.perf_counter() - t0
+    finally:
+        proc.kill()
+    assert proc.returncode != 0
+    if sig == "SIGINT":
+        assert "KeyboardInterrupt" in proc.stderr.read()
+    assert stopped < 3.0, f"stopped {stopped:.2f} s after {sig}"

@@ -1,8 +1,11 @@
 """Shared matplotlib style and byte-stable, compact SVG output.
 
 Figures are written with a fixed ``svg.hashsalt`` and no date metadata, so that the same data
-gives the same bytes.  Text is drawn as paths (each glyph defined once per figure and reused),
-so the SVG needs no fonts at view time and looks the same in every browser.
+gives the same bytes.  Text stays text (``svg.fonttype: none``), set in DejaVu Sans or Verdana,
+whichever the browser has; log-axis tick labels are plain text with superscript digits rather
+than mathtext (:func:`plain_log_label`).  Margins come from each figure's constrained layout
+alone (no second, "tight" bounding-box pass at save time): together with the plain labels this
+halved the figure jobs' time (39 s -> 19 s for all areas, one core).
 
 Two steps keep the files small without changing what a reader sees:
 
@@ -45,7 +48,6 @@ _RC = {
     "grid.linewidth": 0.5,
     "lines.linewidth": 1.4,
     "figure.dpi": 100,
-    "savefig.bbox": "tight",
     "path.simplify": True,
     "path.simplify_threshold": 0.05,
 }
@@ -90,16 +92,60 @@ def compact_svg(text: str) -> str:
     return re.sub(r"\n +<", "\n<", text)
 
 
+_SUPERSCRIPT = str.maketrans(
+    "0123456789-", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b"
+)
+# matplotlib's log tick labels: $\mathdefault{10^{-2}}$, $\mathdefault{2\times10^{-1}}$,
+# $\mathdefault{-10^{1}}$ (symlog), $\mathdefault{0}$
+_MATH_LABEL = re.compile(r"^\$\\mathdefault\{(-?)(?:([\d.]+)\\times)?10\^\{(-?\d+)\}\}\$$")
+_MATH_NUMBER = re.compile(r"^\$\\mathdefault\{(-?[\d.]+)\}\$$")
+
+
+def plain_log_label(label: str) -> str:
+    """A log tick label of matplotlib's mathtext form as plain text with superscript digits
+    (``$\\mathdefault{2\\times10^{-3}}$`` -> ``2\u00d710\u207b\u00b3``); other labels unchanged."""
+    m = _MATH_LABEL.match(label)
+    if m is not None:
+        sign, mant, exp = m.groups()
+        minus, times = "\u2212", "\u00d7"
+        return (
+            f"{minus if sign else ''}{mant + times if mant else ''}10{exp.translate(_SUPERSCRIPT)}"
+        )
+    m = _MATH_NUMBER.match(label)
+    return label if m is None else m.group(1).replace("-", "\u2212")
+
+
+def _plain_formatter(fmt):
+    """A copy of the log formatter ``fmt`` whose labels are plain text (:func:`plain_log_label`):
+    the same ticks labelled, drawn without mathtext (its parser took about a third of the
+    figure jobs' time, and the SVG's text stays selectable)."""
+    from matplotlib.ticker import LogFormatterSciNotation
+
+    class PlainLogFormatter(type(fmt)):
+        def __call__(self, x, pos=None):
+            return plain_log_label(super().__call__(x, pos))
+
+    if not isinstance(fmt, LogFormatterSciNotation) or type(fmt).__name__ == "PlainLogFormatter":
+        return fmt
+    new = PlainLogFormatter.__new__(PlainLogFormatter)
+    new.__dict__.update(fmt.__dict__)
+    return new
+
+
 def _lean_log_ticks(fig) -> None:
     """Minor ticks of every log axis at 2 and 5 times each power of ten (matplotlib's default
     puts eight per decade; with the dozens of log axes of a Bode figure their tick objects and
-    layout took half of its drawing time, 2.7 s -> 1.7 s here, and the eye reads 2 and 5)."""
+    layout took half of its drawing time, 2.7 s -> 1.7 s here, and the eye reads 2 and 5), and
+    the tick labels of every log or symlog axis as plain text (:func:`_plain_formatter`)."""
     from matplotlib.ticker import LogLocator
 
     for ax in fig.axes:
         for axis in (ax.xaxis, ax.yaxis):
             if axis.get_scale() == "log":
                 axis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0), numticks=12))
+            if axis.get_scale() in ("log", "symlog"):
+                axis.set_major_formatter(_plain_formatter(axis.get_major_formatter()))
+                axis.set_minor_formatter(_plain_formatter(axis.get_minor_formatter()))
 
 
 def save_svg(fig, path: str | Path) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from time import perf_counter
 
 import numpy as np
 
@@ -301,7 +302,7 @@ def simulate(
         if k0 in snap:
             snaps.append((int(k0), X[k0].copy(), solver.U.copy()))
         if compiled:
-            bad = solver.closed_loop(X, Uc, NF, k0, k1, dt, lim)
+            bad = _compiled_slices(solver, X, Uc, NF, k0, k1, dt, lim)
             if bad >= 0:
                 _diverged(NF[bad], bad * dt, settings.f_bound)
         else:
@@ -317,6 +318,31 @@ def simulate(
         t=dt * np.arange(n + 1), x=X, u=Uc, residual_norm=NF, start_residual_norm=nf0,
         snapshots=tuple(snaps),
     )  # fmt: skip
+
+
+#: Wall time of one compiled slice of the closed loop [s]: Python runs its signal handlers
+#: (Ctrl-C, a scheduler's SIGINT) only between slices, so a run stops within about this long.
+SLICE_SECONDS = 0.1
+
+
+def _compiled_slices(solver, X, Uc, NF, k0: int, k1: int, dt: float, lim) -> int:
+    """Steps ``k0 .. k1 - 1`` in the compiled kernel, in slices of about
+    :data:`SLICE_SECONDS` each (the slice length adapts to the measured time per step, so the
+    results do not depend on it: the kernel keeps its state between calls).  Returns the first
+    diverged step, or ``-1``."""
+    k, m = k0, 16
+    while k < k1:
+        kk = min(k + m, k1)
+        t0 = perf_counter()
+        bad = solver.closed_loop(X, Uc, NF, k, kk, dt, lim)
+        if bad >= 0:
+            return bad
+        spent = perf_counter() - t0
+        # next slice: aim at SLICE_SECONDS, at most 4x longer than this one
+        per_step = max(spent, 1e-9) / (kk - k)
+        m = int(min(4 * (kk - k), max(1.0, SLICE_SECONDS / per_step)))
+        k = kk
+    return -1
 
 
 def _python_loop(law, step, X, Uc, NF, k0, k1):
