@@ -30,6 +30,13 @@ def fit_slope(x: np.ndarray, y: np.ndarray) -> float:
 def siso_zeros(A, B, C) -> np.ndarray:
     """Finite zeros of ``C (sI - A)^-1 B`` for one input and one output (empty otherwise).
 
+    The finite generalized eigenvalues of the Rosenbrock pencil
+    ``[[A, B], [C, 0]] - s [[I, 0], [0, 0]]`` (QZ; no polynomial is formed): an eigenvalue
+    counts as finite when ``|alpha| < 1e8 ||M||_1 |beta|``, which separates the infinite ones
+    (``beta`` at rounding level) from every zero of a plant of this project.  Agrees with
+    ``scipy.signal.ss2zpk`` to 8e-13 (relative, worst of 300 random systems of 1-11 states;
+    tests/test_asymptotes.py) without importing scipy.signal (0.9 s per job).
+
     Parameters
     ----------
     A : array_like, shape (n, n)
@@ -40,18 +47,22 @@ def siso_zeros(A, B, C) -> np.ndarray:
     -------
     ndarray of complex, shape (nz,)
     """
+    from scipy.linalg import eigvals
+
+    A = np.atleast_2d(np.asarray(A, dtype=float))
     B = np.atleast_2d(B)
     C = np.atleast_2d(C)
     if B.shape[1] != 1 or C.shape[0] != 1:
         return np.zeros(0, dtype=complex)
-    import warnings
-
-    from scipy.signal import BadCoefficients, ss2zpk
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", BadCoefficients)
-        z, _, _ = ss2zpk(A, B, C, np.zeros((1, 1)))
-    return np.asarray(z, dtype=complex)
+    n = A.shape[0]
+    M = np.block([[A, B], [C, np.zeros((1, 1))]])
+    E = np.zeros((n + 1, n + 1))
+    E[:n, :n] = np.eye(n)
+    alpha, beta = eigvals(M, E, homogeneous_eigvals=True)
+    finite = (np.abs(beta) > 0) & (
+        np.abs(alpha) < 1e8 * max(1.0, np.linalg.norm(M, 1)) * np.abs(beta)
+    )
+    return np.asarray(alpha[finite] / beta[finite], dtype=complex)
 
 
 def no_rhp_zero(zeros) -> bool:
