@@ -65,6 +65,14 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
 
 
+onstart:
+    # after the lock is taken and before any job: say what an interrupted run left to redo
+    from gncrepro.recovery import recovery_message
+
+    if (_msg := recovery_message()) is not None:
+        print(_msg, file=sys.stderr)
+
+
 rule all:
     default_target: True
     input:

@@ -11,7 +11,7 @@ import yaml
 
 pytestmark = pytest.mark.workflow
 
-COPY = ["Snakefile", "config", "workflow", "report", "src"]
+COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
 
 
 def _snakemake(cwd, *args, check=True):
@@ -379,3 +379,91 @@ def test_kernel_template_edit_reruns_every_compiled_job(project):
         "all": 1,
     }
     assert _planned_jobs(project) == {}  # restored: checksums match again
+
+
+def _outputs(project, sub):
+    return {p.relative_to(project): p.read_bytes() for p in (project / sub).rglob("*.json")}
+
+
+def test_a_plain_run_completes_what_a_killed_run_left_incomplete(project):
+    """The state SIGKILL leaves (an output marked incomplete in .snakemake/incomplete): the
+    plain `snakemake --cores 2` of the README rebuilds it through the default profile
+    (profiles/default: rerun-incomplete) and says so; without the profile Snakemake refuses."""
+    import base64
+
+    _snakemake(project)  # complete
+    table = "results/tables/pole_assignment/examples.json"
+    before = (project / table).read_bytes()
+    marks = project / ".snakemake" / "incomplete"
+    marks.mkdir(parents=True, exist_ok=True)
+    (marks / base64.urlsafe_b64encode(table.encode()).decode()).touch()
+    refused = _snakemake(project, "--workflow-profile", "none", "-n", check=False)
+    assert refused.returncode != 0 and "IncompleteFilesException" in refused.stdout + refused.stderr
+    proc = _snakemake(project)
+    assert "rebuilding the 1 output(s) it left incomplete" in proc.stderr
+    assert table in proc.stderr
+    assert not any(marks.iterdir())
+    assert (project / table).read_bytes() == before  # the same bytes again
+    assert _planned_jobs(project) == {}
+
+
+def test_sigkill_then_unlock_and_a_plain_run_restores_identical_results(project):
+    """SIGKILL of Snakemake and its job mid-run: the next run is refused with Snakemake's
+    lock message (it names --unlock, as the README says); after `--unlock` a plain run
+    rebuilds what was lost, byte for byte."""
+    import signal
+    import time
+
+    _snakemake(project)
+    before = _outputs(project, "results/tables")
+    for p in (project / "results" / "tables" / "tether").glob("deployment_*.json"):
+        p.unlink()
+    log = project / "results" / "logs" / "tether" / "deployment.log"
+    log.unlink()
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2"], cwd=project,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env,
+                            start_new_session=True)  # fmt: skip
+    deadline = time.time() + 120
+    while time.time() < deadline and not (log.is_file() and "deployment" in log.read_text()):
+        time.sleep(0.05)  # the job has started (its log is written as it runs)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    locked = _snakemake(project, check=False)
+    assert locked.returncode != 0 and "--unlock" in locked.stdout + locked.stderr
+    _snakemake(project, "--unlock")
+    _snakemake(project)
+    assert _outputs(project, "results/tables") == before
+    assert _planned_jobs(project) == {}
+
+
+def test_sigint_stops_a_long_compiled_job_within_seconds(project):
+    """Ctrl-C (SIGINT to the process group, as a terminal sends it) during a tether run of
+    about 40 s: Snakemake and the job are gone within 5 s (the compiled closed loop
+    returns to Python every ~0.1 s), no lock is left and the job's outputs are removed."""
+    import signal
+    import time
+
+    for p in (project / "results" / "tables" / "tether").glob("retrieval_*.json"):
+        p.unlink()
+    log = project / "results" / "logs" / "tether" / "retrieval.log"
+    log.unlink()
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    args = [sys.executable, "-m", "snakemake", "--cores", "1", "--config",
+            "tether={orbits: 50, dt: 0.0005}", "budget={job_seconds: 1000}",
+            "--allowed-rules", "tether_run", "--",
+            "results/tables/tether/retrieval_deviation.json"]  # fmt: skip
+    proc = subprocess.Popen(args, cwd=project, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            env=env, text=True, start_new_session=True)  # fmt: skip
+    deadline = time.time() + 120
+    while time.time() < deadline and not (log.is_file() and "t = " in log.read_text()):
+        time.sleep(0.05)  # inside the closed loop (the first progress line is printed)
+    assert proc.poll() is None, proc.stdout.read()
+    t0 = time.perf_counter()
+    os.killpg(proc.pid, signal.SIGINT)
+    out, _ = proc.communicate(timeout=60)
+    stopped = time.perf_counter() - t0
+    assert stopped < 5.0, f"{stopped:.1f} s\n{out}"
+    assert not (project / "results/tables/tether/retrieval_deviation.json").exists()
+    assert not list((project / ".snakemake" / "locks").glob("*"))
+    _snakemake(project)  # the default config again: rebuilds the two retrieval tables

@@ -206,7 +206,16 @@ def _initial_schur(A, G, Q) -> np.ndarray:
     n = A.shape[0]
     H = np.block([[A, -G], [-Q, -A.T]])
     h_norm = np.linalg.norm(H, 1)
-    T, Z, sdim = sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
+    try:
+        T, Z, sdim = sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
+    except np.linalg.LinAlgError as exc:
+        # LAPACK's reordering fails when eigenvalues on (or at rounding distance from) the
+        # imaginary axis change sides during the swaps (seen on an undamped unobserved mode)
+        raise _InitialSolveFailed(
+            f"the ordered Schur form failed ({exc}): an eigenvalue of the Hamiltonian is on or "
+            "near the imaginary axis (an undamped mode the weight does not see, or an "
+            "uncontrollable one)"
+        ) from exc
     # LAPACK's standardised real Schur form has equal diagonal entries in each 2x2 block, so
     # the diagonal holds the real parts of the eigenvalues.
     gap = np.abs(np.diag(T)).min()
