@@ -160,3 +160,17 @@ def test_physics_table_checks_the_generated_dynamics():
     p = physics_checks()
     assert p["equilibrium_residual_max"] < 1e-14 and p["eigenvalue_error_max"] < 1e-12
     assert p["generated_dynamics_error_max"] < 1e-13  # sympy -> lambdify vs hand-written
+
+
+def test_jacobians_of_many_states_at_once_equal_one_at_a_time():
+    """The batched Jacobians (the BVP baseline's right-hand side uses them over all nodes)
+    are the single-state ones, bit for bit (the same expressions, elementwise)."""
+    rng = np.random.default_rng(1)
+    X = rng.normal(size=(4, 7))
+    X[0] = np.abs(X[0]) + 0.5
+    T = rng.normal(size=7)
+    fx, fu = tm.jacobians(X, T)
+    assert fx.shape == (4, 4, 7) and fu.shape == (4, 7)
+    for k in range(7):
+        a, b = tm.jacobians(X[:, k], T[k])
+        assert np.array_equal(a, fx[:, :, k]) and np.array_equal(b, fu[:, k])

@@ -142,10 +142,24 @@ def dynamics(x, u):
 
 
 def jacobians(x, u):
-    """``df/dx`` (4, 4) and ``df/du`` (4,) at one state and input."""
+    """``df/dx`` and ``df/du`` at a state and input, or at many at once.
+
+    Parameters
+    ----------
+    x : array_like, shape (4,) or (4, n)
+        ``(Lambda, Theta, Lambda', Theta')``, one state or a column per state.
+    u : float or array_like, shape (n,)
+        The tension (``f`` is affine in it; unused but for the shape).
+
+    Returns
+    -------
+    fx : ndarray, shape (4, 4) or (4, 4, n)
+    fu : ndarray, shape (4,) or (4, n)
+    """
     lam, th, dlam, dth = np.asarray(x, dtype=float)  # numpy scalars: overflow -> inf, not raise
     c, s = np.cos(th), np.sin(th)
-    fx = np.zeros((4, 4))
+    shape = np.shape(lam)
+    fx = np.zeros((4, 4, *shape))
     fx[0, 2] = 1.0
     fx[1, 3] = 1.0
     fx[2, 0] = dth**2 + 2 * dth + 3 * c**2
@@ -155,7 +169,8 @@ def jacobians(x, u):
     fx[3, 1] = -3 * (c**2 - s**2)
     fx[3, 2] = -2 * (dth + 1) / lam
     fx[3, 3] = -2 * dlam / lam
-    fu = np.array([0.0, 0.0, -1.0, 0.0])
+    fu = np.zeros((4, *shape))
+    fu[2] = -1.0
     return fx, fu
 
 

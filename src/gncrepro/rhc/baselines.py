@@ -160,10 +160,8 @@ def open_loop_optimum_bvp(
         x, lam = y[:4], y[4:]
         T = tension(lam[2])
         dx = dynamics(x.T, T).T
-        dlam = np.empty_like(lam)
-        for k in range(y.shape[1]):
-            fx, _ = jacobians(x[:, k], T[k])
-            dlam[:, k] = -(wt["Q"] * (x[:, k] - wt["x_f"]) + fx.T @ lam[:, k])
+        fx, _ = jacobians(x, T)  # (4, 4, nodes)
+        dlam = -(wt["Q"][:, None] * (x - wt["x_f"][:, None]) + np.einsum("ijk,ik->jk", fx, lam))
         return np.vstack([dx, dlam])
 
     def bc(ya, yb):
