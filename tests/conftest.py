@@ -27,3 +27,20 @@ def tether_cfg() -> dict:
         "weights": {"S_f": [10.0] * 4, "Q": [1.0] * 4, "R": 1.0, "T_max": 10.0, "r_v": 0.01},
         "baselines": {"lqr_q": [1.0] * 4, "lqr_r": 1.0, "kp": 6.0, "kd": 4.0},
     }
+
+
+#: Markers whose tests run only when ``-m`` names them (``pytest -m slow``): a bare ``pytest``
+#: stays under 3 minutes on 2 cores.
+OPT_IN = ("slow",)
+
+
+def pytest_collection_modifyitems(config, items):
+    """Leave out the opt-in tests (:data:`OPT_IN`) unless the ``-m`` expression mentions them."""
+    expr = config.getoption("markexpr") or ""
+    opt_out = [m for m in OPT_IN if m not in expr]
+    keep, drop = [], []
+    for item in items:
+        (drop if any(item.get_closest_marker(m) for m in opt_out) else keep).append(item)
+    if drop:
+        config.hook.pytest_deselected(items=drop)
+        items[:] = keep

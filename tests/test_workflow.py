@@ -214,6 +214,7 @@ def test_pole_reach_edit_reruns_that_study_only(project):
     assert _planned_jobs(project) == {}
 
 
+@pytest.mark.slow
 def test_tether_study_edit_reruns_that_study_only(project):
     _edit_config(project, lambda c: c["tether"]["fixed_final_time"].update(N=[10, 20, 30]))
     assert _planned_jobs(project) == {
@@ -227,6 +228,7 @@ def test_tether_study_edit_reruns_that_study_only(project):
     _snakemake(project)
 
 
+@pytest.mark.slow
 def test_diverging_run_stops_naming_case_and_time(project):
     tables = project / "results" / "tables" / "tether"
     figure = project / "results" / "figures" / "tether_runs.svg"
@@ -249,6 +251,7 @@ def test_diverging_run_stops_naming_case_and_time(project):
     _snakemake(project)
 
 
+@pytest.mark.slow
 def test_module_edit_reruns_its_dependants(project):
     mod = project / "src" / "gncrepro" / "figures" / "root_locus.py"
     mod.write_text(mod.read_text() + "\n# edited by the test\n")
@@ -338,6 +341,7 @@ def test_nested_override_and_a_no_value_edit(project):
         path.write_text(good)
 
 
+@pytest.mark.slow
 def test_deleted_figure_and_table_are_rebuilt(project):
     fig = project / "results" / "figures" / "lqg_bode.svg"
     table = project / "results" / "tables" / "tether" / "physics.json"
@@ -385,6 +389,7 @@ def _outputs(project, sub):
     return {p.relative_to(project): p.read_bytes() for p in (project / sub).rglob("*.json")}
 
 
+@pytest.mark.slow
 def test_a_plain_run_completes_what_a_killed_run_left_incomplete(project):
     """The state SIGKILL leaves (an output marked incomplete in .snakemake/incomplete): the
     plain `snakemake --cores 2` of the README rebuilds it through the default profile
@@ -407,6 +412,7 @@ def test_a_plain_run_completes_what_a_killed_run_left_incomplete(project):
     assert _planned_jobs(project) == {}
 
 
+@pytest.mark.slow
 def test_sigkill_then_unlock_and_a_plain_run_restores_identical_results(project):
     """SIGKILL of Snakemake and its job mid-run: the next run is refused with Snakemake's
     lock message (it names --unlock, as the README says); after `--unlock` a plain run
@@ -437,6 +443,7 @@ def test_sigkill_then_unlock_and_a_plain_run_restores_identical_results(project)
     assert _planned_jobs(project) == {}
 
 
+@pytest.mark.slow
 def test_sigint_stops_a_long_compiled_job_within_seconds(project):
     """Ctrl-C (SIGINT to the process group, as a terminal sends it) during a tether run of
     about 40 s: Snakemake and the job are gone within 5 s (the compiled closed loop
