@@ -33,6 +33,6 @@ for _area, _job in FIGURE_JOBS.items():
         log:
             f"results/logs/plot/{_area}.log",
         benchmark:
-            f"results/benchmarks/plot/{_area}.tsv"
+            f"results/benchmarks/plot_{_area}.tsv"
         script:
             "../scripts/plot_figures.py"
