@@ -18,7 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-COPY = ["Snakefile", "config", "workflow", "report", "src"]
+COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
 
 
 def fresh_copy(dst: Path) -> None:

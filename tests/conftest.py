@@ -27,3 +27,19 @@ def tether_cfg() -> dict:
         "weights": {"S_f": [10.0] * 4, "Q": [1.0] * 4, "R": 1.0, "T_max": 10.0, "r_v": 0.01},
         "baselines": {"lqr_q": [1.0] * 4, "lqr_r": 1.0, "kp": 6.0, "kd": 4.0},
     }
+
+
+def pytest_collection_modifyitems(config, items):
+    """Opt-in tests: ``cluster`` tests run only when ``-m`` names the marker (``-m cluster``).
+
+    They start Slurm daemons as root and build the pipeline twice; a bare ``pytest`` (or any
+    ``-m`` expression that does not mention ``cluster``) leaves them out.
+    """
+    if "cluster" in (config.getoption("markexpr") or ""):
+        return
+    keep, drop = [], []
+    for item in items:
+        (drop if item.get_closest_marker("cluster") else keep).append(item)
+    if drop:
+        config.hook.pytest_deselected(items=drop)
+        items[:] = keep

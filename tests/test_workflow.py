@@ -11,7 +11,7 @@ import yaml
 
 pytestmark = pytest.mark.workflow
 
-COPY = ["Snakefile", "config", "workflow", "report", "src"]
+COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
 
 
 def _snakemake(cwd, *args, check=True):
