@@ -198,8 +198,10 @@ fresh_copy "$WORK/slurm-build"
 cd "$WORK/slurm-build"
 say "building on Slurm in $WORK/slurm-build"
 T0=$(date +%s.%N)
-# Local cluster only: no accounting here, so no account and job status by squeue; a short
-# first status check (the pipeline's jobs take seconds).
+# For this cluster only (a real cluster's settings go in the profile or a site profile): no
+# accounting, so no account (plugin 2.8.0 accepts --slurm-no-account without acting on it: with
+# no slurm_account it asks sacct, gets nothing here and submits without one) and job status
+# by squeue; a short first status check (the pipeline's jobs take seconds).
 if ! "$PY" -m snakemake --workflow-profile profiles/slurm --slurm-no-account \
 	--slurm-status-command squeue --slurm-init-seconds-before-status-checks 2 \
 	>"$WORK/slurm-build.log" 2>&1; then
