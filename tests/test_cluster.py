@@ -219,7 +219,7 @@ def test_the_profile_names_exactly_the_rules_and_takes_effect(root, tmp_path):
     del profile["executor"]
     (proj / "profiles" / "slurm" / "config.yaml").write_text(yaml.safe_dump(profile))
     out = _snakemake(proj, "-n", "--workflow-profile", "profiles/slurm", "--cores", "2")
-    jobs = re.findall(r"^(?:local)?rule (\w+):\n(.*?)(?=\n\n|\Z)", out, re.M | re.S)
+    jobs = re.findall(r"^(?:local)?rule (\w+):\n((?:    .*\n?)*)", out, re.M)
     assert {r for r, _ in jobs} - {"all"} == rules
     for rule, body in jobs:
         if rule == "all":

@@ -223,8 +223,8 @@ def _source(bench_dir: Path) -> str:
     dirty = " (dirty tree)" if git.get("dirty") else ""
     ver = doc.get("versions", {})
     return (
-        f"commit {git.get('commit', '?')}{dirty}, config hash {doc.get('config_hash', '?')}, "
-        f"{ver.get('platform', '?')}"
+        f"commit {git.get('commit', '?')}{dirty},\n#   config hash {doc.get('config_hash', '?')},"
+        f"\n#   {ver.get('platform', '?')}, {ver.get('python', '?')}"
     )
 
 
@@ -234,7 +234,7 @@ def render_block(resources: Iterable[RuleResources], source: str) -> str:
     width = max((len(r.rule) for r in resources), default=0)
     lines = [
         BEGIN,
-        f"# Measured from the benchmark files of one build: {source}.",
+        f"# Measured from the benchmark files of one build:\n#   {source}.",
         f"# mem_mb = max({MEM_FLOOR_MB}, {MEM_FACTOR:g} x max_rss + {MEM_MARGIN_MB} MB, "
         f"rounded up to {MEM_STEP_MB}); runtime = max({RUNTIME_FLOOR_MIN}, "
         f"{RUNTIME_FACTOR:g} x s + {RUNTIME_MARGIN_S:g} s) in minutes; threads = {THREADS}.",
