@@ -2,7 +2,8 @@
 # A single-node Slurm cluster on this machine, the whole pipeline built on it through the Slurm
 # profile (profiles/slurm), and every table, figure, model and results/checks.json compared
 # byte for byte with a local build.  The daemons it starts (munged, slurmctld, slurmd) are
-# private to the run (own config, key, socket, ports, state under a temporary folder) and
+# private to the run (own munge key and socket, ports, state and logs under a temporary
+# folder; /etc/slurm/slurm.conf, written only where there is none, removed on exit) and
 # stopped on exit, also on failure or interruption.
 #
 # Usage (as root; Debian or Ubuntu; from an activated virtual environment, or with --venv):
@@ -33,13 +34,14 @@ VENV=${VIRTUAL_ENV:-}
 LOCAL_BUILD=""
 KEEP=0
 SMOKE=0
+WROTE_CONF=0
 while (($#)); do
 	case $1 in
 	--venv) VENV=${2:?--venv needs a folder}; shift 2 ;;
 	--local-build) LOCAL_BUILD=$(cd "${2:?--local-build needs a folder}" && pwd); shift 2 ;;
 	--keep) KEEP=1; shift ;;
 	--smoke) SMOKE=1; shift ;;
-	-h | --help) sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+	-h | --help) sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
 	*) die "unknown argument $1 (see --help)" ;;
 	esac
 done
@@ -79,18 +81,61 @@ for port in $CTLD_PORT $SLURMD_PORT; do
 		die "port $port is in use (another Slurm?); nothing was started"
 	fi
 done
+# The config goes to Slurm's default place: inside a job, the executor plugin's job step
+# removes every SLURM_* variable (SLURM_CONF too) before it calls srun, which then reads
+# /etc/slurm/slurm.conf.  A config there that this script did not write is left alone.
+MARK="# single-node cluster of workflow/cluster/slurm_local.sh (removed when it stops)"
+export SLURM_CONF=/etc/slurm/slurm.conf
+if [[ -e $SLURM_CONF ]] && ! head -n 1 "$SLURM_CONF" | grep -qxF "$MARK"; then
+	die "$SLURM_CONF exists (this machine has a Slurm configuration); nothing was started"
+fi
 WORK=$(mktemp -d /tmp/gncrepro-slurm.XXXXXX)
 chmod 755 "$WORK" # munged wants its socket's folder reachable by all
 S=$WORK/slurm
 mkdir -p "$S/state" "$S/spool"
 chmod 755 "$S"
+PIDS=()
+NAMES=()
+stop_daemons() {
+	((${#PIDS[@]})) || return 0
+	squeue -h -o %i 2>/dev/null | xargs -r scancel 2>/dev/null || true
+	local i pid
+	for ((i = ${#PIDS[@]} - 1; i >= 0; i--)); do
+		pid=${PIDS[i]}
+		kill -TERM "$pid" 2>/dev/null || continue
+		for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+		if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid" 2>/dev/null || true; fi
+		wait "$pid" 2>/dev/null || true
+		say "stopped ${NAMES[i]} (pid $pid)"
+	done
+	PIDS=()
+	NAMES=()
+}
+on_exit() {
+	local rc=$?
+	stop_daemons
+	if ((WROTE_CONF)); then
+		cp "$SLURM_CONF" "$S/slurm.conf" 2>/dev/null || true
+		rm -f "$SLURM_CONF"
+	fi
+	if ((rc != 0 || KEEP)); then
+		say "kept $WORK (builds, Slurm config and logs)"
+	else
+		rm -rf "$WORK"
+	fi
+	exit "$rc"
+}
+trap on_exit EXIT
+trap 'exit 130' INT TERM
 NODE=$(hostname -s)
 CPUS=$(nproc)
 MEM_MB=$(awk '/^MemTotal:/ {print int($2 / 1024)}' /proc/meminfo)
 REAL_MB=$((MEM_MB - (MEM_MB / 10 > 1024 ? MEM_MB / 10 : 1024))) # headroom: 10 %, at least 1 GB
-export SLURM_CONF=$S/slurm.conf
+mkdir -p "$(dirname "$SLURM_CONF")"
+WROTE_CONF=1
 cat >"$SLURM_CONF" <<EOF
-# single-node cluster of workflow/cluster/slurm_local.sh (no accounting: job status by squeue)
+$MARK
+# (no accounting: job status by squeue; state, logs, munge key and socket in $S)
 ClusterName=gncrepro
 SlurmctldHost=$NODE(127.0.0.1)
 SlurmctldPort=$CTLD_PORT
@@ -122,35 +167,6 @@ NodeName=$NODE NodeAddr=127.0.0.1 CPUs=$CPUS RealMemory=$REAL_MB State=UNKNOWN
 PartitionName=local Nodes=$NODE Default=YES MaxTime=INFINITE State=UP
 EOF
 
-PIDS=()
-NAMES=()
-stop_daemons() {
-	((${#PIDS[@]})) || return 0
-	squeue -h -o %i 2>/dev/null | xargs -r scancel 2>/dev/null || true
-	local i pid
-	for ((i = ${#PIDS[@]} - 1; i >= 0; i--)); do
-		pid=${PIDS[i]}
-		kill -TERM "$pid" 2>/dev/null || continue
-		for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-		if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid" 2>/dev/null || true; fi
-		wait "$pid" 2>/dev/null || true
-		say "stopped ${NAMES[i]} (pid $pid)"
-	done
-	PIDS=()
-	NAMES=()
-}
-on_exit() {
-	local rc=$?
-	stop_daemons
-	if ((rc != 0 || KEEP)); then
-		say "kept $WORK (builds, Slurm config and logs)"
-	else
-		rm -rf "$WORK"
-	fi
-	exit "$rc"
-}
-trap on_exit EXIT
-trap 'exit 130' INT TERM
 start() { # name, command...: start a daemon in the foreground of a background job
 	local name=$1
 	shift
@@ -182,7 +198,7 @@ until_true 60 "node $NODE (idle in sinfo)" node_idle
 say "cluster up: node $NODE, $CPUS CPUs, ${REAL_MB} MB, partition local ($(elapsed "$T_START") s)"
 
 if ((SMOKE)); then
-	JOB=$(sbatch --parsable --mem 100 -t 1 -o "$S/smoke.out" --wrap 'srun hostname')
+	JOB=$(sbatch --parsable --mem 100 -t 1 -o "$S/smoke.out" --wrap 'env -u SLURM_CONF srun hostname')
 	until_true 60 "smoke job $JOB (completed)" bash -c "scontrol -o show job $JOB | grep -q JobState=COMPLETED"
 	say "smoke job $JOB ran on: $(cat "$S/smoke.out")"
 	exit 0
