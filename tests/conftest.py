@@ -29,9 +29,10 @@ def tether_cfg() -> dict:
     }
 
 
-#: Markers whose tests run only when ``-m`` names them (``pytest -m slow``): a bare ``pytest``
-#: stays under 3 minutes on 2 cores.
-OPT_IN = ("slow",)
+#: Markers whose tests run only when ``-m`` names them (``pytest -m slow``, ``-m cluster``): a
+#: bare ``pytest`` stays under 3 minutes on 2 cores.  ``slow``: 10 s or more each (.ci/run runs
+#: them); ``cluster``: starts Slurm daemons as root and builds the pipeline twice.
+OPT_IN = ("slow", "cluster")
 
 
 def pytest_collection_modifyitems(config, items):
