@@ -291,6 +291,12 @@ def test_compiled_slices_do_not_change_the_run(tether_fb, monkeypatch):
     assert np.array_equal(sliced.residual_norm, whole.residual_norm)
 
 
+def _default_sigint():
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
 def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, tmp_path):
     """A run of about a minute (1e7 updates) in the compiled kernel stops within 3 s of SIGINT
@@ -309,8 +315,11 @@ def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, tmp_path):
         "print('running', flush=True);"
         "simulate(o, [1.0, 0.0], 1e5, 0.01, s)"
     )
+    # as from a terminal: SIGINT at its default disposition in the child (a test run started in
+    # the background by a non-interactive shell inherits it ignored, and Python then keeps it so)
     proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_sigint)  # fmt: skip
     try:
         assert proc.stdout.readline().strip() == "running"
         time.sleep(1.0)  # well inside the long run

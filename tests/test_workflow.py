@@ -168,6 +168,7 @@ def test_report_is_light_with_unique_ids_and_section_counts(project):
         assert {k: summary[paper][k] for k in counts} == dict(counts), paper
 
 
+@pytest.mark.slow
 def test_config_edit_reruns_exactly_the_affected_jobs(project):
     _edit_config(project, lambda c: c["root_locus"].update(zeta=[0.0, 0.02, 0.1]))
     jobs = _planned_jobs(project)
@@ -460,8 +461,13 @@ def test_sigint_stops_a_long_compiled_job_within_seconds(project):
             "tether={orbits: 50, dt: 0.0005}", "budget={job_seconds: 1000}",
             "--allowed-rules", "tether_run", "--",
             "results/tables/tether/retrieval_deviation.json"]  # fmt: skip
+
+    def default_sigint():  # as from a terminal (see tests/test_rhc.py)
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+
     proc = subprocess.Popen(args, cwd=project, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            env=env, text=True, start_new_session=True)  # fmt: skip
+                            env=env, text=True, start_new_session=True,
+                            preexec_fn=default_sigint)  # fmt: skip
     deadline = time.time() + 120
     while time.time() < deadline and not (log.is_file() and "t = " in log.read_text()):
         time.sleep(0.05)  # inside the closed loop (the first progress line is printed)
