@@ -297,8 +297,14 @@ def _default_sigint():
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
+@pytest.fixture(scope="module")
+def signal_cache(tmp_path_factory):
+    """One cache for both signals: the second process loads the first one's machine code."""
+    return tmp_path_factory.mktemp("signal_cache")
+
+
 @pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
-def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, tmp_path):
+def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, signal_cache):
     """A run of about a minute (1e7 updates) in the compiled kernel stops within 3 s of SIGINT
     (Python's handler runs between slices of ~0.1 s; 3 s leaves room for a loaded machine) or
     SIGTERM (the default action)."""
@@ -317,7 +323,7 @@ def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, tmp_path):
     )
     # as from a terminal: SIGINT at its default disposition in the child (a test run started in
     # the background by a non-interactive shell inherits it ignored, and Python then keeps it so)
-    proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)],
+    proc = subprocess.Popen([sys.executable, "-c", code, str(signal_cache)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=_default_sigint)  # fmt: skip
     try:
