@@ -170,6 +170,7 @@ def test_report_is_light_with_unique_ids_and_section_counts(project):
 
 @pytest.mark.slow
 def test_config_edit_reruns_exactly_the_affected_jobs(project):
+    _snakemake(project)  # complete first (also when the slow tests run alone)
     _edit_config(project, lambda c: c["root_locus"].update(zeta=[0.0, 0.02, 0.1]))
     jobs = _planned_jobs(project)
     # provenance records the config hash, so it (and the report) legitimately rerun.
@@ -217,6 +218,7 @@ def test_pole_reach_edit_reruns_that_study_only(project):
 
 @pytest.mark.slow
 def test_tether_study_edit_reruns_that_study_only(project):
+    _snakemake(project)  # complete first (also when the slow tests run alone)
     _edit_config(project, lambda c: c["tether"]["fixed_final_time"].update(N=[10, 20, 30]))
     assert _planned_jobs(project) == {
         "tether_fixed_final_time": 1,
@@ -231,6 +233,7 @@ def test_tether_study_edit_reruns_that_study_only(project):
 
 @pytest.mark.slow
 def test_diverging_run_stops_naming_case_and_time(project):
+    _snakemake(project)  # complete first (also when the slow tests run alone)
     tables = project / "results" / "tables" / "tether"
     figure = project / "results" / "figures" / "tether_runs.svg"
     fig_stamp = figure.stat().st_mtime_ns
@@ -254,6 +257,7 @@ def test_diverging_run_stops_naming_case_and_time(project):
 
 @pytest.mark.slow
 def test_module_edit_reruns_its_dependants(project):
+    _snakemake(project)  # complete first (also when the slow tests run alone)
     mod = project / "src" / "gncrepro" / "figures" / "root_locus.py"
     mod.write_text(mod.read_text() + "\n# edited by the test\n")
     jobs = _planned_jobs(project)
@@ -344,6 +348,7 @@ def test_nested_override_and_a_no_value_edit(project):
 
 @pytest.mark.slow
 def test_deleted_figure_and_table_are_rebuilt(project):
+    _snakemake(project)  # complete first (also when the slow tests run alone)
     fig = project / "results" / "figures" / "lqg_bode.svg"
     table = project / "results" / "tables" / "tether" / "physics.json"
     fig.unlink()
@@ -449,6 +454,7 @@ def test_sigint_stops_a_long_compiled_job_within_seconds(project):
     """Ctrl-C (SIGINT to the process group, as a terminal sends it) during a tether run of
     about 40 s: Snakemake and the job are gone within 5 s (the compiled closed loop
     returns to Python every ~0.1 s), no lock is left and the job's outputs are removed."""
+    _snakemake(project)  # complete first (also when the slow tests run alone)
     import signal
     import time
 
