@@ -63,8 +63,8 @@ class ClaimsError(ValueError):
 
 def load_claims(path: str | Path) -> list[dict]:
     """Read and validate the ledger; raise :class:`ClaimsError` naming the entry and field."""
-    with open(path) as fh:
-        claims = yaml.safe_load(fh) or []
+    with open(path) as fh:  # libyaml's parser where available (gncrepro.config)
+        claims = yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or []
     if not isinstance(claims, list):
         raise ClaimsError(f"{path}: must be a list of claim entries")
     seen = set()

@@ -48,7 +48,7 @@ class ConfigError(ValueError):
 def load_schema(path: str | Path | None = None) -> dict:
     """Load the YAML schema (default: ``workflow/schemas/config.schema.yaml``)."""
     with open(path or _SCHEMA_PATH) as fh:
-        return yaml.safe_load(fh)
+        return yaml.load(fh, Loader=_SAFE_LOADER)
 
 
 def _field(path: Iterable[Any]) -> str:
@@ -517,7 +517,12 @@ def load_config(path: str | Path, schema: dict | None = None) -> dict:
     return validate_config(cfg, schema, source=str(path))
 
 
-class _StrictLoader(yaml.SafeLoader):
+#: libyaml's parser where PyYAML has it (the same documents, about 10x faster: YAML parsing was
+#: half of the no-op rebuild); the constructors and resolvers are PyYAML's either way.
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _StrictLoader(_SAFE_LOADER):
     """A safe loader that refuses a key given twice in one mapping (PyYAML keeps the last)."""
 
 
