@@ -28,6 +28,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
 
 __all__ = ["apply_style", "save_svg", "compact_svg", "plt", "damping_colors", "SVG_DECIMALS"]
 
@@ -115,19 +116,20 @@ def plain_log_label(label: str) -> str:
     return label if m is None else m.group(1).replace("-", "\u2212")
 
 
+class _PlainLogFormatter(LogFormatterSciNotation):
+    """matplotlib's log formatter, its labels as plain text (:func:`plain_log_label`)."""
+
+    def __call__(self, x, pos=None):
+        return plain_log_label(super().__call__(x, pos))
+
+
 def _plain_formatter(fmt):
-    """A copy of the log formatter ``fmt`` whose labels are plain text (:func:`plain_log_label`):
-    the same ticks labelled, drawn without mathtext (its parser took about a third of the
-    figure jobs' time, and the SVG's text stays selectable)."""
-    from matplotlib.ticker import LogFormatterSciNotation
-
-    class PlainLogFormatter(type(fmt)):
-        def __call__(self, x, pos=None):
-            return plain_log_label(super().__call__(x, pos))
-
-    if not isinstance(fmt, LogFormatterSciNotation) or type(fmt).__name__ == "PlainLogFormatter":
+    """``fmt``, if it is matplotlib's log formatter, as a :class:`_PlainLogFormatter` with the
+    same settings: the same ticks labelled, drawn without mathtext (its parser took about a
+    third of the figure jobs' time, and the SVG's text stays selectable)."""
+    if type(fmt) is not LogFormatterSciNotation:
         return fmt
-    new = PlainLogFormatter.__new__(PlainLogFormatter)
+    new = _PlainLogFormatter.__new__(_PlainLogFormatter)
     new.__dict__.update(fmt.__dict__)
     return new
 

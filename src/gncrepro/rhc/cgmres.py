@@ -176,17 +176,14 @@ class CGMRES:
             if not nf >= tol:  # converged (or NaN: nothing to gain)
                 break
 
-            def mv(v, U=U, F=F):
-                return (self.residual_T(U + self.h * v, x, T) - F) / self.h
-
             if n <= self.DENSE_NEWTON_MAX:
-                J = np.empty((F.size, n))
-                for j in range(n):
-                    Uj = U.copy()
-                    Uj[j] += self.h
-                    J[:, j] = (self.residual_T(Uj, x, T) - F) / self.h
+                J = self.jacobian_T(U, x, T, h=self.h, F=F)
                 dU = np.linalg.lstsq(J, -F, rcond=None)[0]
             else:
+
+                def mv(v, U=U, F=F):
+                    return (self.residual_T(U + self.h * v, x, T) - F) / self.h
+
                 dU = gmres_fixed(mv, -F, np.zeros(n), min(n, 60))
             step = 1.0
             for _ in range(30):
@@ -199,14 +196,21 @@ class CGMRES:
             U, F, nf = Ut, Ft, nt
         return U, nf
 
-    def jacobian_T(self, U: np.ndarray, x: np.ndarray, T: float, h: float = 1e-7) -> np.ndarray:
-        """Dense ``dF/dU`` (N nw, N nw) by central differences of step ``h`` (error ~ h^2)."""
+    def jacobian_T(
+        self, U: np.ndarray, x: np.ndarray, T: float, h: float = 1e-7, F: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Dense ``dF/dU`` (N nw, N nw) by central differences of step ``h`` (error ~ h^2), or,
+        given ``F = F(U, x, T)``, by forward differences (``n`` residuals instead of ``2 n``;
+        error ~ h)."""
         n = U.size
         J = np.empty((n, n))
         for j in range(n):
             e = np.zeros(n)
             e[j] = h
-            J[:, j] = (self.residual_T(U + e, x, T) - self.residual_T(U - e, x, T)) / (2 * h)
+            if F is None:
+                J[:, j] = (self.residual_T(U + e, x, T) - self.residual_T(U - e, x, T)) / (2 * h)
+            else:
+                J[:, j] = (self.residual_T(U + e, x, T) - F) / h
         return J
 
     def newton_dense(
