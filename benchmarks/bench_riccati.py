@@ -34,7 +34,7 @@ import control  # noqa: E402
 from _machine import machine, median_time  # noqa: E402
 
 from gncrepro.lq import asymptotes as asy  # noqa: E402
-from gncrepro.lq import riccati  # noqa: E402
+from gncrepro.lq import riccati_core  # noqa: E402
 from gncrepro.lq.riccati import RiccatiError, check_solution, kalman, lqr  # noqa: E402
 from gncrepro.models.structures import pinned_beam  # noqa: E402
 
@@ -64,8 +64,8 @@ def floor(A, B, Q, R):
     """One ordered Schur decomposition of the Hamiltonian, balanced as gncrepro balances it."""
     Bs = B / np.sqrt(R)
     G = Bs @ Bs.T
-    d = riccati._symplectic_scaling(A, G, Q)
-    Ab, Bsb, Qb = riccati._balanced(A, Bs, Q, d)
+    d = riccati_core.symplectic_scaling(A, G, Q)
+    Ab, Bsb, Qb = riccati_core.balanced(A, Bs, Q, d)
     H = np.block([[Ab, -Bsb @ Bsb.T], [-Qb, -Ab.T]])
     return sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
 

@@ -59,9 +59,19 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.linalg import lapack
 
-from gncrepro.lq.lyapunov import SchurLyapunov
+from gncrepro.lq.riccati_core import (
+    AXIS_TOL,
+    NEWTON_STEPS,
+    InitialSolveFailed,
+    balanced,
+    initial_schur,
+    initial_scipy,
+    initial_slycot,
+    refine,
+    residual_matrix,
+    symplectic_scaling,
+)
 from gncrepro.validation import real_matrix
 
 __all__ = [
@@ -84,12 +94,6 @@ DEFAULT_RESIDUAL_TOL = 1e-10
 #: error: past it the problem is too ill-conditioned for six correct digits (closed-loop poles
 #: within rounding distance of the imaginary axis) and the solve is refused with the estimate.
 DEFAULT_CORRECTION_TOL = 1e-6
-#: Most Newton refinement steps after the initial solve.
-NEWTON_STEPS = 2
-#: An eigenvalue whose real part is below ``AXIS_TOL * ||H||_1`` (Hamiltonian) or
-#: ``AXIS_TOL * ||A - G P||_1`` (closed loop) counts as on the imaginary axis: it cannot be
-#: told from rounding (10 eps), so stability there is not certified.
-AXIS_TOL = 10 * np.finfo(float).eps
 #: Methods for the initial solution (see the module docstring).
 METHODS = ("schur", "scipy", "slycot")
 
@@ -160,149 +164,6 @@ def _check_symmetric(name: str, M: np.ndarray, rtol: float = 1e-12) -> None:
     absm = np.abs(M)
     if np.any(np.abs(M - M.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T):
         raise ValueError(f"{name} must be symmetric")
-
-
-def _residual_matrix(A, Bs, Q, P):
-    """``Res(P) = A^T P + P A + Q - P Bs Bs^T P`` and its normalised norms ``(r, r_over_p)``.
-
-    ``P G P`` is formed as ``(P Bs)(P Bs)^T`` (``O(n^2 m)``, not ``O(n^3)``).
-    """
-    PA = P @ A
-    PB = P @ Bs
-    PGP = PB @ PB.T
-    res = PA.T + PA + Q - PGP
-    nres = np.linalg.norm(res)
-    scale = np.linalg.norm(Q) + 2.0 * np.linalg.norm(A) * np.linalg.norm(P) + np.linalg.norm(PGP)
-    normp = np.linalg.norm(P)
-    return res, (nres / scale if scale > 0 else nres), (nres / normp if normp > 0 else np.inf)
-
-
-class _InitialSolveFailed(ArithmeticError):
-    """The initial solve of one method did not produce a candidate ``P0``."""
-
-
-def _symplectic_scaling(A, G, Q) -> np.ndarray:
-    """Powers of two ``d`` (n,) such that ``diag(d, 1/d) H diag(1/d, d)`` is better balanced.
-
-    ``H = [[A, -G], [-Q, -A^T]]``.  LAPACK's balancing of ``|H|`` (diagonal removed, no
-    permutation) gives scalings ``s`` (2n,); the symplectic one keeps ``d_i = 2^round((log2
-    s_{n+i} - log2 s_i) / 2)`` (Benner 2001) so the balanced matrix is Hamiltonian again.
-    """
-    n = A.shape[0]
-    M = np.block([[np.abs(A), np.abs(G)], [np.abs(Q), np.abs(A.T)]])
-    np.fill_diagonal(M, 0.0)
-    _, (sca, _) = sla.matrix_balance(M, permute=False, separate=True)
-    return 2.0 ** np.round((np.log2(sca[n:]) - np.log2(sca[:n])) / 2.0)
-
-
-def _balanced(A, Bs, Q, d):
-    """The problem in the coordinates ``x_b = D x``: ``(D A D^-1, D Bs, D^-1 Q D^-1)``, whose
-    solution is ``P_b = D^-1 P D^-1`` (``d`` is the diagonal of ``D``, shape (n,))."""
-    return A * (d[:, None] / d[None, :]), d[:, None] * Bs, Q / d[:, None] / d[None, :]
-
-
-def _initial_schur(A, G, Q) -> np.ndarray:
-    """``P0`` from one ordered real Schur decomposition of the Hamiltonian (already balanced)."""
-    n = A.shape[0]
-    H = np.block([[A, -G], [-Q, -A.T]])
-    h_norm = np.linalg.norm(H, 1)
-    try:
-        T, Z, sdim = sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
-    except np.linalg.LinAlgError as exc:
-        # LAPACK's reordering fails when eigenvalues on (or at rounding distance from) the
-        # imaginary axis change sides during the swaps (seen on an undamped unobserved mode)
-        raise _InitialSolveFailed(
-            f"the ordered Schur form failed ({exc}): an eigenvalue of the Hamiltonian is on or "
-            "near the imaginary axis (an undamped mode the weight does not see, or an "
-            "uncontrollable one)"
-        ) from exc
-    # LAPACK's standardised real Schur form has equal diagonal entries in each 2x2 block, so
-    # the diagonal holds the real parts of the eigenvalues.
-    gap = np.abs(np.diag(T)).min()
-    if gap <= AXIS_TOL * h_norm:
-        raise _InitialSolveFailed(
-            f"the Hamiltonian has an eigenvalue within {gap:.1e} of the imaginary axis "
-            f"(||H|| = {h_norm:.1e}): the stable subspace is not separable"
-        )
-    if sdim != n:
-        raise _InitialSolveFailed(
-            f"the Hamiltonian has {sdim} eigenvalues with negative real part, not {n} "
-            "(eigenvalues on or within rounding of the imaginary axis)"
-        )
-    Z11, Z21 = Z[:n, :n], Z[n:, :n]
-    import warnings
-
-    with warnings.catch_warnings():  # a singular Z11 is caught by the condition test below
-        warnings.simplefilter("ignore", sla.LinAlgWarning)
-        lu, piv = sla.lu_factor(Z11, check_finite=False)
-    rcond, _ = lapack.dgecon(lu, np.linalg.norm(Z11, 1), norm="1")
-    if not rcond > np.finfo(float).eps:
-        raise _InitialSolveFailed(f"the stable subspace is not a graph (rcond(Z11) = {rcond:.1e})")
-    # Z11^T Z21 = Z11^T P Z11 is symmetric for the exact subspace; a loose bound (Newton
-    # refinement repairs small errors) that still catches a wrongly separated subspace.
-    sym = Z11.T @ Z21
-    asym = np.linalg.norm(sym - sym.T, 1)
-    if asym > max(1e3 * np.finfo(float).eps, 1e-6 * np.linalg.norm(sym, 1)):
-        raise _InitialSolveFailed(
-            f"Z11^T Z21 is not symmetric (asymmetry {asym:.1e}): the subspace is unreliable"
-        )
-    X = sla.lu_solve((lu, piv), Z21.T, trans=1, check_finite=False).T  # X Z11 = Z21
-    return 0.5 * (X + X.T)
-
-
-def _initial_scipy(A, Bs, Q) -> np.ndarray:
-    import warnings
-
-    try:
-        with warnings.catch_warnings():  # a singular pencil is reported by the exception
-            warnings.simplefilter("ignore", sla.LinAlgWarning)
-            return sla.solve_continuous_are(A, Bs, Q, np.eye(Bs.shape[1]), balanced=True)
-    except (np.linalg.LinAlgError, ValueError) as exc:
-        raise _InitialSolveFailed(str(exc)) from exc
-
-
-def _initial_slycot(A, G, Q) -> np.ndarray:
-    try:
-        from slycot import sb02md
-    except ImportError as exc:  # pragma: no cover - optional
-        raise ValueError("method='slycot' needs the optional package slycot") from exc
-    try:
-        X, *_ = sb02md(A.shape[0], A, G, Q, "C", scal="G")
-    except Exception as exc:  # slycot raises its own SlycotArithmeticError / ValueError
-        raise _InitialSolveFailed(f"slycot sb02md: {exc}") from exc
-    return X
-
-
-def _refine(A, Bs, Q, P0, max_steps: int = NEWTON_STEPS):
-    """``max_steps`` refinement steps; returns ``(P, steps, r0, r, r_p, correction)``.
-
-    Step 1 is a Newton step about ``P0``; later steps reuse its closed-loop Schur form (a chord
-    step: the corrections after the first are at rounding level, so the difference between
-    ``A - G P0`` and ``A - G P1`` changes them by a relative ``O(||G dP1||)``).  A step is kept
-    only if it does not make the normalised residual worse by more than 10x (a residual at
-    rounding level does not certify the gain: for an undamped mode at ``rho = 1e10`` the gain
-    after one step is still 1.8e-12 off at residual 8e-17, after two 5e-22).
-    """
-    res, r0, r_p = _residual_matrix(A, Bs, Q, P0)
-    P, r, steps, correction = P0, r0, 0, float("nan")
-    lyap = None
-    for _ in range(max_steps):
-        # (A - G P)^T dP + dP (A - G P) = -Res(P): the right-hand side is the (small) residual,
-        # so the Lyapunov solver's relative error lands on dP, not on P.
-        try:
-            lyap = lyap or SchurLyapunov((A - Bs @ (Bs.T @ P)).T)
-            dP = lyap.solve(-res)
-        except (np.linalg.LinAlgError, ValueError):
-            break
-        P1 = P + dP
-        if not np.all(np.isfinite(P1)):
-            break
-        res1, r1, r1_p = _residual_matrix(A, Bs, Q, P1)
-        if r1 > 10.0 * max(r, np.finfo(float).eps):
-            break
-        P, res, r, r_p, steps = P1, res1, r1, r1_p, steps + 1
-        correction = float(np.linalg.norm(dP) / max(np.linalg.norm(P), np.finfo(float).tiny))
-    return P, steps, r0, r, r_p, correction
 
 
 def _validated(A, B, Q, R):
@@ -390,26 +251,26 @@ def care(
     # (for a modal model about (omega q, qdot)): the closed loop's Schur form there is far less
     # non-normal (a 200-mode beam's Kalman filter: ||T|| 7.6e9 unbalanced), which the Lyapunov
     # steps need.  The checks are made on the caller's problem.
-    d = _symplectic_scaling(A, G, Q)
+    d = symplectic_scaling(A, G, Q)
     dd = d[:, None] * d[None, :]
-    Ab, Bsb, Qb = _balanced(A, Bs, Q, d)
+    Ab, Bsb, Qb = balanced(A, Bs, Q, d)
     initial = {
-        "schur": lambda: _initial_schur(Ab, Bsb @ Bsb.T, Qb),
-        "scipy": lambda: _initial_scipy(A, Bs, Q) / dd,
-        "slycot": lambda: _initial_slycot(A, G, Q) / dd,
+        "schur": lambda: initial_schur(Ab, Bsb @ Bsb.T, Qb),
+        "scipy": lambda: initial_scipy(A, Bs, Q) / dd,
+        "slycot": lambda: initial_slycot(A, G, Q) / dd,
     }
     failures = []
     for meth in ("schur", "scipy") if method == "schur" else (method,):
         try:
             P0b = initial[meth]()
-        except _InitialSolveFailed as exc:
+        except InitialSolveFailed as exc:
             failures.append(f"{meth}: {exc}")
             continue
         P0b = 0.5 * (P0b + P0b.T)
-        Pb, steps, r0b, _, _, corr = _refine(Ab, Bsb, Qb, P0b)
+        Pb, steps, r0b, _, _, corr = refine(Ab, Bsb, Qb, P0b)
         P = Pb * dd
         r_init = r0b  # the initial solution's residual, in the balanced coordinates
-        _, res, res_p = _residual_matrix(A, Bs, Q, P)
+        _, res, res_p = residual_matrix(A, Bs, Q, P)
         info, margin = _info(A, Bs, P, res, res_p, r_init, steps, meth, corr)
         problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
         if problem is None:
@@ -481,9 +342,9 @@ def check_solution(
     P = _as_matrix("P", P)
     _check_square("P", P, A.shape[0])
     P = 0.5 * (P + P.T)
-    _, r, r_p = _residual_matrix(A, Bs, Q, P)
-    d = _symplectic_scaling(A, Bs @ Bs.T, Q)
-    *_, corr = _refine(*_balanced(A, Bs, Q, d), P / d[:, None] / d[None, :], max_steps=1)
+    _, r, r_p = residual_matrix(A, Bs, Q, P)
+    d = symplectic_scaling(A, Bs @ Bs.T, Q)
+    *_, corr = refine(*balanced(A, Bs, Q, d), P / d[:, None] / d[None, :], max_steps=1)
     info, margin = _info(A, Bs, P, r, r_p, r, 0, "given", corr)
     problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
     if problem is not None:

@@ -1,0 +1,177 @@
+"""The numerical core of the Riccati layer (:mod:`gncrepro.lq.riccati`): the residual, the
+symplectic balancing of the Hamiltonian, the initial solves (ordered Schur, scipy's QZ, SLICOT)
+and the Newton/chord refinement.  No argument checks and no verdicts: those are the layer's.
+Shapes: ``A`` (n, n), ``Bs`` (n, m) the input matrix with the weight scaled out
+(``G = Bs Bs^T``), ``Q`` (n, n) symmetric, ``P`` (n, n).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.linalg import lapack
+
+from gncrepro.lq.lyapunov import SchurLyapunov
+
+__all__ = [
+    "AXIS_TOL",
+    "NEWTON_STEPS",
+    "InitialSolveFailed",
+    "balanced",
+    "initial_schur",
+    "initial_scipy",
+    "initial_slycot",
+    "refine",
+    "residual_matrix",
+    "symplectic_scaling",
+]
+
+#: Most Newton refinement steps after the initial solve.
+NEWTON_STEPS = 2
+#: An eigenvalue whose real part is below ``AXIS_TOL * ||H||_1`` (Hamiltonian) or
+#: ``AXIS_TOL * ||A - G P||_1`` (closed loop) counts as on the imaginary axis: it cannot be
+#: told from rounding (10 eps), so stability there is not certified.
+AXIS_TOL = 10 * np.finfo(float).eps
+
+
+def residual_matrix(A, Bs, Q, P):
+    """``Res(P) = A^T P + P A + Q - P Bs Bs^T P`` and its normalised norms ``(r, r_over_p)``.
+
+    ``P G P`` is formed as ``(P Bs)(P Bs)^T`` (``O(n^2 m)``, not ``O(n^3)``).
+    """
+    PA = P @ A
+    PB = P @ Bs
+    PGP = PB @ PB.T
+    res = PA.T + PA + Q - PGP
+    nres = np.linalg.norm(res)
+    scale = np.linalg.norm(Q) + 2.0 * np.linalg.norm(A) * np.linalg.norm(P) + np.linalg.norm(PGP)
+    normp = np.linalg.norm(P)
+    return res, (nres / scale if scale > 0 else nres), (nres / normp if normp > 0 else np.inf)
+
+
+class InitialSolveFailed(ArithmeticError):
+    """The initial solve of one method did not produce a candidate ``P0``."""
+
+
+def symplectic_scaling(A, G, Q) -> np.ndarray:
+    """Powers of two ``d`` (n,) such that ``diag(d, 1/d) H diag(1/d, d)`` is better balanced.
+
+    ``H = [[A, -G], [-Q, -A^T]]``.  LAPACK's balancing of ``|H|`` (diagonal removed, no
+    permutation) gives scalings ``s`` (2n,); the symplectic one keeps ``d_i = 2^round((log2
+    s_{n+i} - log2 s_i) / 2)`` (Benner 2001) so the balanced matrix is Hamiltonian again.
+    """
+    n = A.shape[0]
+    M = np.block([[np.abs(A), np.abs(G)], [np.abs(Q), np.abs(A.T)]])
+    np.fill_diagonal(M, 0.0)
+    _, (sca, _) = sla.matrix_balance(M, permute=False, separate=True)
+    return 2.0 ** np.round((np.log2(sca[n:]) - np.log2(sca[:n])) / 2.0)
+
+
+def balanced(A, Bs, Q, d):
+    """The problem in the coordinates ``x_b = D x``: ``(D A D^-1, D Bs, D^-1 Q D^-1)``, whose
+    solution is ``P_b = D^-1 P D^-1`` (``d`` is the diagonal of ``D``, shape (n,))."""
+    return A * (d[:, None] / d[None, :]), d[:, None] * Bs, Q / d[:, None] / d[None, :]
+
+
+def initial_schur(A, G, Q) -> np.ndarray:
+    """``P0`` from one ordered real Schur decomposition of the Hamiltonian (already balanced)."""
+    n = A.shape[0]
+    H = np.block([[A, -G], [-Q, -A.T]])
+    h_norm = np.linalg.norm(H, 1)
+    try:
+        T, Z, sdim = sla.schur(H, sort="lhp", overwrite_a=True, check_finite=False)
+    except np.linalg.LinAlgError as exc:
+        # LAPACK's reordering fails when eigenvalues on (or at rounding distance from) the
+        # imaginary axis change sides during the swaps (seen on an undamped unobserved mode)
+        raise InitialSolveFailed(
+            f"the ordered Schur form failed ({exc}): an eigenvalue of the Hamiltonian is on or "
+            "near the imaginary axis (an undamped mode the weight does not see, or an "
+            "uncontrollable one)"
+        ) from exc
+    # LAPACK's standardised real Schur form has equal diagonal entries in each 2x2 block, so
+    # the diagonal holds the real parts of the eigenvalues.
+    gap = np.abs(np.diag(T)).min()
+    if gap <= AXIS_TOL * h_norm:
+        raise InitialSolveFailed(
+            f"the Hamiltonian has an eigenvalue within {gap:.1e} of the imaginary axis "
+            f"(||H|| = {h_norm:.1e}): the stable subspace is not separable"
+        )
+    if sdim != n:
+        raise InitialSolveFailed(
+            f"the Hamiltonian has {sdim} eigenvalues with negative real part, not {n} "
+            "(eigenvalues on or within rounding of the imaginary axis)"
+        )
+    Z11, Z21 = Z[:n, :n], Z[n:, :n]
+    import warnings
+
+    with warnings.catch_warnings():  # a singular Z11 is caught by the condition test below
+        warnings.simplefilter("ignore", sla.LinAlgWarning)
+        lu, piv = sla.lu_factor(Z11, check_finite=False)
+    rcond, _ = lapack.dgecon(lu, np.linalg.norm(Z11, 1), norm="1")
+    if not rcond > np.finfo(float).eps:
+        raise InitialSolveFailed(f"the stable subspace is not a graph (rcond(Z11) = {rcond:.1e})")
+    # Z11^T Z21 = Z11^T P Z11 is symmetric for the exact subspace; a loose bound (Newton
+    # refinement repairs small errors) that still catches a wrongly separated subspace.
+    sym = Z11.T @ Z21
+    asym = np.linalg.norm(sym - sym.T, 1)
+    if asym > max(1e3 * np.finfo(float).eps, 1e-6 * np.linalg.norm(sym, 1)):
+        raise InitialSolveFailed(
+            f"Z11^T Z21 is not symmetric (asymmetry {asym:.1e}): the subspace is unreliable"
+        )
+    X = sla.lu_solve((lu, piv), Z21.T, trans=1, check_finite=False).T  # X Z11 = Z21
+    return 0.5 * (X + X.T)
+
+
+def initial_scipy(A, Bs, Q) -> np.ndarray:
+    import warnings
+
+    try:
+        with warnings.catch_warnings():  # a singular pencil is reported by the exception
+            warnings.simplefilter("ignore", sla.LinAlgWarning)
+            return sla.solve_continuous_are(A, Bs, Q, np.eye(Bs.shape[1]), balanced=True)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise InitialSolveFailed(str(exc)) from exc
+
+
+def initial_slycot(A, G, Q) -> np.ndarray:
+    try:
+        from slycot import sb02md
+    except ImportError as exc:  # pragma: no cover - optional
+        raise ValueError("method='slycot' needs the optional package slycot") from exc
+    try:
+        X, *_ = sb02md(A.shape[0], A, G, Q, "C", scal="G")
+    except Exception as exc:  # slycot raises its own SlycotArithmeticError / ValueError
+        raise InitialSolveFailed(f"slycot sb02md: {exc}") from exc
+    return X
+
+
+def refine(A, Bs, Q, P0, max_steps: int = NEWTON_STEPS):
+    """``max_steps`` refinement steps; returns ``(P, steps, r0, r, r_p, correction)``.
+
+    Step 1 is a Newton step about ``P0``; later steps reuse its closed-loop Schur form (a chord
+    step: the corrections after the first are at rounding level, so the difference between
+    ``A - G P0`` and ``A - G P1`` changes them by a relative ``O(||G dP1||)``).  A step is kept
+    only if it does not make the normalised residual worse by more than 10x (a residual at
+    rounding level does not certify the gain: for an undamped mode at ``rho = 1e10`` the gain
+    after one step is still 1.8e-12 off at residual 8e-17, after two 5e-22).
+    """
+    res, r0, r_p = residual_matrix(A, Bs, Q, P0)
+    P, r, steps, correction = P0, r0, 0, float("nan")
+    lyap = None
+    for _ in range(max_steps):
+        # (A - G P)^T dP + dP (A - G P) = -Res(P): the right-hand side is the (small) residual,
+        # so the Lyapunov solver's relative error lands on dP, not on P.
+        try:
+            lyap = lyap or SchurLyapunov((A - Bs @ (Bs.T @ P)).T)
+            dP = lyap.solve(-res)
+        except (np.linalg.LinAlgError, ValueError):
+            break
+        P1 = P + dP
+        if not np.all(np.isfinite(P1)):
+            break
+        res1, r1, r1_p = residual_matrix(A, Bs, Q, P1)
+        if r1 > 10.0 * max(r, np.finfo(float).eps):
+            break
+        P, res, r, r_p, steps = P1, res1, r1, r1_p, steps + 1
+        correction = float(np.linalg.norm(dP) / max(np.linalg.norm(P), np.finfo(float).tiny))
+    return P, steps, r0, r, r_p, correction
