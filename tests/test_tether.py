@@ -155,7 +155,7 @@ def test_fixed_final_time_feedback_converges_to_the_optimum(tether_cfg):
 
 
 def test_physics_table_checks_the_generated_dynamics():
-    from gncrepro.studies.tether import physics_checks
+    from gncrepro.studies.tether_physics import physics_checks
 
     p = physics_checks()
     assert p["equilibrium_residual_max"] < 1e-14 and p["eigenvalue_error_max"] < 1e-12

@@ -2,7 +2,7 @@
 
 from gncrepro.io import write_json
 from gncrepro.joblog import job_log
-from gncrepro.studies.tether import physics_checks
+from gncrepro.studies.tether_physics import physics_checks
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 with job_log(sm.log[0], "tether physics"):

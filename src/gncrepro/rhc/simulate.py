@@ -11,12 +11,12 @@ Python).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from time import perf_counter
 
 import numpy as np
 
 from gncrepro.rhc.cgmres import CGMRES, CGMRESDiverged
+from gncrepro.rhc.closed_loop import ClosedLoopRun, InputPlant
 from gncrepro.rhc.settings import CGMRESSettings
 from gncrepro.validation import real_array
 
@@ -36,85 +36,6 @@ __all__ = [
 BACKENDS = ("numba", "numpy")
 #: How the unknowns are set before the first update (see :func:`simulate`).
 STARTS = ("given", "newton", "continuation")
-
-
-@dataclass(frozen=True)
-class InputPlant:
-    """The problem's own dynamics, RK4 over each ``dt``, with the input
-    ``clip(gain u, low, high)`` held (``low``/``high``: a number for every input, a list per
-    input, or ``None`` for no limit)."""
-
-    gain: float = 1.0
-    low: float | list | None = None
-    high: float | list | None = None
-
-    def limits(self, nu: int) -> np.ndarray:
-        """``[gain, low_0, high_0, low_1, ...]`` for the compiled loop."""
-
-        def per_input(v, default):
-            if v is None:
-                return [default] * nu
-            v = np.broadcast_to(np.asarray(v, dtype=float), (nu,))
-            return [default if not np.isfinite(a) else float(a) for a in v]
-
-        lo, hi = per_input(self.low, -np.inf), per_input(self.high, np.inf)
-        return np.array([float(self.gain), *[c for pair in zip(lo, hi, strict=True) for c in pair]])
-
-    def applied(self, u: np.ndarray) -> np.ndarray:
-        """The input the plant receives for commands ``u`` (..., nu)."""
-        u = np.asarray(u, dtype=float)
-        lim = self.limits(u.shape[-1])
-        return np.clip(lim[0] * u, lim[1::2], lim[2::2])
-
-
-@dataclass(frozen=True)
-class ClosedLoopRun:
-    """A closed-loop run.
-
-    Attributes
-    ----------
-    t : ndarray, shape (steps + 1,)
-    x : ndarray, shape (steps + 1, nx)
-        States (``x[0]`` the initial state).
-    u : ndarray, shape (steps, nu)
-        The commanded (first) input of each update, held over ``[t_k, t_k + dt)``; the plant
-        may apply less (:class:`InputPlant`).
-    residual_norm : ndarray, shape (steps,)
-        ``||F||`` at each update, before it.
-    start_residual_norm : float
-        ``||F||`` of the starting unknowns at ``t = 0``.
-    snapshots : tuple
-        ``(k, x_k, U)`` before the updates ``k`` asked for (``snapshot_steps``).
-    """
-
-    t: np.ndarray
-    x: np.ndarray
-    u: np.ndarray
-    residual_norm: np.ndarray
-    start_residual_norm: float
-    snapshots: tuple = field(default=(), repr=False)
-
-    def summary(self) -> dict:
-        """Final state, input range per input, largest and final ``||F||``."""
-        return {
-            "steps": int(self.u.shape[0]),
-            "final_state": self.x[-1].tolist(),
-            "min_u": self.u.min(axis=0).tolist(),
-            "max_u": self.u.max(axis=0).tolist(),
-            "max_residual_norm": float(np.max(self.residual_norm)),
-            "final_residual_norm": float(self.residual_norm[-1]),
-            "start_residual_norm": float(self.start_residual_norm),
-        }
-
-    def to_dict(self, every: int = 1) -> dict:
-        """JSON-ready arrays, every ``every``-th sample (the summary from every sample)."""
-        return {
-            "t": self.t[::every],
-            "x": self.x[::every],
-            "u": self.u[::every],
-            "residual_norm": self.residual_norm[::every],
-            "summary": self.summary(),
-        }
 
 
 def make_solver(ocp, settings: CGMRESSettings, backend: str = "numba") -> CGMRES:
