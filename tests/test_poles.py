@@ -15,7 +15,8 @@ from gncrepro.lq.poles import (
 from gncrepro.lq.poles_gain import gain_gradient
 from gncrepro.lq.poles_newton import scaled_problem, unknowns_from
 from gncrepro.models import modal_model
-from gncrepro.studies.pole_assignment import modal_targets, sweep
+from gncrepro.studies.pole_assignment import modal_targets
+from gncrepro.studies.pole_sweep import sweep
 
 A_UNSTABLE = np.array([[0, 1, 0, 0], [2, 0, -1, 0], [0, 0, 0, 1], [-1, 0, 1, 0.0]])
 B_TWO = np.array([[0, 0], [1, 0], [0, 0], [0, 1.0]])

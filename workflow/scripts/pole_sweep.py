@@ -2,7 +2,7 @@
 
 from gncrepro.io import write_json
 from gncrepro.joblog import job_log
-from gncrepro.studies.pole_assignment import sweep
+from gncrepro.studies.pole_sweep import sweep
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 with job_log(sm.log[0], "pole_sweep"):
