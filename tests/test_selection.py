@@ -7,6 +7,7 @@ from scipy.stats import spearmanr
 from gncrepro.lq import lqg
 from gncrepro.models.structures import pinned_beam
 from gncrepro.studies import selection as sel
+from gncrepro.studies.selection_verdicts import READINGS
 
 CFG = {
     "beam": {"n_modes": 4, "zeta": 0.01, "disturbance": 0.6913, "performance": 0.4137},
@@ -82,5 +83,5 @@ def test_small_study_counts_pairs_and_robust_failures():
             assert int(d["robust_score"]) == d["unstable_perturbations"]
             assert np.isinf(d["robust_peak"]) == (d["unstable_perturbations"] > 0)
     readings = {(v["weight"], v["reading"]) for v in t["verdicts"]}
-    assert len(readings) == 2 * len(sel.READINGS)
+    assert len(readings) == 2 * len(READINGS)
     assert -1 <= t["summary"]["seed_reading_spearman"] <= 1

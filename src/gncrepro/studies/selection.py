@@ -29,7 +29,6 @@ modal closed form, the compensators by one batched solve per pair.  Numerics onl
 from __future__ import annotations
 
 import numpy as np
-from scipy.stats import rankdata
 
 from gncrepro.linsys import rel_error
 from gncrepro.lq import lqg
@@ -37,6 +36,8 @@ from gncrepro.lq.asymptotes import observability_gramian
 from gncrepro.models.modal import ModalModel, modal_model
 from gncrepro.models.structures import NODAL_TOL, beam_shapes, pinned_beam
 from gncrepro.studies.lqg import mode_dense_grid
+from gncrepro.studies.selection_verdicts import spearman_bootstrap
+from gncrepro.studies.selection_verdicts import verdicts as pair_verdicts
 
 __all__ = [
     "candidate_positions",
@@ -47,9 +48,6 @@ __all__ = [
     "selection_study",
     "spearman_bootstrap",
 ]
-
-#: Eq. 29 "holds" for a pair and weight when its median error below crossover is below this.
-EQ29_HOLDS = 0.05
 
 
 def candidate_positions(grid: dict) -> np.ndarray:
@@ -196,31 +194,6 @@ def _h2(m: ModalModel, F, H) -> float:
 
 
 #: Correlations over fewer pairs than this are not reported (``None``).
-MIN_PAIRS = 5
-
-
-def spearman_bootstrap(x, y, n_boot: int, seed: int, level: float = 0.9) -> dict:
-    """Spearman rank correlation of ``x`` and ``y`` (``inf`` ranks last) with a percentile
-    bootstrap confidence interval over the pairs (``n_boot`` resamples, seeded)."""
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-
-    def corr(rx, ry):
-        rx = rx - rx.mean(axis=-1, keepdims=True)
-        ry = ry - ry.mean(axis=-1, keepdims=True)
-        with np.errstate(invalid="ignore", divide="ignore"):  # a resample of tied values: nan
-            return np.sum(rx * ry, axis=-1) / np.sqrt(
-                np.sum(rx**2, axis=-1) * np.sum(ry**2, axis=-1)
-            )
-
-    rho = float(corr(rankdata(x), rankdata(y)))
-    idx = np.random.default_rng(seed).integers(0, x.size, size=(n_boot, x.size))
-    boot = corr(rankdata(x[idx], axis=1), rankdata(y[idx], axis=1))
-    boot = boot[np.isfinite(boot)]
-    lo, hi = np.quantile(boot, [(1 - level) / 2, (1 + level) / 2])
-    return {"spearman": rho, "ci_low": float(lo), "ci_high": float(hi), "level": level}
-
-
 def selection_study(cfg: dict) -> dict:
     """The selection study for the config's ``selection`` section.
 
@@ -302,7 +275,7 @@ def selection_study(cfg: dict) -> dict:
                     "designs": designs,
                 }
             )
-    verdicts = _verdicts(pairs, cfg)
+    verdicts = pair_verdicts(pairs, cfg)
     return {
         "beam": {**bc, "omega": beam.omega},
         "actuator_candidates": xa,
@@ -347,68 +320,6 @@ def _h2_open_loop(beam: ModalModel) -> float:
 
 
 #: The readings of the insight: (determinant measure, performance measure).
-READINGS = {
-    "h2": ("determinant", "h2_ratio"),
-    "peak": ("determinant", "peak_ratio"),
-    "robust": ("determinant", "robust_score"),
-    "robust_at_modes": ("determinant_at_modes", "robust_score"),
-    "robust_at_crossover": ("determinant_at_crossover", "robust_score"),
-}
-
-
-def _measure(pair: dict, k: int, key: str) -> float:
-    if key in pair:
-        return pair[key]
-    v = pair["designs"][k][key]
-    return float("nan") if v is None else v
-
-
-def _verdicts(pairs: list[dict], cfg: dict) -> list[dict]:
-    """Per weight and reading: Spearman correlation (CI), and whether the pair with the
-    smallest determinant is within the best ``best_fraction`` by that performance."""
-    bs = cfg["bootstrap"]
-    out = []
-    for k, w in enumerate(cfg["weights"]):
-        eq29 = [_measure(p, k, "eq29_error_below_crossover") for p in pairs]
-        holds = float(np.mean([e < EQ29_HOLDS for e in eq29 if np.isfinite(e)])) if any(
-            np.isfinite(eq29)) else 0.0  # fmt: skip
-        in_regime = np.array([np.isfinite(e) and e < EQ29_HOLDS for e in eq29])
-        for name, (dkey, pkey) in READINGS.items():
-            x = np.array([_measure(p, k, dkey) for p in pairs])
-            y = np.array([_measure(p, k, pkey) for p in pairs])
-            ok = np.isfinite(x)
-            entry = {
-                "weight": w,
-                "reading": name,
-                "determinant_measure": dkey,
-                "performance": pkey,
-                "eq29_holds_fraction": holds,
-                **_correlate(x, y, ok, bs, cfg["best_fraction"]),
-            }
-            if name == "robust":  # the claim's own regime: pairs where Eq. 29 holds
-                entry["in_eq29_regime"] = _correlate(x, y, ok & in_regime, bs, cfg["best_fraction"])
-            out.append(entry)
-    return out
-
-
-def _correlate(x, y, ok, bs: dict, best_fraction: float) -> dict:
-    """Spearman (with CI) over the pairs ``ok``, and the smallest-determinant pair's rank."""
-    if ok.sum() < MIN_PAIRS:
-        return {"pairs": int(ok.sum()), "spearman": None, "ci_low": None, "ci_high": None,
-                "smallest_determinant_better_fraction": None,
-                "smallest_determinant_in_best": None}  # fmt: skip
-    corr = spearman_bootstrap(x[ok], y[ok], bs["samples"], bs["seed"])
-    best = int(np.argmin(np.where(ok, x, np.inf)))
-    better = float(np.mean(y[ok] < y[best]))  # fraction of pairs strictly better
-    return {
-        "pairs": int(ok.sum()),
-        **corr,
-        "smallest_determinant_pair": best,
-        "smallest_determinant_better_fraction": better,
-        "smallest_determinant_in_best": bool(better < best_fraction),
-    }
-
-
 def _n_perturbations(cfg) -> int:
     return 2 * cfg["beam"]["n_modes"] + 2
 
