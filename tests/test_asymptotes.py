@@ -8,6 +8,8 @@ from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import kalman, lqr, single_mode
 from gncrepro.models import modal_model
 from gncrepro.studies import asymptotes as st
+from gncrepro.studies.asymptote_limits import cheap_control_study
+from gncrepro.studies.asymptote_readings import damping_readings
 
 
 def _rel(a, b):
@@ -88,14 +90,14 @@ def test_cheap_and_low_noise_limits():
 
 def test_nonminimum_phase_p_limit():
     m = modal_model([1.0], [0.01], [1.0], c_zq=[1.0], c_zqd=[-0.5])
-    t = st.cheap_control_study(m, log_sweep(1e-10, 1e-4, 5))
+    t = cheap_control_study(m, log_sweep(1e-10, 1e-4, 5))
     np.testing.assert_allclose(t["P_limit"], np.diag([1.0, 0.0]))
     assert t["P_limit_error_at_rho_min"] < 1e-4  # O(sqrt(rho))
 
 
 def test_readings_find_the_closed_loop_range():
     m = modal_model([1.0], [0.01], [1.0], c_zq=[1.0], name="p")
-    r = st.damping_readings([m], log_sweep(1e-2, 1e10, 20), np.linspace(0, 0.2, 81))
+    r = damping_readings([m], log_sweep(1e-2, 1e10, 20), np.linspace(0, 0.2, 81))
     # uniform form: Eq. 14 within 5% until zeta_cl = zeta sqrt(1 + kappa^2), kappa^2 ~ 0.2
     assert r["B"]["closed_loop_vel"]["hi_max"] == pytest.approx(0.01095, rel=2e-3)
     assert r["A"]["closed_loop_vel"]["hi_min"] > 0.10

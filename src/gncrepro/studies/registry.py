@@ -56,6 +56,8 @@ class StudySpec:
 
 
 _AS = "gncrepro.studies.asymptotes"
+_ASR = "gncrepro.studies.asymptote_readings"
+_ASL = "gncrepro.studies.asymptote_limits"
 _LQG = "gncrepro.studies.lqg"
 
 STUDIES: tuple[StudySpec, ...] = (
@@ -64,7 +66,7 @@ STUDIES: tuple[StudySpec, ...] = (
         ("single_mode_plants", "zeta", "rho"), ("expensive",),
     ),
     StudySpec(
-        "asymptotes", "readings", f"{_AS}:run_readings", ("single_mode_plants",),
+        "asymptotes", "readings", f"{_ASR}:run_readings", ("single_mode_plants",),
         ("single_mode_plants", "readings_rho", "readings_zeta_max", "readings_zeta_points",
          "zeta_light"),
         ("readings",),
@@ -78,11 +80,11 @@ STUDIES: tuple[StudySpec, ...] = (
         ("hankel_plants", "hankel_rho"), ("hankel",),
     ),
     StudySpec(
-        "asymptotes", "cheap", f"{_AS}:run_cheap", ("cheap_plants",),
+        "asymptotes", "cheap", f"{_ASL}:run_cheap", ("cheap_plants",),
         ("cheap_plants", "cheap_rho"), ("cheap",),
     ),
     StudySpec(
-        "asymptotes", "low_noise", f"{_AS}:run_low_noise", ("low_noise_plants",),
+        "asymptotes", "low_noise", f"{_ASL}:run_low_noise", ("low_noise_plants",),
         ("low_noise_plants", "theta"), ("low_noise",),
     ),
     StudySpec(
