@@ -1,0 +1,193 @@
+"""The problem behind :class:`gncrepro.rhc.ocp.OCP`: the checks of
+:meth:`~gncrepro.rhc.ocp.OCP.from_sympy`'s arguments and the problem in canonical symbols
+(states ``x_i``, step unknowns ``w_i``, costates ``lam_i``, parameters ``p_i``) with the
+Hamiltonian's derivatives and the rows of the bound treatment (see :mod:`gncrepro.rhc.ocp`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+__all__ = ["BOUNDS", "ProblemSpec", "checked_problem", "canonical_spec"]
+
+#: Treatments of input bounds (module docstring).
+BOUNDS = ("fb", "dummy")
+
+
+@dataclass(frozen=True)
+class ProblemSpec:
+    """A problem in canonical symbols (``x_i``, ``w_i``, ``lam_i``, ``p_i``): what the code
+    generator and the numpy reference evaluate.  ``project``: unknown indices (within a step)
+    mapped to their absolute value after each update."""
+
+    x: tuple
+    w: tuple
+    lam: tuple
+    p: tuple
+    nu: int
+    f: tuple
+    hx: tuple
+    hw: tuple
+    phix: tuple
+    stage: object  # l(x, u)
+    phi: object
+    v_exprs: tuple  # dummy inputs eliminated: v_j as a function of u (for condensed costs)
+    project: tuple = ()
+
+
+def _symbols(name, seq, what):
+    out = list(seq)
+    if not out:
+        raise ValueError(f"{name} must be a non-empty list of sympy symbols ({what})")
+    for s in out:
+        if not isinstance(s, sp.Symbol):
+            raise ValueError(f"{name} must hold sympy symbols ({what}), got {s!r}")
+    if len(set(out)) != len(out):
+        raise ValueError(f"{name} holds a symbol twice: {out}")
+    return out
+
+
+def checked_problem(x, u, f, l, phi, u_bounds, bound, params, fb_eps, dummy_weight):  # noqa: E741
+    """The arguments of :meth:`gncrepro.rhc.ocp.OCP.from_sympy`, checked (``ValueError`` naming
+    the argument and what is allowed, before any derivative is taken); returns
+    ``(xs, us, f, l, phi, params, bounds)`` with the expressions sympified and ``bounds`` per
+    input ``None`` or ``(low, high)`` (either side ``None`` for one-sided)."""
+    xs = _symbols("x", x, "the states")
+    us = _symbols("u", u, "the inputs")
+    if set(xs) & set(us):
+        raise ValueError(f"x and u share symbols: {sorted(map(str, set(xs) & set(us)))}")
+    params = dict(params or {})
+    for s, val in params.items():
+        if not isinstance(s, sp.Symbol):
+            raise ValueError(f"params keys must be sympy symbols, got {s!r}")
+        if s in xs or s in us:
+            raise ValueError(f"params: {s} is also a state or an input")
+        try:
+            fv = float(val)
+        except (TypeError, ValueError):
+            raise ValueError(f"params[{s}] must be a number, got {val!r}") from None
+        if not np.isfinite(fv):
+            raise ValueError(f"params[{s}] must be finite, got {val!r}")
+    if bound not in BOUNDS:
+        raise ValueError(f"bound must be one of {BOUNDS}, got {bound!r}")
+    if not (fb_eps >= 0):
+        raise ValueError(f"fb_eps must be a number >= 0, got {fb_eps!r}")
+    if not (dummy_weight > 0):
+        raise ValueError(f"dummy_weight must be a number > 0, got {dummy_weight!r}")
+    try:
+        fl = [sp.sympify(e) for e in f]
+    except TypeError:
+        raise ValueError("f must be a list of sympy expressions, one per state") from None
+    if len(fl) != len(xs):
+        raise ValueError(f"f must have one expression per state ({len(xs)}), got {len(fl)}")
+    l_, phi_ = sp.sympify(l), sp.sympify(phi)
+    for name, e in (("l", l_), ("phi", phi_)):
+        if not isinstance(e, sp.Expr) or isinstance(e, sp.MatrixBase):
+            raise ValueError(f"{name} must be a scalar sympy expression, got {e!r}")
+    allowed = set(xs) | set(us) | set(params)
+    for name, exprs in (("f", fl), ("l", [l_])):
+        extra = set().union(*(e.free_symbols for e in exprs)) - allowed
+        if extra:
+            raise ValueError(
+                f"{name} uses symbols that are neither states, inputs nor params: "
+                f"{sorted(map(str, extra))}"
+            )
+    extra = phi_.free_symbols - set(xs) - set(params)
+    if extra:
+        raise ValueError(
+            f"phi may depend on the states and params only, it uses {sorted(map(str, extra))}"
+        )
+    # bounds
+    if u_bounds is None:
+        u_bounds = [None] * len(us)
+    u_bounds = list(u_bounds)
+    if len(u_bounds) != len(us):
+        raise ValueError(
+            f"u_bounds must have one entry (None or (low, high)) per input ({len(us)}), "
+            f"got {len(u_bounds)}"
+        )
+    bexprs = []
+    for j, b in enumerate(u_bounds):
+        if b is None:
+            bexprs.append(None)
+            continue
+        if not (isinstance(b, (tuple, list)) and len(b) == 2):
+            raise ValueError(f"u_bounds[{j}] must be None or (low, high), got {b!r}")
+        lo, hi = (None if s is None else sp.sympify(s) for s in b)
+        if lo is None and hi is None:
+            bexprs.append(None)
+            continue
+        if bound == "dummy" and (lo is None or hi is None):
+            raise ValueError(
+                f"u_bounds[{j}] = {b!r}: bound='dummy' needs both low and high "
+                "(use bound='fb' for a one-sided bound)"
+            )
+        for s in (lo, hi):
+            if s is not None and s.free_symbols - set(params):
+                raise ValueError(
+                    f"u_bounds[{j}] may use params only, it uses "
+                    f"{sorted(map(str, s.free_symbols - set(params)))}"
+                )
+        bexprs.append((lo, hi))
+    return xs, us, fl, l_, phi_, params, bexprs
+
+
+def canonical_spec(xs, us, fl, l_, phi_, params, bexprs, bound, project_dummy):
+    """The checked problem in canonical symbols (:class:`ProblemSpec`), with the auxiliary
+    unknowns and rows of the bound treatment ``bound`` (module docstring of
+    :mod:`gncrepro.rhc.ocp`); returns ``(spec, parameter names, bounds in canonical
+    symbols)``."""
+    # canonical symbols
+    nx, nu = len(xs), len(us)
+    nb = sum(b is not None for b in bexprs)
+    nw = nu + 2 * nb
+    X = sp.symbols(f"x_0:{nx}", real=True)
+    W = sp.symbols(f"w_0:{nw}", real=True)
+    L = sp.symbols(f"lam_0:{nx}", real=True)
+    pnames = [s.name for s in params] + ["_fb_eps", "_dummy_weight"]
+    P = sp.symbols(f"p_0:{len(pnames)}", real=True)
+    sub = {**dict(zip(xs, X, strict=True)), **dict(zip(us, W[:nu], strict=True))}
+    sub.update(dict(zip(params, P[: len(params)], strict=True)))
+    eps, rv = P[-2], P[-1]
+    F = [e.xreplace(sub) for e in fl]
+    lc, phic = l_.xreplace(sub), phi_.xreplace(sub)
+    H = lc + sum(Li * Fi for Li, Fi in zip(L, F, strict=True))
+    aux_rows, v_exprs, project = [], [], []
+    k = nu
+    bcanon = []
+    for j, b in enumerate(bexprs):
+        if b is None:
+            bcanon.append(None)
+            continue
+        lo, hi = (None if s is None else s.xreplace(sub) for s in b)
+        bcanon.append((lo, hi))
+        uj, a1, a2 = W[j], W[k], W[k + 1]
+        if bound == "fb":
+            for mu, g, sign in ((a1, None if lo is None else uj - lo, -1),
+                                (a2, None if hi is None else hi - uj, 1)):  # fmt: skip
+                if g is None:
+                    aux_rows.append(mu)
+                else:
+                    H = H + sign * mu * uj  # -mu_lo u + mu_hi u: the bound terms of H_u
+                    aux_rows.append(mu + g - sp.sqrt(mu**2 + g**2 + eps**2))
+            v_exprs.append(sp.Integer(0))
+        else:
+            c = (uj - lo) * (uj - hi)
+            H = H + a2 * (c + a1**2) - rv * a1
+            aux_rows.extend([sp.diff(H, a1), c + a1**2])
+            v_exprs.append(sp.sqrt(sp.Max(-c, 0)))
+            if project_dummy:
+                project.extend([k, k + 1])
+        k += 2
+    hx = [sp.diff(H, s) for s in X]
+    hu = [sp.diff(H, W[j]) for j in range(nu)]
+    phix = [sp.diff(phic, s) for s in X]
+    spec = ProblemSpec(
+        x=tuple(X), w=tuple(W), lam=tuple(L), p=tuple(P), nu=nu, f=tuple(F),
+        hx=tuple(hx), hw=tuple(hu + aux_rows), phix=tuple(phix), stage=lc, phi=phic,
+        v_exprs=tuple(v_exprs), project=tuple(project),
+    )  # fmt: skip
+    return spec, pnames, bcanon
