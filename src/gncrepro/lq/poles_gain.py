@@ -23,7 +23,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
-from gncrepro.lq.poles_newton import gauss_newton, scaled_problem, unknowns_from, weight_from
+from gncrepro.lq.poles_iterate import gauss_newton
+from gncrepro.lq.poles_newton import scaled_problem, unknowns_from, weight_from
 
 __all__ = ["least_gain_on_fibre", "gain_gradient"]
 
