@@ -55,8 +55,6 @@ How a solve is made trustworthy
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-
 import numpy as np
 import scipy.linalg as sla
 
@@ -72,7 +70,19 @@ from gncrepro.lq.riccati_core import (
     residual_matrix,
     symplectic_scaling,
 )
-from gncrepro.validation import real_matrix
+from gncrepro.lq.riccati_verify import (
+    DEFAULT_CORRECTION_TOL,
+    DEFAULT_RESIDUAL_TOL,
+    RiccatiError,
+    RiccatiInfo,
+    as_matrix,
+    check_solution,
+    check_square,
+    check_symmetric,
+    failed_check,
+    solution_info,
+    validated,
+)
 
 __all__ = [
     "RiccatiError",
@@ -88,110 +98,8 @@ __all__ = [
     "check_solution",
 ]
 
-#: Default bound on the normalised residual (see module docstring).
-DEFAULT_RESIDUAL_TOL = 1e-10
-#: Default bound on ``info.correction``, the a-posteriori estimate of the solution's relative
-#: error: past it the problem is too ill-conditioned for six correct digits (closed-loop poles
-#: within rounding distance of the imaginary axis) and the solve is refused with the estimate.
-DEFAULT_CORRECTION_TOL = 1e-6
 #: Methods for the initial solution (see the module docstring).
 METHODS = ("schur", "scipy", "slycot")
-
-
-class RiccatiError(ArithmeticError):
-    """Raised when a Riccati solution fails one of its checks."""
-
-
-@dataclass(frozen=True)
-class RiccatiInfo:
-    """Diagnostics of one Riccati solve.
-
-    Attributes
-    ----------
-    residual : float
-        Normalised residual ``||Res||_F / (||Q||_F + 2 ||A||_F ||P||_F + ||P G P||_F)`` with
-        ``G = B R^-1 B^T``; the quantity that is bounded.
-    residual_over_p : float
-        ``||Res||_F / ||P||_F`` (the form in DESIGN.md; inflated when ``P -> 0``).
-    residual_schur : float
-        Normalised residual of the initial solution before refinement (in the balanced
-        coordinates of the solve).
-    newton_steps : int
-        Number of Newton refinement steps kept (0 to ``NEWTON_STEPS``).
-    method : str
-        Which method produced the initial solution: ``"schur"`` (the Hamiltonian Schur path),
-        ``"scipy"`` (scipy's balanced QZ solver, asked for or as the fallback of a failed
-        Schur path), ``"slycot"``, or ``"given"`` (:func:`check_solution`).
-    correction : float
-        ``||dP||_F / ||P||_F`` of the last refinement step (in the balanced coordinates of
-        the solve): an a-posteriori estimate of the relative error of the solution before that
-        step (Newton's correction is the error to
-        first order), so the returned ``P`` is at least this accurate.  ``nan`` if no step was
-        kept.
-    spectral_abscissa : float
-        ``max Re eig(A - G P)``; must be < 0.
-    min_eig_p : float
-        Smallest eigenvalue of the symmetric part of ``P``.
-    """
-
-    residual: float
-    residual_over_p: float
-    residual_schur: float
-    newton_steps: int
-    spectral_abscissa: float
-    min_eig_p: float
-    method: str = "schur"
-    correction: float = float("nan")
-
-    def as_dict(self) -> dict:
-        return asdict(self)
-
-
-def _check_square(name: str, M: np.ndarray, n: int) -> None:
-    if M.shape != (n, n):
-        raise ValueError(f"{name} must have shape ({n}, {n}), got {M.shape}")
-
-
-def _as_matrix(name: str, M) -> np.ndarray:
-    """``M`` as a non-empty, finite, real 2-D float array (a scalar as 1 x 1), or a
-    ``ValueError`` naming it (:func:`gncrepro.validation.real_matrix`)."""
-    return real_matrix(name, M)
-
-
-def _check_symmetric(name: str, M: np.ndarray, rtol: float = 1e-12) -> None:
-    """``|M - M^T| <= 1e-14 max(1, max|M|) + rtol |M^T|`` entry by entry (``np.allclose``'s
-    test, written out: it is on the path of every small solve)."""
-    absm = np.abs(M)
-    if np.any(np.abs(M - M.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T):
-        raise ValueError(f"{name} must be symmetric")
-
-
-def _validated(A, B, Q, R):
-    """Checked float arrays ``(A, Bs, Q, Rc)``: ``Bs = B Rc^-T`` with ``R = Rc Rc^T``."""
-    A = _as_matrix("A", A)
-    n = A.shape[0]
-    _check_square("A", A, n)
-    B = _as_matrix("B", B)
-    if B.shape[0] != n:
-        raise ValueError(f"B must have {n} rows (the number of states), got shape {B.shape}")
-    m = B.shape[1]
-    Q = _as_matrix("Q", Q)
-    _check_square("Q", Q, n)
-    R = _as_matrix("R", R)
-    _check_square("R", R, m)
-    _check_symmetric("Q", Q)
-    _check_symmetric("R", R)
-    Q = 0.5 * (Q + Q.T)
-    R = 0.5 * (R + R.T)
-    qmin = np.linalg.eigvalsh(Q).min() if n else 0.0
-    if qmin < -1e-12 * max(1.0, np.abs(Q).max()):
-        raise ValueError(f"Q must be positive semidefinite, smallest eigenvalue {qmin:.3e}")
-    try:
-        Rc = np.linalg.cholesky(R)
-    except np.linalg.LinAlgError as exc:
-        raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)") from exc
-    Bs = sla.solve_triangular(Rc, B.T, lower=True).T  # B Rc^-T
-    return A, Bs, Q, Rc
 
 
 def care(
@@ -245,7 +153,7 @@ def care(
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
-    A, Bs, Q, Rc = _validated(A, B, Q, R)
+    A, Bs, Q, Rc = validated(A, B, Q, R)
     G = Bs @ Bs.T
     # Everything from the initial solve to the refinement happens in balanced coordinates
     # (for a modal model about (omega q, qdot)): the closed loop's Schur form there is far less
@@ -271,8 +179,8 @@ def care(
         P = Pb * dd
         r_init = r0b  # the initial solution's residual, in the balanced coordinates
         _, res, res_p = residual_matrix(A, Bs, Q, P)
-        info, margin = _info(A, Bs, P, res, res_p, r_init, steps, meth, corr)
-        problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
+        info, margin = solution_info(A, Bs, P, res, res_p, r_init, steps, meth, corr)
+        problem = failed_check(name, info, P, residual_tol, margin, correction_tol)
         if problem is None:
             return P, Bs, Rc, info
         failures.append(f"{meth}: {problem}")
@@ -283,98 +191,6 @@ def care(
         f"{name}: no verified Riccati solution ({'; '.join(failures)}); check that the system "
         "is stabilizable and that the weighted output detects every marginally stable mode"
     )
-
-
-def _info(A, Bs, P, res, res_p, r_init, steps, method, correction):
-    n = A.shape[0]
-    Acl = A - Bs @ (Bs.T @ P)
-    abscissa = float(np.max(np.linalg.eigvals(Acl).real)) if n else -np.inf
-    margin = AXIS_TOL * np.linalg.norm(Acl, 1)
-    min_eig = float(np.linalg.eigvalsh(P).min()) if n else 0.0
-    info = RiccatiInfo(
-        float(res), float(res_p), float(r_init), steps, abscissa, min_eig, method, correction
-    )
-    return info, margin
-
-
-def check_solution(
-    A,
-    B,
-    Q,
-    R,
-    P,
-    *,
-    residual_tol: float = DEFAULT_RESIDUAL_TOL,
-    correction_tol: float = DEFAULT_CORRECTION_TOL,
-    name: str = "lqr",
-) -> RiccatiInfo:
-    """Verify a stabilizing solution ``P`` of ``A^T P + P A + Q - P B R^-1 B^T P = 0`` from
-    anywhere (another library, a file), with the checks :func:`care` applies to its own.
-
-    The normalised residual alone does not certify ``P`` (a solution 20 % off in the gain was
-    seen with a residual of 1e-9 on a 50-mode beam); one Newton step from ``P`` estimates its
-    error to first order, and that estimate is bounded too.  ``P`` itself is not changed.
-
-    Parameters
-    ----------
-    A, B, Q, R : array_like
-        As :func:`care` (``R`` of shape (m, m) or scalar).
-    P : array_like, shape (n, n)
-        The solution to check.
-    residual_tol : float
-        Bound on the normalised residual.
-    correction_tol : float
-        Bound on ``||dP|| / ||P||`` of one Newton step from ``P`` (``info.correction``).
-    name : str
-        Used in error messages.
-
-    Returns
-    -------
-    RiccatiInfo
-        With ``method = "given"``; ``residual`` and ``residual_schur`` are ``P``'s own.
-
-    Raises
-    ------
-    RiccatiError
-        When ``P`` fails a check (the message names it).
-    """
-    A, Bs, Q, _ = _validated(A, B, Q, R)
-    P = _as_matrix("P", P)
-    _check_square("P", P, A.shape[0])
-    P = 0.5 * (P + P.T)
-    _, r, r_p = residual_matrix(A, Bs, Q, P)
-    d = symplectic_scaling(A, Bs @ Bs.T, Q)
-    *_, corr = refine(*balanced(A, Bs, Q, d), P / d[:, None] / d[None, :], max_steps=1)
-    info, margin = _info(A, Bs, P, r, r_p, r, 0, "given", corr)
-    problem = _failed_check(name, info, P, residual_tol, margin, correction_tol)
-    if problem is not None:
-        raise RiccatiError(problem)
-    return info
-
-
-def _failed_check(name, info, P, residual_tol, margin, correction_tol):
-    """The first failed check of a refined solution, as a message (``None`` if all pass)."""
-    if not info.correction <= correction_tol:  # nan: no Newton step could be taken
-        return (
-            f"{name}: a Newton step from the solution changes it by {info.correction:.1e} "
-            f"relative (bound {correction_tol:.1e}): it is accurate to no more than that "
-            "(ill-conditioned: closed-loop poles within rounding of the imaginary axis, "
-            f"max Re {info.spectral_abscissa:.1e})"
-        )
-    if not np.isfinite(info.residual) or info.residual > residual_tol:
-        return (
-            f"{name}: Riccati residual {info.residual:.2e} exceeds the bound {residual_tol:.1e} "
-            "(ill-conditioned problem; rescale the states or the weights)"
-        )
-    if info.spectral_abscissa >= -margin:
-        return (
-            f"{name}: the solution is not stabilizing (max Re eig of the closed loop = "
-            f"{info.spectral_abscissa:.3e}, not below -{margin:.1e}, the rounding level); the "
-            "problem is not stabilizable/detectable"
-        )
-    if info.min_eig_p < -1e-10 * max(np.linalg.norm(P), np.finfo(float).tiny):
-        return f"{name}: solution is not positive semidefinite (min eig {info.min_eig_p:.3e})"
-    return None
 
 
 def lqr(
@@ -476,13 +292,13 @@ def kalman(
     info : RiccatiInfo
     """
     # the filter's own argument names in every message (the dual problem is solved below)
-    A = _as_matrix("A", A)
+    A = as_matrix("A", A)
     n = A.shape[0]
-    _check_square("A", A, n)
-    Bw = _as_matrix("Bw", Bw)
-    C = _as_matrix("C", C)
-    W = _as_matrix("W", W)
-    V = _as_matrix("V", V)
+    check_square("A", A, n)
+    Bw = as_matrix("Bw", Bw)
+    C = as_matrix("C", C)
+    W = as_matrix("W", W)
+    V = as_matrix("V", V)
     if Bw.shape[0] != n:
         raise ValueError(f"Bw must have {n} rows (the number of states), got shape {Bw.shape}")
     if C.shape[1] != n:
@@ -491,8 +307,8 @@ def kalman(
         raise ValueError(f"W must have shape ({Bw.shape[1]}, {Bw.shape[1]}), got {W.shape}")
     if V.shape != (C.shape[0], C.shape[0]):
         raise ValueError(f"V must have shape ({C.shape[0]}, {C.shape[0]}), got {V.shape}")
-    _check_symmetric("W", W)
-    _check_symmetric("V", V)
+    check_symmetric("W", W)
+    check_symmetric("V", V)
     wmin = np.linalg.eigvalsh(0.5 * (W + W.T)).min()
     if wmin < -1e-12 * max(1.0, np.abs(W).max()):
         raise ValueError(f"W must be positive semidefinite, smallest eigenvalue {wmin:.3e}")
