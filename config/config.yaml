@@ -234,7 +234,7 @@ tether:
   retrieval: {start: 1.0, target: 0.2}
   formulations: [deviation, eq3]
   bound: fb             # tension bound: fb (Fischer-Burmeister, exact) or dummy (dummy input, -r_v v)
-  backend: numba        # C/GMRES implementation: numba (compiled, cached) or numpy (reference)
+  backend: compiled     # C/GMRES implementation: compiled (C, built once, cached) or numpy (reference)
   # how a receding-horizon run starts: continuation (the full horizon from t = 0, at its optimum
   # by the stabilized continuation in the horizon length; alpha unused) or grow (the horizon
   # grown from zero as T_f (1 - exp(-alpha t)), from the solution at T = 0)

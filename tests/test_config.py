@@ -90,7 +90,7 @@ def test_partial_range_gets_default_points(cfg):
         (lambda c: c["tether"].update(zeta_factor=0.0), "tether.zeta_factor", "> 0"),
         (lambda c: c["tether"]["weights"].update(R=0.0), "tether.weights.R", "> 0"),
         (lambda c: c["tether"]["deployment"].update(start=-0.2), "tether.deployment.start", "> 0"),
-        (lambda c: c["tether"].update(backend="jax"), "tether.backend", "numba"),
+        (lambda c: c["tether"].update(backend="jax"), "tether.backend", "compiled"),
         (
             lambda c: c["tether"]["deployment"].update(target=4.0),
             "tether.deployment.target",
@@ -203,9 +203,9 @@ def test_duplicate_key_and_syntax_error_name_the_line(tmp_path):
 def test_nested_overrides_are_typed():
     from gncrepro.config import typed_overrides
 
-    got = typed_overrides({"tether": {"N": "30", "dt": "1e-3", "backend": "numba"},
+    got = typed_overrides({"tether": {"N": "30", "dt": "1e-3", "backend": "compiled"},
                            "scale": {"modes": ["10", "20"]}, "x": {"flag": "true"}})  # fmt: skip
-    assert got == {"tether": {"N": 30, "dt": 1e-3, "backend": "numba"},
+    assert got == {"tether": {"N": 30, "dt": 1e-3, "backend": "compiled"},
                    "scale": {"modes": [10, 20]}, "x": {"flag": True}}  # fmt: skip
 
 

@@ -41,3 +41,13 @@ def test_every_listed_file_exists(root):
 
 def test_relative_imports_resolve():
     assert "src/gncrepro/lq/riccati.py" in module_deps("gncrepro.lq")
+
+
+def test_a_template_named_in_depends_is_a_source(root):
+    # rhc/codegen.py reads the C kernel template at run time and names it in __depends__: an
+    # edit to kernel.c must rerun the jobs that build or run the compiled C/GMRES
+    deps = script_deps(root / "workflow" / "scripts" / "rhc_compile.py")
+    assert "src/gncrepro/rhc/kernel.c" in deps
+    assert "src/gncrepro/rhc/kernel.c" not in script_deps(
+        root / "workflow" / "scripts" / "root_locus.py"
+    )

@@ -4,6 +4,7 @@ against the numpy reference, settings and argument checks, the closed loop and t
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -59,7 +60,7 @@ def test_compiled_residual_and_update_equal_the_numpy_reference(name, request):
         U = rng.normal(size=n) + 1.0
         x = _rand_state(rng, ocp)
         Fa, Fb = a.residual_T(U, x, 1.3), b.residual_T(U, x, 1.3)
-        # the same generated expressions, evaluated by lambdify and by numba: rounding only
+        # the same generated expressions, evaluated by lambdify and by the compiled C: rounding only
         np.testing.assert_allclose(Fb, Fa, rtol=0, atol=1e-12 * np.abs(Fa).max())
     U = rng.normal(size=n) + 1.0
     x = _rand_state(rng, ocp)
@@ -78,7 +79,7 @@ def test_compiled_run_matches_numpy_run(tether_fb):
     x0 = np.array([0.2, 0.0, 0.0, 0.0])
     kw = dict(u0=[0.6], plant=InputPlant(low=0.0), start="newton")
     ra = simulate(tether_fb, x0, 1.5, 0.01, ST, backend="numpy", **kw)
-    rb = simulate(tether_fb, x0, 1.5, 0.01, ST, backend="numba", **kw)
+    rb = simulate(tether_fb, x0, 1.5, 0.01, ST, backend="compiled", **kw)
     # Fischer-Burmeister bound: the closed loop is stable to rounding (the rounding probe of the
     # pipeline moves the state by ~1e-12 over three orbits): the implementations agree closely
     np.testing.assert_allclose(rb.x, ra.x, atol=1e-9)
@@ -222,7 +223,7 @@ def test_simulate_refuses_bad_arguments_and_names_the_divergence_time(tether_fb)
     with pytest.raises(ValueError, match=r"u0 must have shape \(1,\)"):
         simulate(tether_fb, x0, 1.0, 0.01, ST, u0=[1.0, 2.0])
     bad = ST.replace(f_bound=1e-30)
-    for backend in ("numba", "numpy"):
+    for backend in ("compiled", "numpy"):
         with pytest.raises(CGMRESDiverged, match=r"at t = 0\.0000") as err:
             simulate(tether_fb, x0, 1.0, 0.01, bad, u0=[1.5], backend=backend)
         assert err.value.t == 0.0
@@ -255,14 +256,40 @@ def test_generated_module_is_written_once_and_reused(tmp_path):
         "o = OCP.from_sympy([q], [u], [-q + u], (q**2 + u**2) / 2, q**2, cache_dir=sys.argv[1]);"
         "print(o.compiled.__file__)"
     )
-    env = {**os.environ, "NUMBA_DISABLE_JIT": "0"}
+    env = dict(os.environ)
     out1 = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True,
                           text=True, env=env, check=True).stdout.strip()  # fmt: skip
     stamp = os.stat(out1).st_mtime_ns
+    library = Path(out1).with_suffix(".so")
+    built = os.stat(library).st_mtime_ns
     out2 = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True,
                           text=True, env=env, check=True).stdout.strip()  # fmt: skip
-    assert out1 == out2 and os.stat(out2).st_mtime_ns == stamp  # not rewritten: numba's cache holds
+    # neither the source rewritten nor the library rebuilt: the second process only loads it
+    assert out1 == out2 and os.stat(out2).st_mtime_ns == stamp
+    assert os.stat(library).st_mtime_ns == built
     assert not list(tmp_path.glob(".*.tmp"))  # no temporary file left behind
+
+
+def test_a_missing_compiler_is_named_with_the_way_out(tmp_path, monkeypatch):
+    # a new problem needs the C compiler: without one, the error names it, CC and the numpy
+    # backend, before anything is written to the cache but the source
+    q, u = sp.symbols("q u")
+    o = OCP.from_sympy([q], [u], [-2 * q + u], (q**2 + u**2) / 2, q**2, cache_dir=tmp_path)
+    monkeypatch.setenv("CC", "no-such-compiler-gncrepro")
+    with pytest.raises(RuntimeError, match=r"'no-such-compiler-gncrepro' was not found.*numpy"):
+        _ = o.compiled
+    assert not list(tmp_path.glob("*.so")) and not list(tmp_path.glob(".*.tmp"))
+
+
+def test_a_failed_build_shows_the_compiler_message(tmp_path, monkeypatch):
+    from gncrepro.rhc import codegen
+
+    q, u = sp.symbols("q u")
+    o = OCP.from_sympy([q], [u], [-3 * q + u], (q**2 + u**2) / 2, q**2, cache_dir=tmp_path)
+    monkeypatch.setattr(codegen, "CFLAGS", (*codegen.CFLAGS, "-fno-such-flag-gncrepro"))
+    with pytest.raises(RuntimeError, match="building gncrepro_ocp_.*failed.*no-such-flag"):
+        _ = o.compiled
+    assert not list(tmp_path.glob("*.so")) and not list(tmp_path.glob(".*.tmp"))
 
 
 def test_readme_notebook_example_runs(root):

@@ -21,7 +21,7 @@ def test_converged_horizon_equals_the_discrete_riccati_solution(mode):
     x0 = np.array([1.0, -0.3])
     for N, T in ((5, 0.5), (20, 2.0)):
         st = CGMRESSettings(N=N, horizon=T, alpha=0.0, kmax=5, zeta=100.0)
-        for backend in ("numba", "numpy"):
+        for backend in ("compiled", "numpy"):
             s = make_solver(ocp, st, backend)
             r = s.newton_dense(x0, T, np.zeros(N))
             ric, _ = verify.discrete_lq_inputs(M["A"], M["B"], M["Q"], M["R"], M["S"], x0, T, N)

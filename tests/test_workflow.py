@@ -365,13 +365,13 @@ def test_lint_is_clean(project):
 
 
 def test_kernel_template_edit_reruns_every_compiled_job(project):
-    # the generated problem modules are built from rhc/kernel.py (read by rhc/codegen.py): the
-    # rules list it among their inputs, so an edit reruns the compile job and every job that
-    # runs C/GMRES, and nothing else
-    mod = project / "src" / "gncrepro" / "rhc" / "kernel.py"
+    # the generated problems are built from rhc/kernel.c (read by rhc/codegen.py, which names
+    # it in __depends__): the rules list it among their inputs, so an edit reruns the compile
+    # job and every job that runs C/GMRES, and nothing else
+    mod = project / "src" / "gncrepro" / "rhc" / "kernel.c"
     good = mod.read_text()
     try:
-        mod.write_text(good + "\n# edited by the test\n")
+        mod.write_text(good + "\n/* edited by the test */\n")
         jobs = _planned_jobs(project)
     finally:
         mod.write_text(good)

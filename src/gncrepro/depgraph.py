@@ -3,7 +3,9 @@
 Snakemake does not see Python imports, so each rule lists the package modules its script
 imports, directly or transitively, among its inputs; an edit to one of them then reruns exactly
 the jobs that use it.  The imports are found statically (``ast``), with the standard library
-only, so the Snakefile can call this cheaply at parse time.
+only, so the Snakefile can call this cheaply at parse time.  A module that reads a data file of
+the package at run time (a template) names it in a module-level tuple ``__depends__`` (paths
+relative to the module's folder), and the file counts as one of the module's sources.
 """
 
 from __future__ import annotations
@@ -28,9 +30,25 @@ def _module_path(name: str) -> Path | None:
     return None
 
 
+def _data_files(tree: ast.Module, path: Path) -> list[Path]:
+    """The files of a module-level ``__depends__ = ("name", ...)``."""
+    out = []
+    for node in tree.body:
+        if isinstance(node, ast.Assign | ast.AnnAssign):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            if any(isinstance(t, ast.Name) and t.id == "__depends__" for t in targets):
+                out += [path.parent / v for v in ast.literal_eval(node.value)]
+    return out
+
+
+@cache
+def _parse(path: Path) -> ast.Module:
+    return ast.parse(path.read_text(), filename=str(path))
+
+
 @cache
 def _imports(path: Path, modname: str | None) -> frozenset[str]:
-    tree = ast.parse(path.read_text(), filename=str(path))
+    tree = _parse(path)
     found: set[str] = set()
     pkg = None
     if modname is not None:
@@ -71,6 +89,7 @@ def module_deps(name: str) -> tuple[str, ...]:
             if p is None:
                 continue
             files.add(p)
+            files.update(_data_files(_parse(p), p))
             stack.extend(_imports(p, m))
     root = _SRC.parent
     return tuple(sorted(str(f.relative_to(root)) for f in files))

@@ -13,5 +13,4 @@ dependencies:
   - jinja2>=3.1
   - pyyaml>=6
   - jsonschema>=4.18
-  - numba>=0.60
   - sympy>=1.12

@@ -484,9 +484,9 @@ properties:
         enum: [fb, dummy]
         default: fb
       backend:
-        description: the C/GMRES implementation, 'numba' (compiled, cached) or 'numpy' (the generic reference solver)
-        enum: [numba, numpy]
-        default: numba
+        description: the C/GMRES implementation, 'compiled' (the problem's C, built once by the C compiler and cached) or 'numpy' (the generic reference solver)
+        enum: [compiled, numpy]
+        default: compiled
       start:
         description: how a receding-horizon run starts, 'continuation' (the full horizon at its optimum by the continuation in the horizon length) or 'grow' (the horizon grown from zero)
         enum: [continuation, grow]

@@ -1,8 +1,8 @@
 """Compile one of the tether's C/GMRES problems once, before the jobs that use it.
 
-Generates (or finds) each problem's module in the cache (GNCREPRO_CACHE_DIR, set by the
-tether rules to results/cache) and runs every compiled entry point once, so that numba writes
-its machine code there; the tether jobs then only load it.  Writes a manifest of the modules.
+Generates (or finds) each problem's C source in the cache (GNCREPRO_CACHE_DIR, set by the
+tether rules to results/cache) and builds its library there with the C compiler; the tether
+jobs then only load it.  Writes a manifest of the problems.
 """
 
 import time

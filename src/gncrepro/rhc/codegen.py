@@ -1,50 +1,70 @@
-"""Numba source from sympy expressions, and the on-disk cache of compiled problems.
+"""C source from sympy expressions, built by the C compiler, and the on-disk cache of compiled
+problems.
 
-:func:`compile_problem` writes one Python module per problem *structure* (the expressions,
-with parameters left symbolic, and the bound treatment): the problem's generated functions
-(common subexpressions eliminated by ``sympy.cse``, printed with ``math`` functions) followed
-by the generic C/GMRES of :mod:`gncrepro.rhc.kernel`.  numba compiles it on first use and
-caches the machine code beside it (``cache=True``), so a new process loads it instead of
-compiling.  Parameter values are a run-time array: changing a weight does not recompile.
+:func:`compile_problem` writes one C file per problem *structure* (the expressions, with
+parameters left symbolic, and the bound treatment): the problem's generated functions (common
+subexpressions eliminated by ``sympy.cse``, printed by sympy's C99 printer) followed by the
+generic C/GMRES of ``gncrepro/rhc/kernel.c``.  The system's C compiler (``$CC``, else ``cc``)
+builds it into a shared library beside it (:data:`CFLAGS`: optimised, strict IEEE arithmetic, no
+fused multiply-adds), which :class:`CompiledProblem` loads with :mod:`ctypes`.  Parameter values
+are a run-time array: changing a weight does not rebuild.  A build takes a few tenths of a
+second; loading a built library, milliseconds.
 
 Where the cache lives: ``cache_dir`` if given, else the environment variable
 ``GNCREPRO_CACHE_DIR``, else ``$XDG_CACHE_HOME/gncrepro`` (``~/.cache/gncrepro``).  The
 pipeline sets ``GNCREPRO_CACHE_DIR`` to ``results/cache`` so a cold build in a fresh clone
-compiles each problem once (in one job, before the jobs that use it).  The module's name is a
-hash of the problem's expressions, the generator and the kernel (:func:`problem_key`); its text
-is generated only when absent and written once (atomically: a temporary file renamed into
-place), never rewritten, so concurrent processes either find it complete or write identical bytes;
-numba keys its cache on the file, so an unchanged file keeps its machine code valid.
+builds each problem once (in one job, before the jobs that use it).  The file names are a hash
+of the problem's expressions, the generator, the kernel and the compiler command
+(:func:`problem_key`); the source is generated and the library built only when absent, each
+written to a temporary file and renamed into place, so concurrent processes either find a
+complete file or write identical ones.
 """
 
 from __future__ import annotations
 
+import ctypes
 import hashlib
-import importlib.util
 import os
-import sys
+import shutil
+import subprocess
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import sympy as sp
-from sympy.printing.pycode import PythonCodePrinter
+from sympy.printing.c import C99CodePrinter
 
-from gncrepro.rhc import kernel
+__all__ = [
+    "CFLAGS",
+    "CompiledProblem",
+    "cache_dir",
+    "compile_problem",
+    "compiler",
+    "module_source",
+    "problem_key",
+]
 
-__all__ = ["cache_dir", "compile_problem", "module_source", "problem_key"]
+#: Read by the workflow's dependency scan (:mod:`gncrepro.depgraph`): an edit to the kernel
+#: template reruns every job that runs the compiled C/GMRES.
+__depends__ = ("kernel.c",)
 
-#: Bumped when the generated text changes meaning (part of every module's hash).
-GENERATOR_VERSION = 6
+#: Bumped when the generated text changes meaning (part of every problem's hash).
+GENERATOR_VERSION = 7
 
-#: The decorator of the generated functions: inlined into the kernel, numpy's error model (a
-#: zero divisor gives inf or NaN, which the kernel's divergence check reports) as the kernel.
-_JIT_INLINE = "@njit(cache=True, inline='always', error_model='numpy')"
+#: The kernel template (C99).
+KERNEL = Path(__file__).with_name("kernel.c")
 
-_BEGIN, _END = "# <problem>", "# </problem>"
+#: Compiler flags: optimised, position-independent shared library; no contraction of
+#: ``a * b + c`` into fused multiply-adds and no fast-math, so that the results are those of
+#: IEEE double arithmetic in the order the source gives (as the numpy reference computes);
+#: ``-fno-math-errno`` only lets ``sqrt`` be one instruction (the same correctly rounded value).
+CFLAGS = ("-std=c99", "-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-math-errno")
+
+_BEGIN, _END = "/* <problem> */", "/* </problem> */"
 
 
 def cache_dir(path: str | os.PathLike | None = None) -> Path:
-    """The directory of generated problem modules (module docstring)."""
+    """The directory of generated problems (module docstring)."""
     if path is not None:
         return Path(path)
     env = os.environ.get("GNCREPRO_CACHE_DIR")
@@ -54,22 +74,37 @@ def cache_dir(path: str | os.PathLike | None = None) -> Path:
     return Path(base) / "gncrepro"
 
 
-class _Printer(PythonCodePrinter):
-    def __init__(self):
-        super().__init__({"fully_qualified_modules": True, "standard": "python3"})
+def compiler() -> str:
+    """The C compiler's path: ``$CC`` if set, else ``cc``.
 
-    def _print_Pow(self, expr, rational=False):  # small integer powers as products
+    Raises
+    ------
+    RuntimeError
+        If it is not found (with what to do instead).
+    """
+    name = os.environ.get("CC") or "cc"
+    path = shutil.which(name)
+    if path is None:
+        raise RuntimeError(
+            f"the compiled C/GMRES needs a C compiler and {name!r} was not found "
+            "(install gcc or clang, or set CC to one); the numpy reference solver "
+            "(backend='numpy') runs without one, much more slowly"
+        )
+    return path
+
+
+class _Printer(C99CodePrinter):
+    def __init__(self):
+        super().__init__({"strict": True})
+
+    def _print_Pow(self, expr):  # small integer powers as products
         b, e = expr.as_base_exp()
         if e.is_Integer and 2 <= int(e) <= 4:
             s = self.parenthesize(b, 100)
             return "(" + "*".join([s] * int(e)) + ")"
         if e.is_Integer and int(e) == -1:
             return f"1.0/{self.parenthesize(b, 100)}"
-        return super()._print_Pow(expr, rational=rational)
-
-
-def _tuple(items: list[str]) -> str:
-    return "(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")"
+        return super()._print_Pow(expr)
 
 
 def _reciprocals(exprs: list) -> tuple[list, list]:
@@ -88,51 +123,6 @@ def _reciprocals(exprs: list) -> tuple[list, list]:
 
     out = [sp.sympify(e).replace(is_recip, to_power) for e in exprs]
     return out, [(r, sp.Pow(b, -1, evaluate=False)) for b, r in bases.items()]
-
-
-def _function(name, args, inputs, writes=(), returns=None, unpack=()) -> str:
-    """Source of one inlined ``@njit`` function of a problem.
-
-    ``inputs`` maps each symbol to the array element it reads (``x[xo + 0]``...); ``unpack``
-    holds ``(tuple argument, symbols)`` read from a tuple instead; ``writes`` holds
-    ``(array, offset prefix, expressions)`` stored as ``array[offset + i]``; ``returns``, if
-    given, is ``(expressions, base symbols or None)``, returned as a tuple (with base symbols
-    ``b``: ``b_i + dtau expr_i``, an Euler step).  Everything is read before anything is
-    written; common subexpressions are shared by all outputs.  Arrays are flat and addressed
-    by offsets (no views), and states and costates travel as tuples, so the kernel's
-    recursions keep them in registers.
-    """
-    pr = _Printer()
-    rets = list(returns[0]) if returns else []
-    flat, recips = _reciprocals([e for _, _, exprs in writes for e in exprs] + rets)
-    subs, reduced = sp.cse(flat, symbols=sp.numbered_symbols("c"), optimizations="basic")
-    subs = recips + subs
-    used = set().union(*(e.free_symbols for e in flat)) | set().union(
-        *(v.free_symbols for _, v in subs)
-    ) if flat else set()  # fmt: skip
-    lines = [_JIT_INLINE, f"def {name}({', '.join(args)}):"]
-    for arg, syms in unpack:
-        lines.append(f"    {_tuple([s.name for s in syms])[1:-1].rstrip(',')} = {arg}"
-                     if len(syms) > 1 else f"    ({syms[0].name},) = {arg}")  # fmt: skip
-    for sym, elem in inputs.items():
-        if sym in used:
-            lines.append(f"    {sym.name} = {elem}")
-    for sym, v in subs:
-        lines.append(f"    {sym.name} = {pr.doprint(v)}")
-    k = 0
-    for arr, off, exprs in writes:
-        for i in range(len(exprs)):
-            lines.append(f"    {arr}[{off}{i}] = {pr.doprint(reduced[k])}")
-            k += 1
-    if returns:
-        base = returns[1]
-        out = [pr.doprint(reduced[k + i]) for i in range(len(rets))]
-        if base is not None:
-            out = [f"{b.name} + dtau * ({o})" for b, o in zip(base, out, strict=True)]
-        lines.append(f"    return {_tuple(out)}")
-    if len(lines) == 2:
-        lines.append("    pass")
-    return "\n".join(lines) + "\n"
 
 
 def _shared_atoms(forward: list, backward: list, allowed: set) -> list:
@@ -169,8 +159,50 @@ def _use_atoms(exprs: list, shared: list, names: list) -> list:
     return out
 
 
+def _function(signature, inputs, writes=(), updates=None) -> str:
+    """Source of one ``static inline`` C function of a problem.
+
+    ``signature`` is the C declaration (``void prob_f(const double *x, ...)``); ``inputs``
+    maps each symbol to the array element it reads (``x[0]``...); ``writes`` holds
+    ``(array, expressions)`` stored as ``array[i]``; ``updates``, if given, is
+    ``(array, expressions, base symbols or None)``, stored after the writes as
+    ``array[i] = expr_i`` (with base symbols ``b``: ``b_i + dtau * (expr_i)``, an Euler step).
+    Every input is read into a local before anything is written (so ``updates`` may overwrite
+    an input array in place); common subexpressions are shared by all outputs.
+    """
+    pr = _Printer()
+    ups = list(updates[1]) if updates else []
+    flat, recips = _reciprocals([e for _, exprs in writes for e in exprs] + ups)
+    subs, reduced = sp.cse(flat, symbols=sp.numbered_symbols("c"), optimizations="basic")
+    subs = recips + subs
+    used = set().union(*(e.free_symbols for e in flat)) | set().union(
+        *(v.free_symbols for _, v in subs)
+    ) if flat else set()  # fmt: skip
+    lines = [f"static inline {signature}", "{"]
+    for sym, elem in inputs.items():
+        if sym in used:
+            lines.append(f"    const double {sym.name} = {elem};")
+    for sym, v in subs:
+        lines.append(f"    const double {sym.name} = {pr.doprint(v)};")
+    k = 0
+    for arr, exprs in writes:
+        for i in range(len(exprs)):
+            lines.append(f"    {arr}[{i}] = {pr.doprint(reduced[k])};")
+            k += 1
+    if updates:
+        arr, _, base = updates
+        for i in range(len(ups)):
+            text = pr.doprint(reduced[k + i])
+            if base is not None:
+                text = f"{base[i].name} + dtau * ({text})"
+            lines.append(f"    {arr}[{i}] = {text};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
 def module_source(spec) -> str:
-    """The module text of a problem ``spec`` (:class:`gncrepro.rhc.ocp.ProblemSpec`)."""
+    """The C source of a problem ``spec`` (:class:`gncrepro.rhc.ocp.ProblemSpec`): its
+    functions (the interface documented in ``kernel.c``), then the kernel."""
     xs, ws, lams, ps = spec.x, spec.w, spec.lam, spec.p
     nx = len(xs)
     allowed = set(xs) | set(ws) | set(ps)
@@ -178,101 +210,221 @@ def module_source(spec) -> str:
     qs = [sp.Symbol(f"q_{j}", real=True) for j in range(len(shared))]
     back_hw = _use_atoms(list(spec.hw), shared, qs)
     back_hx = _use_atoms(list(spec.hx), shared, qs)
-    in_q = {q: f"cq[co + {j}]" for j, q in enumerate(qs)}
-    in_x = {s: f"x[xo + {i}]" for i, s in enumerate(xs)}
-    in_w = {s: f"w[wo + {i}]" for i, s in enumerate(ws)}
+    in_q = {q: f"cq[{j}]" for j, q in enumerate(qs)}
+    in_w = {s: f"w[{i}]" for i, s in enumerate(ws)}
     in_p = {s: f"p[{i}]" for i, s in enumerate(ps)}
-    xt = [sp.Symbol(f"{s.name}") for s in xs]
+    in_lam = {s: f"lt[{i}]" for i, s in enumerate(lams)}
+
+    def reads(name):
+        return {s: f"{name}[{i}]" for i, s in enumerate(xs)}
+
     parts = [
-        "# Generated by gncrepro.rhc.codegen from sympy expressions: do not edit.",
-        "# The problem's functions, then the generic C/GMRES of gncrepro/rhc/kernel.py.",
-        "import math",
+        "/* Generated by gncrepro.rhc.codegen from sympy expressions: do not edit. */",
+        "/* The problem's functions, then the generic C/GMRES of gncrepro/rhc/kernel.c. */",
+        "#include <math.h>",
+        "#include <stdlib.h>",
         "",
-        "import numpy as np",
-        "from numba import njit",
+        f"#define NX {nx}",
+        f"#define NU {spec.nu}",
+        f"#define NW {len(ws)}",
+        f"#define NP {len(ps)}",
+        f"#define PROJECT {int(bool(spec.project))}",
+        f"#define NQ {len(qs)}  /* values the forward step stores for the costate step: "
+        + (", ".join(str(a) for a in shared) or "none") + " */",
         "",
-        f"NX = {nx}",
-        f"NU = {spec.nu}",
-        f"NW = {len(ws)}",
-        f"NP = {len(ps)}",
-        f"PROJECT = {bool(spec.project)}",
-        f"NQ = {len(qs)}  # values the forward step stores for the costate step: "
-        + (", ".join(str(a) for a in shared) or "none"),
-        "",
-        "",
-        _JIT_INLINE,
-        "def prob_load(x, xo):",
-        f"    return {_tuple([f'x[xo + {i}]' for i in range(nx)])}",
-        "",
-        "",
-        _JIT_INLINE,
-        "def prob_store(xt, out, oo):",
-        *[f"    out[oo + {i}] = xt[{i}]" for i in range(nx)],
-        "",
-        "",
-        _function("prob_f", ["x", "xo", "w", "wo", "p", "out", "oo"], {**in_x, **in_w, **in_p},
-                  writes=[("out", "oo + ", list(spec.f))]),
-        "",
-        _function("prob_euler", ["xt", "w", "wo", "p", "dtau", "cq", "co"], {**in_w, **in_p},
-                  writes=[("cq", "co + ", shared)], returns=(list(spec.f), xt),
-                  unpack=[("xt", xs)]),
-        "",
-        _function("prob_costate",
-                  ["x", "xo", "w", "wo", "lt", "p", "dtau", "hw", "ho", "cq", "co"],
-                  {**in_x, **in_w, **in_p, **in_q}, writes=[("hw", "ho + ", back_hw)],
-                  returns=(back_hx, lams), unpack=[("lt", lams)]),
-        "",
-        _function("prob_phix", ["xt", "p"], in_p, returns=(list(spec.phix), None),
-                  unpack=[("xt", xs)]),
-        "",
-        "@njit(cache=True, error_model='numpy')",
-        "def prob_project(U, uo, n):",
+        _function("void prob_f(const double *x, const double *w, const double *p, double *out)",
+                  {**reads("x"), **in_w, **in_p}, writes=[("out", list(spec.f))]),
+        _function("void prob_euler(double *xt, const double *w, const double *p, double dtau, "
+                  "double *cq)", {**reads("xt"), **in_w, **in_p},
+                  writes=[("cq", shared)], updates=("xt", list(spec.f), xs)),
+        _function("void prob_costate(const double *x, const double *w, double *lt, "
+                  "const double *p, double dtau, double *hw, const double *cq)",
+                  {**reads("x"), **in_lam, **in_w, **in_p, **in_q},
+                  writes=[("hw", back_hw)], updates=("lt", back_hx, lams)),
+        _function("void prob_phix(const double *xt, const double *p, double *lt)",
+                  {**reads("xt"), **in_p}, writes=[("lt", list(spec.phix))]),
+        "static inline void prob_project(double *U, long n)",
+        "{",
     ]  # fmt: skip
     if spec.project:
-        parts.append(f"    for i in range(n // {len(ws)}):")
+        parts.append(f"    for (long i = 0; i < n / {len(ws)}; i++) {{")
         for j in spec.project:
-            k = f"uo + {len(ws)} * i + {j}"
-            parts.append(f"        U[{k}] = abs(U[{k}])")
+            k = f"{len(ws)} * i + {j}"
+            parts.append(f"        U[{k}] = fabs(U[{k}]);")
+        parts.append("    }")
     else:
-        parts.append("    pass")
-    text = Path(kernel.__file__).read_text()
-    body = text.split(_END, 1)[1]
-    return "\n".join(parts) + "\n\n" + body.lstrip("\n")
+        parts.append("    (void)U;")
+        parts.append("    (void)n;")
+    parts.append("}")
+    body = KERNEL.read_text().split(_END, 1)[1]
+    return "\n".join(parts) + "\n" + body
 
 
 def problem_key(spec) -> str:
-    """The cache key of a problem: a hash of its expressions (``srepr``), the generator and
-    the kernel template, cheap to compute (the module text itself is generated only when the
-    cache does not hold it)."""
-    parts = [str(GENERATOR_VERSION), Path(__file__).read_text(), Path(kernel.__file__).read_text()]
+    """The cache key of a problem: a hash of its expressions (``srepr``), the generator, the
+    kernel template and the compiler command (name and :data:`CFLAGS`), cheap to compute (the
+    source itself is generated only when the cache does not hold it)."""
+    parts = [str(GENERATOR_VERSION), Path(__file__).read_text(), KERNEL.read_text(),
+             os.environ.get("CC") or "cc", " ".join(CFLAGS)]  # fmt: skip
     for name in ("f", "hx", "hw", "phix"):
         parts.append(sp.srepr(tuple(getattr(spec, name))))
     parts += [repr((len(spec.x), spec.nu, len(spec.w), len(spec.p), tuple(spec.project)))]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:20]
 
 
-def compile_problem(spec, path: str | os.PathLike | None = None):
-    """Import (writing it first if absent) the compiled module of a problem ``spec``.
-
-    Returns the module; its functions compile on first call or load from numba's cache.
-    """
-    name = f"gncrepro_ocp_{problem_key(spec)}"
-    if name in sys.modules:
-        return sys.modules[name]
-    d = cache_dir(path)
-    d.mkdir(parents=True, exist_ok=True)
-    file = d / f"{name}.py"
-    if not file.is_file():
-        src = module_source(spec)
-        fd, tmp = tempfile.mkstemp(dir=d, prefix=f".{name}.", suffix=".tmp")
-        with os.fdopen(fd, "w") as fh:
-            fh.write(src)
-        if file.is_file():  # another process was first: keep its file (and numba's cache)
+def _write_once(path: Path, write, mode: int) -> None:
+    """Create ``path`` by ``write(temporary path)`` and an atomic rename, unless it exists (a
+    concurrent process that was first keeps its file)."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, mode & ~umask)  # as a plain file would be (mkstemp makes it private)
+        if path.is_file():
             os.unlink(tmp)
         else:
-            os.replace(tmp, file)
-    spec_ = importlib.util.spec_from_file_location(name, file)
-    mod = importlib.util.module_from_spec(spec_)
-    sys.modules[name] = mod
-    spec_.loader.exec_module(mod)
-    return mod
+            os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _build(source: Path, tmp: Path) -> None:
+    cmd = [compiler(), *CFLAGS, "-o", str(tmp), str(source), "-lm"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    if proc.returncode != 0:
+        raise RuntimeError(f"building {source.name} failed ({' '.join(cmd)}):\n{proc.stderr}")
+
+
+_LOADED: dict[str, CompiledProblem] = {}
+
+
+def compile_problem(spec, path: str | os.PathLike | None = None) -> CompiledProblem:
+    """The compiled problem ``spec``: its C source generated and its library built if the
+    cache does not hold them, then loaded (once per process).
+
+    Raises
+    ------
+    RuntimeError
+        If no C compiler is found, or the build fails (with the compiler's message).
+    """
+    name = f"gncrepro_ocp_{problem_key(spec)}"
+    if name in _LOADED:
+        return _LOADED[name]
+    d = cache_dir(path)
+    d.mkdir(parents=True, exist_ok=True)
+    source, library = d / f"{name}.c", d / f"{name}.so"
+    if not source.is_file():
+        text = module_source(spec)
+        _write_once(source, lambda tmp: tmp.write_text(text), 0o644)
+    if not library.is_file():
+        _write_once(library, lambda tmp: _build(source, tmp), 0o755)
+    _LOADED[name] = CompiledProblem(name, source, library)
+    return _LOADED[name]
+
+
+def _ptr(a: np.ndarray, name: str, size: int | None = None) -> int:
+    """The address of a float64 C-contiguous array (checked: the kernel trusts its sizes)."""
+    if not (isinstance(a, np.ndarray) and a.dtype == np.float64 and a.flags.c_contiguous):
+        raise TypeError(f"{name} must be a C-contiguous float64 array")
+    if size is not None and a.size < size:
+        raise ValueError(f"{name} must hold at least {size} values, it holds {a.size}")
+    return a.ctypes.data
+
+
+class CompiledProblem:
+    """A problem's compiled C/GMRES (the library built by :func:`compile_problem`).
+
+    The entry points take the kernel's memory ``mem`` (``memory_size(N, kcap)`` floats: the
+    settings, parameters, ``U``, ``Udot`` and the workspace, ``kernel.c``) and ``VA``
+    (``(min(kcap, N NW) + 3, N NW)``: the Krylov basis, then two scratch rows), as
+    :class:`gncrepro.rhc.compiled.CompiledCGMRES` lays them out.  Every array is float64 and
+    C-contiguous; sizes are checked before the call.
+
+    Attributes
+    ----------
+    __name__ : str
+        The problem's name (``gncrepro_ocp_<key>``).
+    __file__ : str
+        The generated C source.
+    library : str
+        The shared library.
+    NX, NU, NW, NP, NQ : int
+        States, inputs, unknowns per step, parameters, shared values per step.
+    PROJECT : bool
+        Whether the dummy inputs are projected after each update.
+    """
+
+    def __init__(self, name: str, source: Path, library: Path):
+        self.__name__ = name
+        self.__file__ = str(source)
+        self.library = str(library)
+        lib = ctypes.CDLL(str(library))
+        P, L, D = ctypes.c_void_p, ctypes.c_long, ctypes.c_double
+        for fn, args, res in (
+            ("gnc_memory_size", [L, L], L),
+            ("gnc_sizes", [P], None),
+            ("gnc_residual_into", [P, P, P, D, P], None),
+            ("gnc_update", [P, P, L, P, D, D], D),
+            ("gnc_closed_loop", [P, P, L, P, P, P, L, L, D, P], L),
+            ("gnc_continuation", [P, P, L, P, P, D, L, L], L),
+        ):
+            f = getattr(lib, fn)
+            f.argtypes, f.restype = args, res
+        self.lib = lib
+        sizes = np.zeros(6, dtype=np.int64)
+        lib.gnc_sizes(sizes.ctypes.data)
+        self.NX, self.NU, self.NW, self.NP, project, self.NQ = (int(v) for v in sizes)
+        self.PROJECT = bool(project)
+
+    def memory_size(self, N: int, kcap: int) -> int:
+        """Floats of ``mem`` for ``N`` steps and Krylov dimensions up to ``kcap``."""
+        return int(self.lib.gnc_memory_size(int(N), int(kcap)))
+
+    def _mem(self, mem, VA=None) -> tuple[int, int, int, int]:
+        N, kcap = int(mem[7]), int(mem[8])
+        n = N * self.NW
+        pm = _ptr(mem, "mem", self.memory_size(N, kcap))
+        if VA is None:
+            return pm, 0, 0, n
+        if VA.ndim != 2 or VA.shape[1] != n or VA.shape[0] < min(kcap, n) + 3:
+            raise ValueError(f"VA must have shape ({min(kcap, n) + 3}, {n}), got {VA.shape}")
+        return pm, _ptr(VA, "VA"), VA.shape[0], n
+
+    def residual_into(self, mem, U, x, T, F) -> None:
+        """``F`` (N NW,) = the stacked stationarity residual of ``U`` (N NW,) at ``x`` (NX,)
+        for the horizon length ``T``."""
+        pm, _, _, n = self._mem(mem)
+        self.lib.gnc_residual_into(pm, _ptr(U, "U", n), _ptr(x, "x", self.NX), float(T),
+                                   _ptr(F, "F", n))  # fmt: skip
+
+    def update(self, mem, VA, x, t, dt) -> float:
+        """One real-time update in place at the state ``x`` (NX,); returns ``||F||`` before it
+        (NaN or above the bound: nothing changed)."""
+        pm, pv, rows, _ = self._mem(mem, VA)
+        return self.lib.gnc_update(pm, pv, rows, _ptr(x, "x", self.NX), float(t), float(dt))
+
+    def closed_loop(self, mem, VA, X, Ucmd, NF, k0, k1, dt, plant) -> int:
+        """Steps ``k0 .. k1 - 1`` of the closed loop (``X`` (>= k1 + 1, NX), ``Ucmd``
+        (>= k1, NU), ``NF`` (>= k1,), ``plant`` ``[gain, low_0, high_0, ...]``); returns the
+        first diverged step or ``-1``."""
+        pm, pv, rows, _ = self._mem(mem, VA)
+        k0, k1 = int(k0), int(k1)
+        if X.ndim != 2 or X.shape[1] != self.NX or not 0 <= k0 <= k1 < X.shape[0]:
+            raise ValueError(f"X must have shape (> {k1}, {self.NX}) and 0 <= k0 <= k1")
+        if Ucmd.ndim != 2 or Ucmd.shape[1] != self.NU:
+            raise ValueError(f"Ucmd must have {self.NU} columns")
+        return int(self.lib.gnc_closed_loop(
+            pm, pv, rows, _ptr(X, "X"), _ptr(Ucmd, "Ucmd", k1 * self.NU), _ptr(NF, "NF", k1),
+            k0, k1, float(dt), _ptr(plant, "plant", 1 + 2 * self.NU)))  # fmt: skip
+
+    def continuation(self, mem, VA, U, x, T_target, steps, inner) -> None:
+        """The stabilized continuation in the horizon length at ``x``, ``U`` (N NW,) in place
+        (``kernel.c``)."""
+        pm, pv, rows, n = self._mem(mem, VA)
+        if self.lib.gnc_continuation(pm, pv, rows, _ptr(U, "U", n), _ptr(x, "x", self.NX),
+                                     float(T_target), int(steps), int(inner)) != 0:  # fmt: skip
+            raise MemoryError("the continuation's work array could not be allocated")

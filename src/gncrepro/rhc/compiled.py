@@ -1,9 +1,9 @@
-"""The compiled C/GMRES for any :class:`gncrepro.rhc.ocp.OCP` (numba, cached on disk).
+"""The compiled C/GMRES for any :class:`gncrepro.rhc.ocp.OCP` (C, built and cached on disk).
 
 :class:`CompiledCGMRES` is :class:`gncrepro.rhc.cgmres.CGMRES` with the residual, the update and
-the closed loop running in the problem's compiled module (:mod:`gncrepro.rhc.codegen`, the
-algorithm of :mod:`gncrepro.rhc.kernel`); ``newton``, ``newton_dense`` and
-``continuation_in_horizon`` are inherited and run on the compiled residual.
+the closed loop running in the problem's compiled library (:mod:`gncrepro.rhc.codegen`, the
+algorithm of ``gncrepro/rhc/kernel.c``); ``newton`` and ``newton_dense`` are inherited and run
+on the compiled residual.
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ class CompiledCGMRES(CGMRES):
     Same parameters, attributes and results as :class:`CGMRES` (to rounding).  The parameter
     values are copied when the solver is built: build a new solver after
     :meth:`OCP.with_params`.  ``U`` and ``Udot`` live in the kernel's memory
-    (:mod:`gncrepro.rhc.kernel`); assigning them copies into it.
+    (``kernel.c``); assigning them copies into it.
     """
 
     def __init__(self, problem, settings: CGMRESSettings):
@@ -50,7 +50,11 @@ class CompiledCGMRES(CGMRES):
         self.kcap = kcap
         self._nu = problem.nu
         self._bound = float(s.f_bound)
-        self._update = mod.update  # the per-call path: few lookups, few arguments
+        # the per-call path: the arrays' addresses once, the state copied into a fixed buffer
+        self._x = np.zeros(problem.nx)
+        self._update = mod.lib.gnc_update
+        self._args = (self.mem.ctypes.data, self.VA.ctypes.data, self.VA.shape[0])
+        self._xp = self._x.ctypes.data
         super().__init__(problem, settings)
 
     @property
@@ -77,7 +81,8 @@ class CompiledCGMRES(CGMRES):
 
     def update(self, x, t, dt):
         u_now = self._u_now.copy()
-        nf = self._update(self.mem, self.VA, x, t, dt)
+        self._x[:] = x
+        nf = self._update(*self._args, self._xp, t, dt)
         if not nf <= self._bound:
             raise CGMRESDiverged(f"||F|| = {nf:.3e} at t = {t:.4f} (bound {self._bound:.1e})")
         return u_now, nf
@@ -110,35 +115,6 @@ class CompiledCGMRES(CGMRES):
 
 
 def precompile(ocp) -> str:
-    """Compile (or load from the cache) every entry point of ``ocp``'s module with the argument
-    types the library uses, so that later processes only load machine code; returns the
-    module's name.  Each entry point is called once on a tiny horizon at ``x = 1``; the values
-    do not matter (numba compiles before it runs, so a run-time error there, such as a
-    singular point of the dynamics, still leaves the machine code cached)."""
-    from gncrepro.rhc.settings import CGMRESSettings
-    from gncrepro.rhc.simulate import InputPlant, _default_u0
-
-    s = CompiledCGMRES(ocp, CGMRESSettings(N=2, horizon=0.1, alpha=0.0, kmax=2, zeta=100.0))
-    x0 = np.ones(ocp.nx)
-    w0 = ocp.step_unknowns(_default_u0(ocp))
-    calls = (
-        lambda: s.residual_T(s.U, x0, 0.1),
-        lambda: s.update(x0, 0.0, 0.01),
-        lambda: s.closed_loop(
-            np.ones((2, ocp.nx)),
-            np.zeros((1, ocp.nu)),
-            np.zeros(1),
-            0,
-            1,
-            0.01,
-            InputPlant().limits(ocp.nu),
-        ),  # fmt: skip
-        lambda: s.continuation_in_horizon(x0, 0.1, w0, steps=1, inner=2),
-    )
-    for call in calls:
-        try:
-            with np.errstate(all="ignore"):
-                call()
-        except (ArithmeticError, CGMRESDiverged):
-            pass
+    """Build (or find in the cache) ``ocp``'s compiled library, so that later processes only
+    load it; returns the problem's name (:func:`gncrepro.rhc.codegen.compile_problem`)."""
     return ocp.compiled.__name__

@@ -33,14 +33,15 @@ __all__ = [
 ]
 
 #: Solver implementations: the compiled kernel or the numpy reference.
-BACKENDS = ("numba", "numpy")
+BACKENDS = ("compiled", "numpy")
 #: How the unknowns are set before the first update (see :func:`simulate`).
 STARTS = ("given", "newton", "continuation")
 
 
-def make_solver(ocp, settings: CGMRESSettings, backend: str = "numba") -> CGMRES:
-    """A C/GMRES solver of ``ocp``: compiled (``"numba"``) or the numpy reference
-    (``"numpy"``); both run the same algorithm."""
+def make_solver(ocp, settings: CGMRESSettings, backend: str = "compiled") -> CGMRES:
+    """A C/GMRES solver of ``ocp``: compiled (``"compiled"``: the problem's C,
+    :mod:`gncrepro.rhc.codegen`) or the numpy reference (``"numpy"``); both run the same
+    algorithm."""
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
     if backend == "numpy":
@@ -126,7 +127,7 @@ def simulate(
     plant: InputPlant | Callable | None = None,
     progress: Callable[[str], None] | None = None,
     *,
-    backend: str = "numba",
+    backend: str = "compiled",
     start: str = "given",
     start_perturbation: float = 0.0,
     snapshot_steps=None,
@@ -150,7 +151,7 @@ def simulate(
         ``plant(x, u, dt) -> x_next`` replaces it (the loop then runs in Python).
     progress : callable, optional
         Called with a message at ``chunks`` evenly spaced points of the run.
-    backend : {"numba", "numpy"}
+    backend : {"compiled", "numpy"}
     start : {"given", "newton", "continuation"}
         How the unknowns are set before the first update (:func:`start_solver`).
     start_perturbation : float
@@ -203,7 +204,7 @@ def simulate(
     snaps = []
     if plant is None:
         plant = InputPlant()
-    compiled = backend == "numba" and isinstance(plant, InputPlant)
+    compiled = backend == "compiled" and isinstance(plant, InputPlant)
     if isinstance(plant, InputPlant):
         lim = plant.limits(ocp.nu)
 

@@ -37,7 +37,7 @@ __all__ = [
 ]
 
 #: Defaults of the optional settings (the config schema fills the same ones).
-_DEFAULTS = {"bound": "fb", "backend": "numba", "f_bound": 1e6, "start": "continuation"}
+_DEFAULTS = {"bound": "fb", "backend": "compiled", "f_bound": 1e6, "start": "continuation"}
 #: How a receding-horizon run starts: ``"continuation"``, the full horizon from ``t = 0`` at
 #: its optimum by the stabilized continuation in the horizon length (the seed's device);
 #: ``"grow"``, the horizon grown from zero, ``T_f (1 - exp(-alpha t))``, from the solution at

@@ -1,0 +1,414 @@
+/* The compiled C/GMRES, written once for every problem (C99; the template of
+ * gncrepro/rhc/codegen.py).
+ *
+ * This file is a template: gncrepro.rhc.codegen.compile_problem writes a C file that starts
+ * with one problem's generated functions (the block between the <problem> markers below is
+ * replaced) followed by the code of this file after the markers, and builds it with the C
+ * compiler into a shared library beside it, so that the compiler sees the problem's functions
+ * (static inline) inside the algorithm.
+ *
+ * The algorithm is gncrepro.rhc.cgmres.CGMRES (the numpy reference; see its module docstring
+ * for the equations): Euler prediction over N steps, backward costates, stacked
+ * F = [H_w(x_i, w_i, lam_{i+1})], dF/dt = -zeta F by forward differences of step h, kmax GMRES
+ * iterations (modified Gram-Schmidt, Givens rotations) from the previous dU/dt, and
+ * U <- U + dt dU/dt.  The operations are those of the reference, in the same order.
+ *
+ * The entry points (gnc_*) take one double array mem holding, in order, the settings cfg (9)
+ * [mode, T_f, alpha, zeta, h, kmax, f_bound, N, kcap] (mode 0: receding, 1: fixed final time;
+ * kcap >= kmax the Krylov dimension the workspace holds), the parameters p (NP), the unknowns
+ * U and their rate Udot (N NW each) and the workspace ws (gnc_memory_size doubles in all), plus
+ * VA (rows x N NW, row-major): the Krylov basis V in all rows but the last two, a scratch aux
+ * in those two.  Every vector is addressed by a pointer into its array.  Strict IEEE
+ * arithmetic (the build disables contraction into fused multiply-adds): a zero divisor gives
+ * inf or NaN, which the divergence check (||F|| NaN or above the bound) reports.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+/* <problem> */
+#define NX 1     /* states */
+#define NU 1     /* physical inputs (the first NU unknowns of a step) */
+#define NW 1     /* unknowns per horizon step (inputs, then multipliers / dummy inputs) */
+#define NP 0     /* parameters */
+#define PROJECT 0 /* map dummy inputs and their multipliers to their minimising branch */
+#define NQ 0     /* values the forward step stores per step for the costate step */
+
+/* out[0 : NX] = f(x, w; p) */
+static inline void prob_f(const double *x, const double *w, const double *p, double *out);
+/* xt <- xt + dtau f(xt, w; p) in place; stores the NQ shared values at cq[0 : NQ] */
+static inline void prob_euler(double *xt, const double *w, const double *p, double dtau,
+                              double *cq);
+/* hw[0 : NW] = H_w(x, w, lam); lt <- lam + dtau H_x(x, w, lam) in place (lt = lam), reading
+ * the forward step's shared values at cq[0 : NQ] */
+static inline void prob_costate(const double *x, const double *w, double *lt, const double *p,
+                                double dtau, double *hw, const double *cq);
+/* lt = phi_x(xt; p) */
+static inline void prob_phix(const double *xt, const double *p, double *lt);
+/* in place on U[0 : n], only if PROJECT */
+static inline void prob_project(double *U, long n);
+/* </problem> */
+
+/* Offsets in the workspace: states along the horizon, f, costate, H_x, xdot, x + h xdot, an
+ * RK4 state and its four stages, F, F(x + h xdot), a residual, b, U + h v, the new dU/dt, a
+ * plant input, room for the Krylov basis, the Hessenberg matrix, Givens cosines and sines, the
+ * rotated right-hand side, the small solution, the forward pass's shared values; end the size. */
+typedef struct {
+    long oxs, ofv, olam, ohx, oxdot, oxh, oxt, ok, oF, oFxh, oFt, ob, oUh, onew, ow, oV, oH,
+        ocs, osn, og, oy, oq, end;
+} layout_t;
+
+static layout_t layout(long N, long kcap)
+{
+    layout_t L;
+    long n = N * NW;
+    long k = kcap < n ? kcap : n;
+    L.oxs = 0;
+    L.ofv = L.oxs + (N + 1) * NX;
+    L.olam = L.ofv + NX;
+    L.ohx = L.olam + NX;
+    L.oxdot = L.ohx + NX;
+    L.oxh = L.oxdot + NX;
+    L.oxt = L.oxh + NX;
+    L.ok = L.oxt + NX;
+    L.oF = L.ok + 4 * NX;
+    L.oFxh = L.oF + n;
+    L.oFt = L.oFxh + n;
+    L.ob = L.oFt + n;
+    L.oUh = L.ob + n;
+    L.onew = L.oUh + n;
+    L.ow = L.onew + n;
+    L.oV = L.ow + NW;
+    L.oH = L.oV + (k + 1) * n;
+    L.ocs = L.oH + (k + 1) * k;
+    L.osn = L.ocs + k;
+    L.og = L.osn + k;
+    L.oy = L.og + k + 1;
+    L.oq = L.oy + k + 1;
+    L.end = L.oq + N * NQ;
+    return L;
+}
+
+/* The views of mem: cfg, p, U, Udot, ws. */
+typedef struct {
+    double *cfg, *p, *U, *Udot, *ws;
+    long N;
+} mem_t;
+
+static mem_t unpack(double *mem)
+{
+    mem_t m;
+    long n = (long)mem[7] * NW;
+    long o = 9 + NP;
+    m.cfg = mem;
+    m.p = mem + 9;
+    m.U = mem + o;
+    m.Udot = mem + o + n;
+    m.ws = mem + o + 2 * n;
+    m.N = (long)mem[7];
+    return m;
+}
+
+/* T(t): receding T_f (1 - exp(-alpha t)) (alpha <= 0: T_f), or max(t_f - t, 0) in the
+ * fixed-final-time mode. */
+static double horizon_at(double t, const double *cfg)
+{
+    if (cfg[0] == 1.0) {
+        double r = cfg[1] - t;
+        return 0.0 > r ? 0.0 : r;
+    }
+    if (cfg[2] <= 0.0)
+        return cfg[1];
+    return cfg[1] * (1.0 - exp(-cfg[2] * t));
+}
+
+/* Stacked stationarity residual F[0 : N NW] of the unknowns U at the state x[0 : NX] for
+ * horizon length T. */
+static void residual(const double *U, const double *x, double T, long N, const double *p,
+                     double *ws, const layout_t *L, double *F)
+{
+    double dtau = T / (double)N;
+    double xt[NX], lt[NX];
+    double *xs = ws + L->oxs, *cq = ws + L->oq;
+    for (long j = 0; j < NX; j++) {
+        xt[j] = x[j];
+        xs[j] = xt[j];
+    }
+    for (long i = 0; i < N; i++) { /* x_{i+1} = x_i + dtau f(x_i, u_i) */
+        prob_euler(xt, U + i * NW, p, dtau, cq + i * NQ);
+        for (long j = 0; j < NX; j++)
+            xs[(i + 1) * NX + j] = xt[j];
+    }
+    prob_phix(xt, p, lt); /* lam_N = phi_x(x_N) */
+    for (long i = N - 1; i >= 0; i--) /* F_i = H_w(x_i, w_i, lam_{i+1}), lam_i = ... */
+        prob_costate(xs + i * NX, U + i * NW, lt, p, dtau, F + i * NW, cq + i * NQ);
+}
+
+/* Ft = (F(U + h v, xh, Th) - F(U, xh, Th)) / h for v = src (F(U, xh, Th) at ws + oFxh; Uh is
+ * scratch). */
+static void matvec(const double *U, double *ws, const layout_t *L, const double *xh, double Th,
+                   long N, const double *p, double h, const double *src, double *Uh, double *Ft)
+{
+    long n = N * NW;
+    const double *Fxh = ws + L->oFxh;
+    for (long i = 0; i < n; i++)
+        Uh[i] = U[i] + h * src[i];
+    residual(Uh, xh, Th, N, p, ws, L, Ft);
+    double ih = 1.0 / h;
+    for (long i = 0; i < n; i++)
+        Ft[i] = (Ft[i] - Fxh[i]) * ih;
+}
+
+/* kmax GMRES iterations (modified Gram-Schmidt, Givens rotations) on A v = b (b at ws + ob,
+ * A by matvec) from x0; the result at ws + onew.  V holds the Krylov basis (kcap + 1 rows of
+ * n), aux two scratch rows. */
+static void gmres(const double *U, double *ws, double *V, double *aux, const layout_t *L,
+                  const double *xh, double Th, long N, const double *p, double h,
+                  const double *x0, long kmax)
+{
+    long n = N * NW;
+    double *b = ws + L->ob, *nw_ = ws + L->onew, *H = ws + L->oH, *cs = ws + L->ocs,
+           *sn = ws + L->osn, *g = ws + L->og, *y = ws + L->oy;
+    double *Uh = aux, *Ft = aux + n;
+    long k = kmax < n ? kmax : n;
+    matvec(U, ws, L, xh, Th, N, p, h, x0, Uh, Ft);
+    double beta = 0.0;
+    for (long i = 0; i < n; i++) {
+        double r = b[i] - Ft[i];
+        V[i] = r;
+        beta += r * r;
+    }
+    beta = sqrt(beta);
+    for (long i = 0; i < n; i++)
+        nw_[i] = x0[i];
+    if (beta == 0.0)
+        return;
+    double ib = 1.0 / beta;
+    for (long i = 0; i < n; i++)
+        V[i] *= ib;
+    for (long m = 0; m < k + 1; m++)
+        g[m] = 0.0;
+    g[0] = beta;
+    long used = k;
+    for (long j = 0; j < k; j++) {
+        double *vj = V + j * n, *vn = V + (j + 1) * n;
+        matvec(U, ws, L, xh, Th, N, p, h, vj, Uh, Ft);
+        for (long i = 0; i < n; i++)
+            vn[i] = Ft[i];
+        for (long m = 0; m < j + 1; m++) {
+            const double *vm = V + m * n;
+            double hij = 0.0;
+            for (long i = 0; i < n; i++)
+                hij += vn[i] * vm[i];
+            H[m * k + j] = hij;
+            for (long i = 0; i < n; i++)
+                vn[i] -= hij * vm[i];
+        }
+        double nw = 0.0;
+        for (long i = 0; i < n; i++)
+            nw += vn[i] * vn[i];
+        nw = sqrt(nw);
+        H[(j + 1) * k + j] = nw;
+        for (long m = 0; m < j; m++) { /* the previous rotations on column j, then a new one */
+            double a = H[m * k + j], bb = H[(m + 1) * k + j];
+            H[m * k + j] = cs[m] * a + sn[m] * bb;
+            H[(m + 1) * k + j] = -sn[m] * a + cs[m] * bb;
+        }
+        double a = H[j * k + j], bb = H[(j + 1) * k + j];
+        double den = sqrt(a * a + bb * bb);
+        if (den == 0.0) {
+            used = j;
+            break;
+        }
+        cs[j] = a / den;
+        sn[j] = bb / den;
+        H[j * k + j] = den;
+        H[(j + 1) * k + j] = 0.0;
+        g[j + 1] = -sn[j] * g[j];
+        g[j] = cs[j] * g[j];
+        if (nw <= 1e-14 * beta) { /* breakdown: the Krylov space holds the solution */
+            used = j + 1;
+            break;
+        }
+        double inw = 1.0 / nw;
+        for (long i = 0; i < n; i++)
+            vn[i] *= inw;
+    }
+    for (long m = used - 1; m >= 0; m--) { /* back substitution */
+        double acc = g[m];
+        for (long q = m + 1; q < used; q++)
+            acc -= H[m * k + q] * y[q];
+        y[m] = acc / H[m * k + m];
+    }
+    for (long m = 0; m < used; m++) {
+        double ym = y[m];
+        const double *vm = V + m * n;
+        for (long i = 0; i < n; i++)
+            nw_[i] += ym * vm[i];
+    }
+}
+
+/* One real-time update of U, Udot at the state x; returns ||F|| before it (NaN or above the
+ * bound: nothing changed). */
+static double update_(double *U, double *Udot, const double *x, double t, double dt,
+                      const double *p, const double *cfg, double *ws, double *V, double *aux,
+                      const layout_t *L)
+{
+    long N = (long)cfg[7];
+    double h = cfg[4];
+    double *F = ws + L->oF, *Fxh = ws + L->oFxh, *b = ws + L->ob, *nw_ = ws + L->onew,
+           *xdot = ws + L->oxdot, *xh = ws + L->oxh;
+    long n = N * NW;
+    double T = horizon_at(t, cfg);
+    double Th = horizon_at(t + h, cfg);
+    prob_f(x, U, p, xdot);
+    for (long j = 0; j < NX; j++)
+        xh[j] = x[j] + h * xdot[j];
+    residual(U, x, T, N, p, ws, L, F);
+    double nf = 0.0;
+    for (long i = 0; i < n; i++)
+        nf += F[i] * F[i];
+    nf = sqrt(nf);
+    if (!(nf <= cfg[6]))
+        return nf;
+    residual(U, xh, Th, N, p, ws, L, Fxh);
+    double ih = 1.0 / h;
+    double c = ih - cfg[3];
+    for (long i = 0; i < n; i++)
+        b[i] = c * F[i] - Fxh[i] * ih;
+    gmres(U, ws, V, aux, L, xh, Th, N, p, h, Udot, (long)cfg[5]);
+    for (long i = 0; i < n; i++) {
+        Udot[i] = nw_[i];
+        U[i] += dt * nw_[i];
+    }
+    if (PROJECT)
+        prob_project(U, n);
+    return nf;
+}
+
+/* Floats of mem for N steps and Krylov dimensions up to kcap. */
+long gnc_memory_size(long N, long kcap)
+{
+    return 9 + NP + 2 * N * NW + layout(N, kcap).end;
+}
+
+/* The problem's sizes: NX, NU, NW, NP, PROJECT, NQ (checked by the loader). */
+void gnc_sizes(long *out)
+{
+    out[0] = NX;
+    out[1] = NU;
+    out[2] = NW;
+    out[3] = NP;
+    out[4] = PROJECT;
+    out[5] = NQ;
+}
+
+/* residual of U (any unknowns, N NW) at x into F (N NW). */
+void gnc_residual_into(double *mem, const double *U, const double *x, double T, double *F)
+{
+    mem_t m = unpack(mem);
+    layout_t L = layout(m.N, (long)m.cfg[8]);
+    residual(U, x, T, m.N, m.p, m.ws, &L, F);
+}
+
+/* One real-time update in place (U, Udot in mem) at the state x; returns ||F|| before it.  If
+ * that is NaN or above the bound nothing is changed (the caller raises). */
+double gnc_update(double *mem, double *VA, long varows, const double *x, double t, double dt)
+{
+    mem_t m = unpack(mem);
+    layout_t L = layout(m.N, (long)m.cfg[8]);
+    long n = m.N * NW;
+    double *aux = VA + (varows - 2) * n;
+    return update_(m.U, m.Udot, x, t, dt, m.p, m.cfg, m.ws, VA, aux, &L);
+}
+
+/* X[k + 1] from X[k]: classical RK4 of the problem's own f over dt with the input held at
+ * clip(plant[0] u_j, plant[1 + 2j], plant[2 + 2j]). */
+static void plant_step(double *X, long k, const double *u, double dt, const double *p,
+                       const double *plant, double *ws, const layout_t *L)
+{
+    double *xt = ws + L->oxt, *kk = ws + L->ok, *w = ws + L->ow;
+    const double *xk = X + k * NX;
+    double *x1 = X + (k + 1) * NX;
+    for (long j = 0; j < NW; j++)
+        w[j] = 0.0;
+    for (long j = 0; j < NU; j++) { /* as Python's min(max(v, lo), hi) */
+        double v = plant[0] * u[j], lo = plant[1 + 2 * j], hi = plant[2 + 2 * j];
+        v = lo > v ? lo : v;
+        w[j] = hi < v ? hi : v;
+    }
+    for (long j = 0; j < NX; j++)
+        xt[j] = xk[j];
+    for (int s = 0; s < 4; s++) {
+        prob_f(xt, w, p, kk + s * NX);
+        if (s < 3) {
+            double c = s == 2 ? dt : 0.5 * dt;
+            for (long j = 0; j < NX; j++)
+                xt[j] = xk[j] + c * kk[s * NX + j];
+        }
+    }
+    for (long j = 0; j < NX; j++)
+        x1[j] = xk[j] + dt / 6.0 * (kk[j] + 2.0 * kk[NX + j] + 2.0 * kk[2 * NX + j]
+                                    + kk[3 * NX + j]);
+}
+
+/* Closed loop from step k0 to k1 (X: rows x NX, Ucmd: rows x NU, row-major): record the
+ * commanded first input Ucmd[k], update (||F|| into NF[k]), then one plant step.  Returns the
+ * first step whose ||F|| is NaN or above the bound (-1: none). */
+long gnc_closed_loop(double *mem, double *VA, long varows, double *X, double *Ucmd, double *NF,
+                     long k0, long k1, double dt, const double *plant)
+{
+    mem_t m = unpack(mem);
+    layout_t L = layout(m.N, (long)m.cfg[8]);
+    long n = m.N * NW;
+    double *aux = VA + (varows - 2) * n;
+    for (long k = k0; k < k1; k++) {
+        for (long j = 0; j < NU; j++)
+            Ucmd[k * NU + j] = m.U[j];
+        double nf = update_(m.U, m.Udot, X + k * NX, (double)k * dt, dt, m.p, m.cfg, m.ws, VA,
+                            aux, &L);
+        NF[k] = nf;
+        if (!(nf <= m.cfg[6]))
+            return k;
+        plant_step(X, k, Ucmd + k * NU, dt, m.p, plant, m.ws, &L);
+    }
+    return -1;
+}
+
+/* Stabilized continuation in the horizon length at the frozen state x, from T = 1e-12 (U
+ * solved there) to T_target in steps steps, dU/dT by inner GMRES iterations per step so that
+ * dF/dT = -(steps / T_target) F; U (N NW) in place (as
+ * gncrepro.rhc.cgmres.CGMRES.continuation_in_horizon).  Returns 0, or -1 if out of memory. */
+long gnc_continuation(double *mem, double *VA, long varows, double *U, const double *x,
+                      double T_target, long steps, long inner)
+{
+    mem_t m = unpack(mem);
+    long N = m.N;
+    double h = m.cfg[4];
+    layout_t L = layout(N, (long)m.cfg[8]);
+    double *ws = m.ws, *F = ws + L.oF, *Fxh = ws + L.oFxh, *b = ws + L.ob, *nw_ = ws + L.onew;
+    long n = N * NW;
+    double *aux = VA + (varows - 2) * n;
+    double *Udot = calloc((size_t)n, sizeof(double));
+    if (!Udot)
+        return -1;
+    double dT = T_target / (double)steps;
+    double zT = 1.0 / dT;
+    double T = 1e-12;
+    long kc = (long)m.cfg[8];
+    long k = inner < n ? inner : n;
+    k = k < kc ? k : kc;
+    for (long s = 0; s < steps; s++) {
+        residual(U, x, T, N, m.p, ws, &L, F);
+        residual(U, x, T + h, N, m.p, ws, &L, Fxh);
+        for (long i = 0; i < n; i++)
+            b[i] = -zT * F[i] - (Fxh[i] - F[i]) / h;
+        gmres(U, ws, VA, aux, &L, x, T + h, N, m.p, h, Udot, k);
+        for (long i = 0; i < n; i++) {
+            Udot[i] = nw_[i];
+            U[i] += dT * nw_[i];
+        }
+        T += dT;
+    }
+    free(Udot);
+    return 0;
+}
