@@ -82,7 +82,7 @@ def bench_cgmres(ocp, cfg, N, x0, n, backend, repeats):
     start_solver(s, x0, [tm.equilibrium_tension(x0[0])], "newton")
     U0, Ud0 = s.U.copy(), s.Udot.copy()
     out = {}
-    if backend == "numba":
+    if backend == "compiled":
         runs = []
         for _ in range(repeats):
             s.U, s.Udot = U0.copy(), Ud0.copy()
@@ -96,8 +96,8 @@ def bench_cgmres(ocp, cfg, N, x0, n, backend, repeats):
         _, run = _run(s2, ocp, x0, n, dt)
     # per call from Python: the run's updates replayed one call at a time (the same states,
     # hence the same iterates), total time / updates, median over repeats
-    reps = 7 if backend == "numba" else 1
-    m = n if backend == "numba" else min(n, 200)
+    reps = 7 if backend == "compiled" else 1
+    m = n if backend == "compiled" else min(n, 200)
     calls = []
     for _ in range(reps):
         s.U, s.Udot = U0.copy(), Ud0.copy()
@@ -107,7 +107,7 @@ def bench_cgmres(ocp, cfg, N, x0, n, backend, repeats):
             upd(X[k], k * dt, dt)
         calls.append((_clock() - t0) / m)
     out["per_update_call_s"] = statistics.median(calls)
-    if backend == "numba":  # the earlier method: one update repeated at the state one orbit in
+    if backend == "compiled":  # the earlier method: one update repeated at the state one orbit in
         k_mid = min(int(round(tm.ORBIT / dt)), n - 1)
         s.U, s.Udot = U0.copy(), Ud0.copy()
         for k in range(k_mid):
@@ -252,17 +252,17 @@ def main():
     rows = []
     for N in args.N:
         row = {"N": N, "kmax": cfg["kmax"]}
-        for backend in ("numba", "numpy"):
+        for backend in ("compiled", "numpy"):
             row[backend] = bench_cgmres(ocp, cfg, N, x0, n, backend, args.repeats)
             print(N, backend, row[backend], flush=True)
         if N in old:
             row["specialised_before"] = {k: old[N][k] for k in
                                          ("per_update_in_loop_s", "per_update_call_s")}  # fmt: skip
             row["in_loop_ratio_to_specialised"] = (
-                row["numba"]["per_update_in_loop_s"] / old[N]["per_update_in_loop_s"]
+                row["compiled"]["per_update_in_loop_s"] / old[N]["per_update_in_loop_s"]
             )
             row["call_ratio_to_specialised"] = (
-                row["numba"]["per_update_call_s"] / old[N]["per_update_call_s"]
+                row["compiled"]["per_update_call_s"] / old[N]["per_update_call_s"]
             )
         for method in () if args.no_casadi else ("ipopt", "sqp"):
             try:
@@ -270,7 +270,7 @@ def main():
             except Exception as exc:  # record, do not hide, a solver that cannot run
                 r = {"error": f"{type(exc).__name__}: {exc}"}
             if "error" not in r:
-                nb = row["numba"]
+                nb = row["compiled"]
                 r["speedup_vs_compiled"] = r["per_update_median_s"] / nb["per_update_in_loop_s"]
                 r["speedup_vs_compiled_call"] = r["per_update_median_s"] / nb["per_update_call_s"]
                 r["cost_rel_diff_compiled"] = (nb["closed_loop_cost"] - r["closed_loop_cost"]) / r[
@@ -281,7 +281,7 @@ def main():
         rows.append(row)
     sweep = []
     for k in (5, 10, 20, 60):
-        r = {"kmax": k, "numba": bench_cgmres(ocp, {**cfg, "kmax": k}, 20, x0, n, "numba", 5)}
+        r = {"kmax": k, "compiled": bench_cgmres(ocp, {**cfg, "kmax": k}, 20, x0, n, "compiled", 5)}
         print("kmax sweep", r, flush=True)
         sweep.append(r)
     out = {

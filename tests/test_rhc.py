@@ -19,6 +19,7 @@ from gncrepro.rhc import (
     CompiledCGMRES,
     InputPlant,
     closed_loop_cost,
+    make_solver,
     simulate,
 )
 from gncrepro.rhc.simulate import simulate_law
@@ -366,3 +367,26 @@ def test_a_long_compiled_run_stops_within_seconds_of_a_signal(sig, signal_cache)
     if sig == "SIGINT":
         assert "KeyboardInterrupt" in proc.stderr.read()
     assert stopped < 3.0, f"stopped {stopped:.2f} s after {sig}"
+
+
+def test_a_repeated_start_is_solved_once_and_equals_a_new_solve(tether_fb):
+    """open_loop_optimum remembers optima by their exact inputs: a second solver with another
+    kmax (the GMRES sweep) gets the same optimum without solving again, a changed state solves
+    anew, and a fresh solve after forgetting gives the same bits."""
+    from gncrepro.rhc import baselines
+
+    x0 = np.array([0.2, 0.0, 0.0, 0.0])
+    w0 = tether_fb.step_unknowns([0.6])
+    baselines._OPTIMA.clear()
+    st = CGMRESSettings(N=10, horizon=1.0, alpha=0.0, kmax=5, zeta=100.0)
+    a = baselines.open_loop_optimum(make_solver(tether_fb, st), x0, 1.0, w0)
+    s2 = make_solver(tether_fb, CGMRESSettings(N=10, horizon=1.0, alpha=0.0, kmax=20, zeta=100.0))
+    b = baselines.open_loop_optimum(s2, x0, 1.0, w0)
+    assert len(baselines._OPTIMA) == 1 and np.array_equal(a["U"], b["U"])
+    assert np.array_equal(s2.U, a["U"]) and not np.any(s2.Udot)
+    a["U"][:] = 0.0  # the caller's copy: the remembered optimum is untouched
+    baselines.open_loop_optimum(s2, x0 * 1.5, 1.0, w0)
+    assert len(baselines._OPTIMA) == 2
+    baselines._OPTIMA.clear()
+    c = baselines.open_loop_optimum(make_solver(tether_fb, st), x0, 1.0, w0)
+    assert np.array_equal(c["U"], b["U"]) and c["norm_F"] == b["norm_F"]
