@@ -534,7 +534,7 @@ sections:
       [&Lambda;, &Theta;, &Lambda;', &Theta;'], tension T&#770;; one orbit is 2&pi;. The controller is the
       receding-horizon library <code>gncrepro.rhc</code>: the problem is written as sympy expressions
       (<code>gncrepro.models.tether.tether_ocp</code>, <code>OCP.from_sympy</code>), its derivatives are generated and
-      compiled with the one generic C/GMRES kernel (numba), and a numpy reference of the same algorithm checks it in the
+      compiled with the one generic C/GMRES kernel (C, printed by sympy and built by the C compiler), and a numpy reference of the same algorithm checks it in the
       tests. Ohtsuka's continuation/GMRES: Euler prediction over N = {{ result('results/tables/tether/deployment_deviation.json', 'settings.N') }} steps, backward
       costates, dF/dt = &minus;&zeta;F (&zeta; = {{ result('results/tables/tether/deployment_deviation.json', 'settings.zeta') | sci }}) by {{ result('results/tables/tether/deployment_deviation.json', 'settings.kmax') }} GMRES iterations per
       update of step {{ result('results/tables/tether/deployment_deviation.json', 'settings.dt') | sci }}, horizon T<sub>f</sub> = {{ result('results/tables/tether/deployment_deviation.json', 'settings.horizon') | sci }}. Each run starts
