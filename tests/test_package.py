@@ -21,3 +21,15 @@ def test_import_is_cheap_and_needs_no_snakemake():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_the_snakefile_imports_no_numpy():
+    # the modules the Snakefile imports at parse time (every run, a no-op rebuild included:
+    # budget 2 s) leave numpy, scipy and sympy out (numpy alone costs about 0.1 s to import)
+    code = (
+        "import sys, gncrepro.config, gncrepro.claims, gncrepro.depgraph,"
+        " gncrepro.studies.registry, gncrepro.provenance, gncrepro.recovery;"
+        "print([m for m in ('numpy', 'scipy', 'sympy') if m in sys.modules])"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

@@ -1,13 +1,19 @@
-"""Deterministic reading and writing of result files (JSON with sorted keys)."""
+"""Deterministic reading and writing of result files (JSON with sorted keys).
+
+numpy is imported only where an array is made: the Snakefile imports this module (through
+:mod:`gncrepro.claims`) on every run, and a no-op rebuild should not pay numpy's import.
+"""
 
 from __future__ import annotations
 
 import json
 import math
+import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["to_jsonable", "write_json", "read_json", "lookup", "complex_array", "float_array"]
 
@@ -21,11 +27,12 @@ def to_jsonable(obj: Any) -> Any:
         return {str(k): to_jsonable(v) for k, v in obj.items()}
     if isinstance(obj, list | tuple):
         return [to_jsonable(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        if np.iscomplexobj(obj):
+    np_ = sys.modules.get("numpy")  # not imported: no object can be a numpy one
+    if np_ is not None and isinstance(obj, np_.ndarray):
+        if np_.iscomplexobj(obj):
             return {"re": to_jsonable(obj.real.tolist()), "im": to_jsonable(obj.imag.tolist())}
         return to_jsonable(obj.tolist())
-    if isinstance(obj, np.generic):
+    if np_ is not None and isinstance(obj, np_.generic):
         return to_jsonable(obj.item())
     if isinstance(obj, complex):
         return {"re": to_jsonable(obj.real), "im": to_jsonable(obj.imag)}
@@ -65,6 +72,8 @@ def lookup(obj: Any, key: str) -> Any:
 
 def complex_array(d: Any) -> np.ndarray:
     """Inverse of :func:`to_jsonable` for complex arrays (``{"re": ..., "im": ...}``)."""
+    import numpy as np
+
     if isinstance(d, dict) and set(d) == {"re", "im"}:
         re = np.array(d["re"], dtype=float)
         im = np.array(d["im"], dtype=float)
@@ -74,4 +83,6 @@ def complex_array(d: Any) -> np.ndarray:
 
 def float_array(d: Any) -> np.ndarray:
     """A JSON list (``None`` for non-finite) back to a float array (``nan``)."""
+    import numpy as np
+
     return np.array(d, dtype=float)
