@@ -101,9 +101,13 @@ def claim_inputs(claims: list[dict]) -> list[str]:
     return sorted({f for c in claims for f in c["result"]["files"]})
 
 
-def _value(claim: dict, root: Path) -> tuple[Any, list[Any]]:
+def _value(claim: dict, root: Path, loaded: dict) -> tuple[Any, list[Any]]:
     res = claim["result"]
-    vals = [lookup(read_json(root / f), res["key"]) for f in res["files"]]
+    vals = []
+    for f in res["files"]:
+        if f not in loaded:  # each file parsed once per evaluation (many claims share one)
+            loaded[f] = read_json(root / f)
+        vals.append(lookup(loaded[f], res["key"]))
     red = res.get("reduce", "single")
     nums = [v for v in vals if v is not None]
     if red == "single":
@@ -134,10 +138,11 @@ def evaluate_claims(claims: list[dict], root: str | Path = ".") -> list[dict]:
     """
     root = Path(root)
     out = []
+    loaded: dict = {}
     for c in claims:
         entry = dict(c)
         try:
-            value, values = _value(c, root)
+            value, values = _value(c, root, loaded)
             error = None
         except (OSError, KeyError, IndexError, ValueError) as exc:
             value, values, error = None, [], f"{type(exc).__name__}: {exc}"

@@ -249,9 +249,14 @@ def _template_helpers(checks_doc: dict, root) -> dict:
     def value(cid: str):
         return claim(cid)["value"]
 
+    loaded: dict = {}
+
     def result(path: str, key: str):
-        """A value from a result file (declared among the report rule's inputs)."""
-        return lookup(read_json(Path(root) / path), key)
+        """A value from a result file (declared among the report rule's inputs; each file
+        parsed once)."""
+        if path not in loaded:
+            loaded[path] = read_json(Path(root) / path)
+        return lookup(loaded[path], key)
 
     return {"value": value, "claim": claim, "result": result}
 
