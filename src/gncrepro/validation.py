@@ -26,20 +26,20 @@ def real_array(name: str, value, *, ndim: int | None = None, allow_empty: bool =
     allow_empty : bool
         Accept a zero-size array.
     """
-    if np.iscomplexobj(value):
+    if type(value) is not float and np.iscomplexobj(value):
         raise ValueError(f"{name} must be real, got a complex array")
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name} must be a real numeric array, got {value!r:.60}") from exc
-    if ndim is not None:
-        while arr.ndim < ndim:
+    if ndim is not None and arr.ndim != ndim:
+        if arr.ndim < ndim:
             arr = arr.reshape((1,) * (ndim - arr.ndim) + arr.shape)
-        if arr.ndim != ndim:
+        else:
             raise ValueError(f"{name} must be {ndim}-D, got shape {arr.shape}")
     if arr.size == 0 and not allow_empty:
         raise ValueError(f"{name} must not be empty, got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr).all():
         raise ValueError(f"{name} must be finite (it has NaN or infinite entries)")
     return arr
 
@@ -68,7 +68,7 @@ def symmetric_matrix(name: str, value, n: int | None = None, rtol: float = 1e-12
     """A finite real symmetric matrix (symmetrised exactly), or a ``ValueError``."""
     arr = square_matrix(name, value, n)
     absm = np.abs(arr)
-    if np.any(np.abs(arr - arr.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T):
+    if (np.abs(arr - arr.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T).any():
         raise ValueError(f"{name} must be symmetric")
     return 0.5 * (arr + arr.T)
 

@@ -24,10 +24,72 @@ from scipy.linalg import lapack
 
 from gncrepro.validation import square_matrix, symmetric_matrix
 
-__all__ = ["solve_lyapunov", "SchurLyapunov"]
+__all__ = ["solve_lyapunov", "SchurLyapunov", "real_schur"]
 
 #: Below this size the quasi-triangular equation goes to ``dtrsyl`` directly.
 _LEAF = 32
+
+#: ``dgees``' optimal workspace per order ``n``: its workspace query depends on ``n`` only
+#: (through ``ILAENV`` and ``dhseqr``'s own query), so it is asked once per size.
+_GEES_LWORK: dict[int, int] = {}
+
+
+def _select_none(wr, wi=None):
+    return None
+
+
+def _select_lhp(wr, wi=None):
+    return wr < 0.0
+
+
+def real_schur(M: np.ndarray, *, sort_lhp: bool = False, overwrite: bool = False):
+    """Real Schur form ``M = Z T Z^T`` by LAPACK ``dgees``, the call
+    ``scipy.linalg.schur(M, sort="lhp" if sort_lhp else None, check_finite=False)`` makes
+    (same routine, same workspace, so the same bits) without its per-call argument handling,
+    which dominates for the small matrices of a parameter sweep.
+
+    Parameters
+    ----------
+    M : ndarray, shape (n, n)
+        Real float64, finite (not checked: the callers check their arguments), ``n >= 1``.
+    sort_lhp : bool
+        Order the eigenvalues with negative real part first.
+    overwrite : bool
+        ``M`` may be overwritten (used only when it is Fortran-contiguous).
+
+    Returns
+    -------
+    T, Z : ndarray, shape (n, n)
+    sdim : int
+        The number of eigenvalues with negative real part (0 when ``sort_lhp`` is false).
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        As :func:`scipy.linalg.schur`: the Schur form was not found, or the ordered one could
+        not be formed (eigenvalues that change sides during the swaps).
+    """
+    n = M.shape[0]
+    lwork = _GEES_LWORK.get(n)
+    if lwork is None:
+        lwork = int(lapack.dgees(_select_none, M, lwork=-1)[-2][0].real)
+        _GEES_LWORK[n] = lwork
+    T, sdim, _, _, Z, _, info = lapack.dgees(
+        _select_lhp if sort_lhp else _select_none,
+        M,
+        lwork=lwork,
+        overwrite_a=overwrite,
+        sort_t=1 if sort_lhp else 0,
+    )
+    if info < 0:
+        raise ValueError(f"illegal value in {-info}-th argument of internal gees")
+    if info == n + 1:
+        raise np.linalg.LinAlgError("Eigenvalues could not be separated for reordering.")
+    if info == n + 2:
+        raise np.linalg.LinAlgError("Leading eigenvalues do not satisfy sort condition.")
+    if info > 0:
+        raise np.linalg.LinAlgError("Schur form not found. Possibly ill-conditioned.")
+    return T, Z, sdim
 
 
 def _sylvester_quasi_triangular(T1, T2, F):
@@ -72,7 +134,10 @@ class SchurLyapunov:
 
     def __init__(self, M):
         M = np.asarray(M, dtype=float)
-        self.T, self.Z = sla.schur(M, check_finite=False)  # M = Z T Z^T
+        if M.size:
+            self.T, self.Z, _ = real_schur(M)  # M = Z T Z^T
+        else:
+            self.T, self.Z = sla.schur(M, check_finite=False)
 
     @property
     def eigenvalues_real_part(self) -> np.ndarray:

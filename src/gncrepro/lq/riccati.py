@@ -56,18 +56,19 @@ How a solve is made trustworthy
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 
 from gncrepro.lq.riccati_core import (
     AXIS_TOL,
     NEWTON_STEPS,
     InitialSolveFailed,
     balanced,
+    fro_norm,
     initial_schur,
     initial_scipy,
     initial_slycot,
     refine,
     residual_matrix,
+    solve_triangular,
     symplectic_scaling,
 )
 from gncrepro.lq.riccati_verify import (
@@ -79,7 +80,9 @@ from gncrepro.lq.riccati_verify import (
     check_solution,
     check_square,
     check_symmetric,
+    checked,
     failed_check,
+    min_eigvalsh,
     solution_info,
     validated,
 )
@@ -151,9 +154,20 @@ def care(
         When no method gives a solution that passes the residual, stability and
         definiteness checks.
     """
+    _check_method(method)
+    A, Bs, Q, Rc = validated(A, B, Q, R)
+    P, info = _solve(A, Bs, Q, residual_tol, correction_tol, name, method)
+    return P, Bs, Rc, info
+
+
+def _check_method(method: str) -> None:
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
-    A, Bs, Q, Rc = validated(A, B, Q, R)
+
+
+def _solve(A, Bs, Q, residual_tol, correction_tol, name, method):
+    """The solve of :func:`care` on checked arguments (:func:`validated`): returns
+    ``(P, info)`` or raises :class:`RiccatiError`."""
     G = Bs @ Bs.T
     # Everything from the initial solve to the refinement happens in balanced coordinates
     # (for a modal model about (omega q, qdot)): the closed loop's Schur form there is far less
@@ -168,6 +182,7 @@ def care(
         "slycot": lambda: initial_slycot(A, G, Q) / dd,
     }
     failures = []
+    norm_q, norm_a = fro_norm(Q), fro_norm(A)
     for meth in ("schur", "scipy") if method == "schur" else (method,):
         try:
             P0b = initial[meth]()
@@ -178,11 +193,11 @@ def care(
         Pb, steps, r0b, _, _, corr = refine(Ab, Bsb, Qb, P0b)
         P = Pb * dd
         r_init = r0b  # the initial solution's residual, in the balanced coordinates
-        _, res, res_p = residual_matrix(A, Bs, Q, P)
+        _, res, res_p = residual_matrix(A, Bs, Q, P, norm_q=norm_q, norm_a=norm_a)
         info, margin = solution_info(A, Bs, P, res, res_p, r_init, steps, meth, corr)
         problem = failed_check(name, info, P, residual_tol, margin, correction_tol)
         if problem is None:
-            return P, Bs, Rc, info
+            return P, info
         failures.append(f"{meth}: {problem}")
     checks = [f.split(": ", 1)[1] for f in failures if f.split(": ", 1)[1].startswith(name)]
     if len(checks) == len(failures):  # every method solved, its solution failed a check
@@ -248,7 +263,7 @@ def lqr(
         method=method,
     )
     # K = R^-1 B^T P = Rc^-T (Bs^T P)
-    K = sla.solve_triangular(Rc.T, Bs.T @ P, lower=False)
+    K = solve_triangular(Rc.T, Bs.T @ P, lower=False)
     return K, P, info
 
 
@@ -309,21 +324,19 @@ def kalman(
         raise ValueError(f"V must have shape ({C.shape[0]}, {C.shape[0]}), got {V.shape}")
     check_symmetric("W", W)
     check_symmetric("V", V)
-    wmin = np.linalg.eigvalsh(0.5 * (W + W.T)).min()
-    if wmin < -1e-12 * max(1.0, np.abs(W).max()):
+    wmin = min_eigvalsh(0.5 * (W + W.T))
+    if wmin < 0 and wmin < -1e-12 * max(1.0, np.abs(W).max()):
         raise ValueError(f"W must be positive semidefinite, smallest eigenvalue {wmin:.3e}")
-    if np.linalg.eigvalsh(0.5 * (V + V.T)).min() <= 0:
+    if min_eigvalsh(0.5 * (V + V.T)) <= 0:
         raise ValueError("V must be positive definite (e.g. theta > 0)")
     Qf = Bw @ W @ Bw.T
-    S, Cs, Vc, info = care(
-        A.T,
-        C.T,
-        0.5 * (Qf + Qf.T),
-        V,
-        residual_tol=residual_tol,
-        correction_tol=correction_tol,
-        name="kalman",
-        method=method,
-    )
-    L = sla.solve_triangular(Vc.T, Cs.T @ S, lower=False).T
+    Qf = 0.5 * (Qf + Qf.T)
+    # The dual problem (A^T, C^T, Qf, V) for care(); its arguments are checked above except Qf,
+    # which can overflow: as_matrix's check of it, then care's own checks (checked()).
+    _check_method(method)
+    if not np.isfinite(Qf).all():
+        raise ValueError("Q must be finite (it has NaN or infinite entries)")
+    At, Cs, Qf, Vc = checked(A.T, C.T, Qf, V)
+    S, info = _solve(At, Cs, Qf, residual_tol, correction_tol, "kalman", method)
+    L = solve_triangular(Vc.T, Cs.T @ S, lower=False).T
     return L, S, info

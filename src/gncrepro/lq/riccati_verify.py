@@ -7,16 +7,21 @@ Sign convention ``u = -K x``, ``K = R^-1 B^T P``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
-import scipy.linalg as sla
 
 from gncrepro.lq.riccati_core import (
     AXIS_TOL,
     balanced,
+    eigvals_real,
+    eigvalsh,
+    fro_norm,
+    norm_1,
     refine,
     residual_matrix,
+    solve_triangular,
     symplectic_scaling,
 )
 from gncrepro.validation import real_matrix
@@ -30,9 +35,11 @@ __all__ = [
     "failed_check",
     "solution_info",
     "validated",
+    "checked",
     "as_matrix",
     "check_square",
     "check_symmetric",
+    "min_eigvalsh",
 ]
 
 #: Default bound on the normalised residual (see module docstring).
@@ -105,46 +112,87 @@ def as_matrix(name: str, M) -> np.ndarray:
 
 def check_symmetric(name: str, M: np.ndarray, rtol: float = 1e-12) -> None:
     """``|M - M^T| <= 1e-14 max(1, max|M|) + rtol |M^T|`` entry by entry (``np.allclose``'s
-    test, written out: it is on the path of every small solve)."""
+    test, written out: it is on the path of every small solve).  ``M`` is finite; an exactly
+    symmetric one (the usual case) passes without forming the bound."""
+    if M.size == 1 or (M == M.T).all():
+        return
     absm = np.abs(M)
-    if np.any(np.abs(M - M.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T):
+    if (np.abs(M - M.T) > 1e-14 * max(1.0, absm.max()) + rtol * absm.T).any():
         raise ValueError(f"{name} must be symmetric")
 
 
+def min_eigvalsh(M: np.ndarray):
+    """The smallest eigenvalue of a symmetric float matrix, ``numpy.linalg.eigvalsh(M).min()``
+    (:func:`gncrepro.lq.riccati_core.eigvalsh`); for a 1 x 1 matrix its entry, which is what
+    LAPACK's ``dsyevd`` returns for it."""
+    if M.shape[0] == 1:
+        return M[0, 0]
+    return eigvalsh(M).min()
+
+
 def validated(A, B, Q, R):
-    """Checked float arrays ``(A, Bs, Q, Rc)``: ``Bs = B Rc^-T`` with ``R = Rc Rc^T``."""
+    """Checked float arrays ``(A, Bs, Q, Rc)``: ``Bs = B Rc^-T`` with ``R = Rc Rc^T``.
+
+    The arguments as given by a user: each is converted by :func:`as_matrix` and its shape
+    checked in turn (the first malformed argument is the one named), then :func:`checked`.
+    """
     A = as_matrix("A", A)
     n = A.shape[0]
     check_square("A", A, n)
     B = as_matrix("B", B)
-    if B.shape[0] != n:
-        raise ValueError(f"B must have {n} rows (the number of states), got shape {B.shape}")
-    m = B.shape[1]
+    _check_rows(B, n)
     Q = as_matrix("Q", Q)
     check_square("Q", Q, n)
     R = as_matrix("R", R)
+    check_square("R", R, B.shape[1])
+    return checked(A, B, Q, R)
+
+
+def _check_rows(B: np.ndarray, n: int) -> None:
+    if B.shape[0] != n:
+        raise ValueError(f"B must have {n} rows (the number of states), got shape {B.shape}")
+
+
+def checked(A, B, Q, R):
+    """:func:`validated` for arguments that are already finite, non-empty, real 2-D float
+    arrays (what :func:`as_matrix` returns): the shape, symmetry and definiteness checks, the
+    symmetrisation of ``Q`` and ``R`` and the scaling ``Bs = B Rc^-T``.  The internal entry
+    of a caller that has converted its own arguments (:func:`gncrepro.lq.riccati.kalman`).
+    """
+    n = A.shape[0]
+    check_square("A", A, n)
+    _check_rows(B, n)
+    m = B.shape[1]
+    check_square("Q", Q, n)
     check_square("R", R, m)
     check_symmetric("Q", Q)
     check_symmetric("R", R)
     Q = 0.5 * (Q + Q.T)
     R = 0.5 * (R + R.T)
-    qmin = np.linalg.eigvalsh(Q).min() if n else 0.0
-    if qmin < -1e-12 * max(1.0, np.abs(Q).max()):
+    qmin = min_eigvalsh(Q) if n else 0.0
+    if qmin < 0 and qmin < -1e-12 * max(1.0, np.abs(Q).max()):
         raise ValueError(f"Q must be positive semidefinite, smallest eigenvalue {qmin:.3e}")
-    try:
-        Rc = np.linalg.cholesky(R)
-    except np.linalg.LinAlgError as exc:
-        raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)") from exc
-    Bs = sla.solve_triangular(Rc, B.T, lower=True).T  # B Rc^-T
+    if m == 1:  # the Cholesky factor of a 1 x 1 matrix is its square root (LAPACK's too)
+        if not R[0, 0] > 0.0:
+            raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)")
+        Rc = np.sqrt(R)
+    else:
+        try:
+            Rc = np.linalg.cholesky(R)
+        except np.linalg.LinAlgError as exc:
+            raise ValueError("R must be positive definite (e.g. rho > 0 or theta > 0)") from exc
+    Bs = solve_triangular(Rc, B.T, lower=True).T  # B Rc^-T
     return A, Bs, Q, Rc
 
 
 def solution_info(A, Bs, P, res, res_p, r_init, steps, method, correction):
+    """The :class:`RiccatiInfo` of a solution ``P`` and the rounding margin of its closed loop's
+    stability check, ``AXIS_TOL ||A - G P||_1``."""
     n = A.shape[0]
     Acl = A - Bs @ (Bs.T @ P)
-    abscissa = float(np.max(np.linalg.eigvals(Acl).real)) if n else -np.inf
-    margin = AXIS_TOL * np.linalg.norm(Acl, 1)
-    min_eig = float(np.linalg.eigvalsh(P).min()) if n else 0.0
+    abscissa = float(eigvals_real(Acl).max()) if n else -np.inf
+    margin = AXIS_TOL * norm_1(Acl)
+    min_eig = float(eigvalsh(P).min()) if n else 0.0
     info = RiccatiInfo(
         float(res), float(res_p), float(r_init), steps, abscissa, min_eig, method, correction
     )
@@ -215,7 +263,7 @@ def failed_check(name, info, P, residual_tol, margin, correction_tol):
             "(ill-conditioned: closed-loop poles within rounding of the imaginary axis, "
             f"max Re {info.spectral_abscissa:.1e})"
         )
-    if not np.isfinite(info.residual) or info.residual > residual_tol:
+    if not math.isfinite(info.residual) or info.residual > residual_tol:
         return (
             f"{name}: Riccati residual {info.residual:.2e} exceeds the bound {residual_tol:.1e} "
             "(ill-conditioned problem; rescale the states or the weights)"
@@ -226,6 +274,6 @@ def failed_check(name, info, P, residual_tol, margin, correction_tol):
             f"{info.spectral_abscissa:.3e}, not below -{margin:.1e}, the rounding level); the "
             "problem is not stabilizable/detectable"
         )
-    if info.min_eig_p < -1e-10 * max(np.linalg.norm(P), np.finfo(float).tiny):
+    if info.min_eig_p < -1e-10 * max(fro_norm(P), np.finfo(float).tiny):
         return f"{name}: solution is not positive semidefinite (min eig {info.min_eig_p:.3e})"
     return None

@@ -40,13 +40,22 @@ def _validate(omega, zeta, weight, weight_name):
     omega = np.asarray(omega, dtype=float)
     zeta = np.asarray(zeta, dtype=float)
     weight = np.asarray(weight, dtype=float)
-    if np.any(omega <= 0):
+    # the methods, not np.any: these checks run once per point of a scalar sweep
+    if (omega <= 0).any():
         raise ValueError("omega must be > 0")
-    if np.any(zeta < 0):
+    if (zeta < 0).any():
         raise ValueError("zeta must be >= 0")
-    if np.any(weight <= 0):
+    if (weight <= 0).any():
         raise ValueError(f"{weight_name} must be > 0")
     return omega, zeta, weight
+
+
+def _pair(x, y) -> np.ndarray:
+    """``np.stack(np.broadcast_arrays(x, y), axis=-1)``, shape (..., 2); for two scalars (a
+    point of a sweep) built directly, the same numbers without the broadcasting machinery."""
+    if np.ndim(x) == 0 and np.ndim(y) == 0:
+        return np.array([x, y])
+    return np.stack(np.broadcast_arrays(x, y), axis=-1)
 
 
 def closed_loop_coefficients(omega, zeta, b, c_q, c_qd, rho):
@@ -91,9 +100,9 @@ def lqr_gain(omega, zeta, b, c_q, c_qd, rho):
     """
     _, _, da0, da1 = closed_loop_coefficients(omega, zeta, b, c_q, c_qd, rho)
     b = np.asarray(b, dtype=float)
-    if np.any(b == 0):
+    if (b == 0).any():
         raise ValueError("b must be nonzero (the mode must be controllable)")
-    return np.stack(np.broadcast_arrays(da0 / b, da1 / b), axis=-1)
+    return _pair(da0 / b, da1 / b)
 
 
 def lqr_riccati(omega, zeta, b, c_q, c_qd, rho):
@@ -125,6 +134,10 @@ def closed_loop_poles(omega, zeta, b, c_q, c_qd, rho):
     sq = np.sqrt(np.abs(disc))
     complex_pair = disc < 0
     # complex: -a1/2 +- j sq/2 ; real: slow root = -2 a0 / (a1 + sq), fast = -(a1 + sq)/2
+    if np.ndim(disc) == 0:  # one point: the same expressions, only the branch that is taken
+        if complex_pair:
+            return np.array([-a1 / 2 + 0.5j * sq, -a1 / 2 - 0.5j * sq])
+        return np.array([-2.0 * a0 / (a1 + sq) + 0j, -(a1 + sq) / 2 + 0j])
     p1 = np.where(complex_pair, -a1 / 2 + 0.5j * sq, -2.0 * a0 / (a1 + sq) + 0j)
     p2 = np.where(complex_pair, -a1 / 2 - 0.5j * sq, -(a1 + sq) / 2 + 0j)
     return np.stack([p1, p2], axis=-1)
@@ -153,8 +166,8 @@ def kalman_gain(omega, zeta, b_w, c_q, c_qd, theta):
     m11, m12 = c_q, c_qd
     m21, m22 = 2.0 * zeta * omega * c_q - omega**2 * c_qd, c_q
     det = m11 * m22 - m12 * m21
-    if np.any(det == 0):
+    if (det == 0).any():
         raise ValueError("the mode is unobservable from the sensor (c_q = c_qd = 0)")
     l1 = (da1 * m22 - m12 * da0) / det
     l2 = (m11 * da0 - m21 * da1) / det
-    return np.stack(np.broadcast_arrays(l1, l2), axis=-1)
+    return _pair(l1, l2)

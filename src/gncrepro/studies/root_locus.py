@@ -61,18 +61,26 @@ def _sweep_poles(model: ModalModel, par: dict, zetas, rhos):
     ol = np.zeros((nz, 2), dtype=complex)
     max_err = 0.0
     max_res = 0.0
+    Acl = np.empty((nr, 2, 2))
     for i, z in enumerate(zetas):
         m = model.with_damping(z)
         ol[i] = single_mode.closed_loop_poles(w, z, b, 0.0, 0.0, 1.0)  # beta = 0: open loop
         for j, rho in enumerate(rhos):
             K, _, info = lqr(m.A, m.Bu, Q, rho)
-            ev = np.linalg.eigvals(m.A - m.Bu @ K)
+            Acl[j] = m.A - m.Bu @ K
+            max_res = max(max_res, info.residual)
+        # one batched eigenvalue call for the row (the same LAPACK call per matrix); a
+        # matrix's eigenvalues are real-typed when all of its own are real, as from a single
+        # call (numpy decides that for the whole stack)
+        evs = np.linalg.eigvals(Acl)
+        for j, rho in enumerate(rhos):
+            ev = evs[j].real if (evs[j].imag == 0).all() else evs[j]
+            # the closed form point by point: its scalar arithmetic is the reference
             cf = single_mode.closed_loop_poles(w, z, b, cq, cd, rho)
             ev, d = match_poles(ev, cf)
             poles[i, j] = ev
             poles_cf[i, j] = cf
             max_err = max(max_err, d / np.max(np.abs(cf)))
-            max_res = max(max_res, info.residual)
     return poles, poles_cf, ol, max_err, max_res
 
 

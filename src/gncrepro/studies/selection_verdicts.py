@@ -7,14 +7,52 @@ designer's question (does the pair of smallest determinant land among the best?)
 from __future__ import annotations
 
 import numpy as np
-from scipy.stats import rankdata
 
-__all__ = ["READINGS", "EQ29_HOLDS", "MIN_PAIRS", "spearman_bootstrap", "verdicts"]
+__all__ = ["READINGS", "EQ29_HOLDS", "MIN_PAIRS", "rankdata", "spearman_bootstrap", "verdicts"]
 
 #: Eq. 29 "holds" for a pair and weight when its median error below crossover is below this.
 EQ29_HOLDS = 0.05
 
 MIN_PAIRS = 5
+
+
+def rankdata(a, axis: int = -1) -> np.ndarray:
+    """Ranks along ``axis`` from 1, ties given their average rank, a slice holding a NaN all
+    NaN: ``scipy.stats.rankdata(a, axis=axis)`` (its ``"average"`` method and NaN policy, the
+    same algorithm: a stable sort, then the mean ordinal rank of each run of equal values).
+
+    Written out because importing ``scipy.stats`` costs about a second of CPU, more than the
+    whole bootstrap; the ranks are exact (half-)integers, so they are the same numbers.
+
+    Parameters
+    ----------
+    a : array_like
+        Real values (``inf`` ranks last).
+    axis : int
+        The axis along which to rank.
+
+    Returns
+    -------
+    ndarray of float, the shape of ``a``
+    """
+    x = np.moveaxis(np.asarray(a, dtype=float), axis, -1)
+    if x.size == 0:
+        return np.empty(np.shape(a))
+    n = x.shape[-1]
+    j = np.argsort(x, axis=-1, kind="stable")
+    y = np.take_along_axis(x, j, axis=-1)
+    first = np.concatenate(
+        [np.ones(x.shape[:-1] + (1,), dtype=bool), y[..., :-1] != y[..., 1:]], axis=-1
+    )
+    starts = np.nonzero(first.ravel())[0]
+    counts = np.diff(starts, append=first.size)
+    ordinal = np.broadcast_to(np.arange(1, n + 1, dtype=float), x.shape)
+    mean_rank = ordinal[first] + (counts.astype(float) - 1) / 2
+    sorted_ranks = np.repeat(mean_rank, counts).reshape(x.shape)
+    ranks = np.empty(x.shape)
+    np.put_along_axis(ranks, j, sorted_ranks, axis=-1)
+    ranks[np.isnan(x).any(axis=-1)] = np.nan
+    return np.moveaxis(ranks, -1, axis)
 
 
 def spearman_bootstrap(x, y, n_boot: int, seed: int, level: float = 0.9) -> dict:
