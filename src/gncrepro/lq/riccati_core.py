@@ -39,6 +39,7 @@ __all__ = [
     "refine",
     "residual_matrix",
     "solve_triangular",
+    "stable_subspace_solution",
     "symplectic_scaling",
 ]
 
@@ -181,7 +182,14 @@ def initial_schur(A, G, Q) -> np.ndarray:
     np.negative(G, out=H[:n, n:])
     np.negative(Q, out=H[n:, :n])
     np.negative(A.T, out=H[n:, n:])
-    h_norm = norm_1(H)
+    return stable_subspace_solution(H, norm_1(H))
+
+
+def stable_subspace_solution(H: np.ndarray, h_norm) -> np.ndarray:
+    """The symmetric ``P0 = Z21 Z11^-1`` of the stable invariant subspace of a (balanced)
+    Hamiltonian ``H`` (2n, 2n) whose 1-norm is ``h_norm`` (``H`` may be overwritten), or
+    :class:`InitialSolveFailed` when that subspace cannot be separated or is not a graph."""
+    n = H.shape[0] // 2
     try:
         T, Z, sdim = real_schur(H, sort_lhp=True, overwrite=True)
     except np.linalg.LinAlgError as exc:

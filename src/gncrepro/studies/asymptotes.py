@@ -17,6 +17,7 @@ from gncrepro.linsys import rel_error
 from gncrepro.lq import asymptotes as asy
 from gncrepro.lq import single_mode
 from gncrepro.lq.riccati import lqr
+from gncrepro.lq.riccati_sweep import lqr_sweep
 from gncrepro.models.modal import ModalModel
 from gncrepro.studies.asymptote_common import (
     aggregate,
@@ -251,9 +252,9 @@ def hankel_study(model: ModalModel, rhos, factor: float = 2.0) -> dict:
     )
     controlled = np.full(model.n_modes, np.nan)
     zcl_hist = np.zeros((rhos.size, model.n_modes))
+    Ks, _, _ = lqr_sweep(model.A, model.Bu, Q, rhos)  # lqr(A, Bu, Q, rho) for each rho
     for r, rho in enumerate(rhos):
-        K, _, _ = lqr(model.A, model.Bu, Q, rho)
-        ev = np.linalg.eigvals(model.A - model.Bu @ K)
+        ev = np.linalg.eigvals(model.A - model.Bu @ Ks[r])
         ev = ev[ev.imag > 0]
         for i, p in enumerate(ol):
             q = ev[np.argmin(np.abs(ev - p))] if ev.size else p

@@ -17,6 +17,7 @@ import numpy as np
 from gncrepro.linsys import rel_error as _rel
 from gncrepro.lq import single_mode
 from gncrepro.lq.riccati import kalman, lqr
+from gncrepro.lq.riccati_sweep import kalman_sweep, lqr_sweep
 from gncrepro.models.modal import ModalModel
 
 __all__ = ["riccati_check"]
@@ -72,9 +73,9 @@ def riccati_check(
     Q = model.Cz.T @ model.Cz
     for i, z in enumerate(zetas):
         m = model.with_damping(z)
+        solves = _row_solves(m, Q, weights, residual_tol)
         for j, wt in enumerate(weights):
-            K, P, info = lqr(m.A, m.Bu, Q, wt, residual_tol=residual_tol)
-            L, _, kinfo = kalman(m.A, m.Bw, m.Cy, 1.0, wt, residual_tol=residual_tol)
+            K, P, info, L, kinfo = solves(j)
             gain_err[i, j] = _rel(K, single_mode.lqr_gain(w, z, b, cq, cd, wt))
             ric_err[i, j] = _rel(P, single_mode.lqr_riccati(w, z, b, cq, cd, wt))
             kal_err[i, j] = _rel(L, single_mode.kalman_gain(w, z, bw, yq, yd, wt))
@@ -102,3 +103,23 @@ def riccati_check(
         "python_control_gain_error": pc_err,
         "summary": summary,
     }
+
+
+def _row_solves(m: ModalModel, Q, weights, residual_tol: float):
+    """``j -> (K, P, info, L, kinfo)``: ``lqr(m.A, m.Bu, Q, w_j)`` and
+    ``kalman(m.A, m.Bw, m.Cy, 1.0, w_j)`` for the row's weights, by the sweeps (the same
+    results, bit for bit).  Should a solve of the row fail, the solves are made one point at a
+    time instead, so that the first failure in the study's order (lqr then kalman, point by
+    point) is the one raised."""
+    try:
+        Ks, Ps, infos = lqr_sweep(m.A, m.Bu, Q, weights, residual_tol=residual_tol)
+        Ls, _, kinfos = kalman_sweep(m.A, m.Bw, m.Cy, 1.0, weights, residual_tol=residual_tol)
+    except (ValueError, ArithmeticError):
+
+        def one(j):
+            K, P, info = lqr(m.A, m.Bu, Q, weights[j], residual_tol=residual_tol)
+            L, _, kinfo = kalman(m.A, m.Bw, m.Cy, 1.0, weights[j], residual_tol=residual_tol)
+            return K, P, info, L, kinfo
+
+        return one
+    return lambda j: (Ks[j], Ps[j], infos[j], Ls[j], kinfos[j])

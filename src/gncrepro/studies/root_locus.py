@@ -1,8 +1,9 @@
 """LQR root locus of a single structural mode as the control weight rho sweeps.
 
 Weights of seed Eq. 4: ``Q = Cz^T Cz``, ``R = rho``.  Poles come from the general Riccati layer
-(:func:`gncrepro.lq.riccati.lqr`) and are compared with the single-mode closed form
-(:mod:`gncrepro.lq.single_mode`).  The limits checked:
+(:func:`gncrepro.lq.riccati.lqr`, over the sweep by :func:`gncrepro.lq.riccati_sweep.lqr_sweep`)
+and are compared with the single-mode closed form (:mod:`gncrepro.lq.single_mode`).  The
+limits checked:
 
 * ``rho -> inf`` (expensive control): the poles tend to the open-loop poles.  From the closed
   form, the distance falls as ``rho^-1`` for a damped mode (the real-part shift is
@@ -24,7 +25,7 @@ import numpy as np
 
 from gncrepro.linsys import fit_slope
 from gncrepro.lq import single_mode
-from gncrepro.lq.riccati import lqr
+from gncrepro.lq.riccati_sweep import lqr_sweep
 from gncrepro.models.modal import ModalModel
 
 __all__ = ["match_poles", "single_mode_root_locus"]
@@ -61,18 +62,18 @@ def _sweep_poles(model: ModalModel, par: dict, zetas, rhos):
     ol = np.zeros((nz, 2), dtype=complex)
     max_err = 0.0
     max_res = 0.0
-    Acl = np.empty((nr, 2, 2))
     for i, z in enumerate(zetas):
         m = model.with_damping(z)
         ol[i] = single_mode.closed_loop_poles(w, z, b, 0.0, 0.0, 1.0)  # beta = 0: open loop
-        for j, rho in enumerate(rhos):
-            K, _, info = lqr(m.A, m.Bu, Q, rho)
-            Acl[j] = m.A - m.Bu @ K
+        # lqr(m.A, m.Bu, Q, rho) for every rho of the row, each verified (lqr_sweep: the same
+        # results, the small matrices' operations made once on the row's stack)
+        K, _, infos = lqr_sweep(m.A, m.Bu, Q, rhos)
+        for info in infos:
             max_res = max(max_res, info.residual)
         # one batched eigenvalue call for the row (the same LAPACK call per matrix); a
         # matrix's eigenvalues are real-typed when all of its own are real, as from a single
         # call (numpy decides that for the whole stack)
-        evs = np.linalg.eigvals(Acl)
+        evs = np.linalg.eigvals(m.A - m.Bu @ K)
         for j, rho in enumerate(rhos):
             ev = evs[j].real if (evs[j].imag == 0).all() else evs[j]
             # the closed form point by point: its scalar arithmetic is the reference
