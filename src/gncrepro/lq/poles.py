@@ -29,7 +29,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg as sla
 from scipy.optimize import linear_sum_assignment
 
 from gncrepro.lq.poles_feasibility import (
@@ -43,6 +42,7 @@ from gncrepro.lq.poles_feasibility import (
     uncontrollable_eigenvalues,
 )
 from gncrepro.lq.poles_gain import least_gain_on_fibre
+from gncrepro.lq.poles_kernels import eig_right
 from gncrepro.lq.poles_newton import newton_weight
 from gncrepro.lq.poles_stepwise import (
     StepwiseFailure,
@@ -368,7 +368,7 @@ def _verify(A, B, R, Rinv, Q, order):
         raise VerificationError(f"the weight built could not be verified: {exc}") from exc
     K = Rinv @ B.T @ P
     Acl = A - B @ K
-    lam, W = sla.eig(Acl)
+    lam, W = eig_right(np.asarray_chkfinite(Acl))
     kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(np.linalg.inv(W), axis=1)
     scale = np.maximum(1.0, np.abs(order))
     C = np.abs(lam[:, None] - order[None, :]) / scale[None, :]

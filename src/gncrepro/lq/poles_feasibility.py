@@ -31,7 +31,8 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from scipy.optimize import minimize_scalar
+
+from gncrepro.lq.poles_kernels import fminbound
 
 __all__ = [
     "PoleAssignmentError",
@@ -117,13 +118,10 @@ def return_difference_check(A, B, poles, n_freq: int = 400) -> ReturnDifference:
     best_lr, best_w = lr[0], 0.0
     interior = np.nonzero((lr[1:-1] <= lr[:-2]) & (lr[1:-1] <= lr[2:]))[0] + 1
     for j in interior[np.argsort(lr[interior])][:8]:
-        res = minimize_scalar(
-            lambda x: _log_ratio(x, p, ev)[0],
-            bounds=(w[j - 1], w[j + 1]),
-            method="bounded",
-            options={"xatol": 1e-12 * max(1.0, w[j])},
+        x, fun = fminbound(
+            lambda x: _log_ratio(x, p, ev)[0], w[j - 1], w[j + 1], xatol=1e-12 * max(1.0, w[j])
         )
-        val, wj = (res.fun, res.x) if res.fun < lr[j] else (lr[j], w[j])
+        val, wj = (fun, x) if fun < lr[j] else (lr[j], w[j])
         if val < best_lr:
             best_lr, best_w = float(val), float(wj)
     c_inf = float(np.sum((p**2).real) - np.sum((ev**2).real))
@@ -145,12 +143,13 @@ def uncontrollable_eigenvalues(A, B, tol: float = 1e-10) -> np.ndarray:
     B = np.asarray(B, dtype=float)
     n = A.shape[0]
     scale = max(np.linalg.norm(np.hstack([A, B]), 2), 1e-300)
-    out = []
-    for lam in np.linalg.eigvals(A):
-        M = np.hstack([A - lam * np.eye(n), B.astype(complex)])
-        if np.linalg.svd(M, compute_uv=False)[-1] <= tol * scale:
-            out.append(lam)
-    return np.array(out, dtype=complex)
+    ev = np.linalg.eigvals(A)
+    # [A - lambda I, B] for every eigenvalue at once (one batched SVD, the same per matrix)
+    M = np.empty((ev.size, n, n + B.shape[1]), dtype=complex)
+    M[:, :, :n] = A[None] - ev[:, None, None] * np.eye(n)[None]
+    M[:, :, n:] = B[None]
+    smin = np.linalg.svd(M, compute_uv=False)[:, -1] if ev.size else np.zeros(0)
+    return np.array(ev[smin <= tol * scale], dtype=complex)
 
 
 def touching_constraints(A, B, rd: ReturnDifference, poles) -> tuple[np.ndarray, list[str]]:

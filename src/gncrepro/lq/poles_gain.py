@@ -21,9 +21,9 @@ step costs about one Newton iteration of the assignment (O(n^4)).
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 
 from gncrepro.lq.poles_iterate import gauss_newton
+from gncrepro.lq.poles_kernels import lyapunov
 from gncrepro.lq.poles_newton import scaled_problem, unknowns_from, weight_from
 
 __all__ = ["least_gain_on_fibre", "gain_gradient"]
@@ -35,7 +35,7 @@ def gain_gradient(prob, D, Rh, state):
     Ks = (Rh @ Bs.T @ P) / D[None, :]
     Y = Bs @ Rh.T @ (Ks / D[None, :])
     Y = Y + Y.T
-    X = sla.solve_continuous_lyapunov(prob.A - prob.G @ P, -Y)
+    X = lyapunov(prob.A - prob.G @ P, -Y)
     return float(np.sum(Ks**2)), (prob.N.T @ (2 * X) @ state["L"]).ravel()
 
 

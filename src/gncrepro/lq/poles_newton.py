@@ -58,6 +58,7 @@ import scipy.linalg as sla
 
 from gncrepro.lq.poles_feasibility import PoleAssignmentNotFound
 from gncrepro.lq.poles_iterate import converged, gauss_newton, levenberg_marquardt
+from gncrepro.lq.poles_kernels import eig_right, lyapunov, schur_lhp
 
 __all__ = [
     "NewtonResult",
@@ -130,13 +131,22 @@ class Problem:
         E = t[:, None] - t[None, :]
         np.fill_diagonal(E, 1.0)
         self.log_sep = np.sum(np.log(E), axis=1)
+        # per-evaluation constants: the Hamiltonian's Q-free blocks, the selected scales and
+        # the rows taking the real / imaginary part
+        n = self.n
+        self._H = np.empty((2 * n, 2 * n))
+        self._H[:n, :n], self._H[:n, n:], self._H[n:, n:] = A, -self.G, -A.T
+        self._scale_sel = self.scale[self.sel]
+        self._re, self._im = ~self.isim, self.isim
+        self._any_re, self._any_im = bool(self._re.any()), bool(self._im.any())
 
     def riccati(self, Qs):
         """Stabilizing solution by the ordered Schur form of the Hamiltonian (None: failed)."""
         n = self.n
-        H = np.block([[self.A, -self.G], [-Qs, -self.A.T]])
+        H = self._H.copy()  # [[A, -G], [-Qs, -A^T]]
+        np.negative(Qs, out=H[n:, :n])
         try:
-            _, Z, sdim = sla.schur(H, sort="lhp", check_finite=False)
+            _, Z, sdim = schur_lhp(H)
             if sdim != n:
                 return None
             P = np.linalg.solve(Z[:n, :n].T, Z[n:, :n].T).T
@@ -150,19 +160,19 @@ class Problem:
         the iteration is near convergence."""
         Acl = self.A - self.G @ P
         res = self.A.T @ P + P @ self.A + Qs - P @ self.G @ P
-        dP = sla.solve_continuous_lyapunov(Acl.T, -0.5 * (res + res.T))
+        dP = lyapunov(Acl.T, -0.5 * (res + res.T))
         return P + 0.5 * (dP + dP.T)
 
     def _residual(self, P):
         Acl = self.A - self.G @ P
-        lam, W = sla.eig(Acl, check_finite=False)
+        lam, W = eig_right(Acl)
         D = self.t[:, None] - lam[None, :]
         D = np.where(D == 0, 1e-300, D)  # an exact hit: keeps log D and the products finite
         logD = np.log(D)
-        logw = np.sum(logD, axis=1) - self.log_sep
-        rk = np.exp(logw[self.sel]) / self.scale[self.sel]
+        logw = np.add.reduce(logD, axis=1) - self.log_sep  # np.sum(logD, axis=1)
+        rk = np.exp(logw[self.sel]) / self._scale_sel
         r = np.where(self.isim, rk.imag, rk.real)
-        if not np.all(np.isfinite(r)):
+        if not np.isfinite(r).all():
             raise FloatingPointError("residual not finite")
         return r, {"P": P, "Acl": Acl, "lam": lam, "W": W, "logD": logD, "logw": logw}
 
@@ -176,7 +186,7 @@ class Problem:
         L = self.N @ M
         Qs = L @ L.T
         P = self.riccati(Qs)
-        if P is None or not np.all(np.isfinite(P)):
+        if P is None or not np.isfinite(P).all():
             raise FloatingPointError("Riccati solve failed")
         r, state = self._residual(P)
         if np.abs(r).max() < 1e-6:  # near convergence: the refined Riccati solution
@@ -193,26 +203,31 @@ class Problem:
         logw, logD = state["logw"], state["logD"]
         Winv = np.linalg.inv(W)
         state["Winv"] = Winv
-        kappa = np.linalg.norm(W, axis=0) * np.linalg.norm(Winv, axis=1)
-        floor = 10 * _EPS * kappa.max() * np.linalg.norm(state["Acl"], 2) / self.scale[self.sel]
+        # kappa_i = ||w_i|| ||row i of W^-1||; ||A_cl||_2 the largest singular value (the
+        # operations of np.linalg.norm, without its dispatch)
+        kappa = np.sqrt(np.add.reduce((W.conj() * W).real, axis=0)) * np.sqrt(
+            np.add.reduce((Winv.conj() * Winv).real, axis=1)
+        )
+        norm2 = np.linalg.svd(state["Acl"], compute_uv=False).max()
+        floor = 10 * _EPS * kappa.max() * norm2 / self._scale_sel
         T = (Winv @ self.G @ Winv.T) / (lam[:, None] + lam[None, :])
         U = W @ T.T
         # c_ki = -W_k / (t_k - lambda_i), from the logs (finite when an eigenvalue hits t_k)
-        c = -np.exp(logw[self.sel, None] - logD[self.sel]) / self.scale[self.sel, None]
+        c = -np.exp(logw[self.sel, None] - logD[self.sel]) / self._scale_sel[:, None]
         # row k: U diag(c_k) (L^T W)^T + W diag(c_k) (L^T U)^T = X_k Y with one shared Y; only
         # the real (or imaginary) part of each row is needed: two real products, not four
         n = self.n
         X = np.concatenate([U[None] * c[:, None, :], W[None] * c[:, None, :]], axis=2)
         Y = np.concatenate([(L.T @ W).T, (L.T @ U).T], axis=0)  # (2n, n)
         Jr = np.empty((len(self.sel), n, L.shape[1]))
-        re, im = ~self.isim, self.isim
+        re, im = self._re, self._im
         Xr, Xi = X.real, X.imag
         k = L.shape[1]
-        if re.any():  # Re(X Y) = Xr Yr - Xi Yi
+        if self._any_re:  # Re(X Y) = Xr Yr - Xi Yi
             Jr[re] = (
                 Xr[re].reshape(-1, 2 * n) @ Y.real - Xi[re].reshape(-1, 2 * n) @ Y.imag
             ).reshape(-1, n, k)
-        if im.any():  # Im(X Y) = Xr Yi + Xi Yr
+        if self._any_im:  # Im(X Y) = Xr Yi + Xi Yr
             Jr[im] = (
                 Xr[im].reshape(-1, 2 * n) @ Y.imag + Xi[im].reshape(-1, 2 * n) @ Y.real
             ).reshape(-1, n, k)

@@ -36,11 +36,12 @@ Sign convention: ``u = -K x``, ``K = R^-1 B^T P``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
-import scipy.linalg as sla
-from scipy.optimize import minimize_scalar
 
 from gncrepro.lq.poles_feasibility import InfeasiblePolesError
+from gncrepro.lq.poles_kernels import eig_right, fminbound
 from gncrepro.lq.riccati import lqr
 
 __all__ = ["StepwiseFailure", "stepwise_weight", "single_input_spectral_factor"]
@@ -126,13 +127,14 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     c0 = np.linalg.det(M0) - delta
     P0 = _sym(p0)
 
+    adj = np.array([[M0[1, 1], -M0[0, 1]], [-M0[1, 0], M0[0, 0]]])
+
     def points(phi):
         """Conic points on the line at angle(s) phi: array (len(phi), 2, 2, 2) and validity."""
         phi = np.atleast_1d(phi)
         c, s_ = np.cos(phi)[:, None, None], np.sin(phi)[:, None, None]
         D = c * D1 + s_ * D2
         c2 = D[:, 0, 0] * D[:, 1, 1] - D[:, 0, 1] * D[:, 1, 0]
-        adj = np.array([[M0[1, 1], -M0[0, 1]], [-M0[1, 0], M0[0, 0]]])
         c1 = np.einsum("ij,kji->k", adj, D)
         disc = c1 * c1 - 4 * c2 * c0
         lin = np.abs(c2) <= 1e-14 * (np.abs(c1) + abs(c0) + 1e-300)
@@ -148,6 +150,45 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         Pt = P0[None, None] + r[:, :, None, None] * Dsym[:, None]
         return np.nan_to_num(Pt), ok & np.isfinite(r)
 
+    # The same operations for one angle and one branch in float arithmetic (the local
+    # searches evaluate it one angle at a time): ``points(phi)[0][0, k]`` or None where
+    # ``points(phi)[1][0, k]`` is False.
+    d1, d2 = D1.ravel().tolist(), D2.ravel().tolist()
+    e1, e2, p0 = E1.ravel().tolist(), E2.ravel().tolist(), P0.ravel().tolist()
+    c0f = float(c0)
+
+    def point(phi, k):
+        ph = np.array([phi], dtype=float)
+        c, s_ = float(np.cos(ph)[0]), float(np.sin(ph)[0])
+        D = [c * d1[i] + s_ * d2[i] for i in range(4)]
+        c2 = D[0] * D[3] - D[1] * D[2]
+        c1 = float(np.einsum("ij,kji->k", adj, np.array(D).reshape(1, 2, 2))[0])
+        disc = c1 * c1 - 4 * c2 * c0f
+        lin = abs(c2) <= 1e-14 * (abs(c1) + abs(c0f) + 1e-300)
+        if k == 0:
+            if not (disc >= 0 or lin):
+                return None
+            if lin:
+                if c1 == 0.0:
+                    return None
+                r = -c0f / c1
+            else:
+                if c2 == 0.0:
+                    return None
+                q = -0.5 * (c1 + math.copysign(math.sqrt(max(disc, 0.0)), c1))
+                r = q / c2
+        else:
+            if not (disc >= 0 and not lin):
+                return None
+            q = -0.5 * (c1 + math.copysign(math.sqrt(max(disc, 0.0)), c1))
+            if q == 0.0:
+                return None
+            r = c0f / q
+        if not math.isfinite(r):
+            return None
+        Pt = np.array([p0[i] + r * (c * e1[i] + s_ * e2[i]) for i in range(4)]).reshape(2, 2)
+        return Pt if np.isfinite(Pt).all() else np.nan_to_num(Pt)
+
     def evaluate(Pt):
         Qt = Pt @ Gt @ Pt - Lam.T @ Pt - Pt @ Lam
         Qt = 0.5 * (Qt + np.swapaxes(Qt, -1, -2))
@@ -155,6 +196,15 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         qn = qmin / np.maximum(np.linalg.norm(Qt, axis=(-2, -1)), 1e-300)
         cost = np.linalg.norm(BtW @ Pt, axis=(-2, -1))
         return Qt, qn, cost
+
+    def evaluate_one(Pt):
+        """``evaluate`` for one 2x2 ``Pt`` (the same operations, without the batch dispatch)."""
+        Qt = Pt @ Gt @ Pt - Lam.T @ Pt - Pt @ Lam
+        Qt = 0.5 * (Qt + Qt.T)
+        qmin = np.linalg.eigvalsh(Qt)[0]
+        qn = qmin / max(np.sqrt(np.add.reduce(Qt * Qt, axis=(-2, -1))), 1e-300)
+        BP = BtW @ Pt
+        return Qt, qn, np.sqrt(np.add.reduce(BP * BP, axis=(-2, -1)))
 
     feas_tol = 1e-12
     phis = np.linspace(0.0, np.pi, n_angles, endpoint=False)
@@ -164,10 +214,10 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     step = np.pi / n_angles
 
     def branch_value(phi, k, which):
-        P, o = points(phi)
-        if not o[0, k]:
+        P = point(phi, k)
+        if P is None:
             return _BIG
-        _, q, c = evaluate(P[0, k])
+        _, q, c = evaluate_one(P)
         if which == "qn":
             return -q
         return c if q >= -feas_tol else _BIG
@@ -178,28 +228,20 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         phi0 = phis[j]
     else:
         j, k = np.unravel_index(np.argmax(qn), qn.shape)
-        res = minimize_scalar(
-            branch_value,
-            bounds=(phis[j] - step, phis[j] + step),
-            args=(k, "qn"),
-            method="bounded",
-            options={"xatol": 1e-13},
+        x, fun = fminbound(
+            lambda phi: branch_value(phi, k, "qn"), phis[j] - step, phis[j] + step, xatol=1e-13
         )
-        if res.fun >= _BIG or -res.fun < -feas_tol:
+        if fun >= _BIG or -fun < -feas_tol:
             raise StepwiseFailure(
                 f"the step-wise method finds no nonnegative weight moving the pair "
                 f"{np.linalg.eigvals(Lam)} to {mu} (best min eig(Q~)/||Q~|| = "
-                f"{-res.fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
+                f"{-fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
             )
-        phi0 = res.x
-    res = minimize_scalar(
-        branch_value,
-        bounds=(phi0 - step, phi0 + step),
-        args=(k, "cost"),
-        method="bounded",
-        options={"xatol": 1e-12},
+        phi0 = x
+    x, fun = fminbound(
+        lambda phi: branch_value(phi, k, "cost"), phi0 - step, phi0 + step, xatol=1e-12
     )
-    phi_best = res.x if res.fun < _BIG and res.fun <= branch_value(phi0, k, "cost") else phi0
+    phi_best = x if fun < _BIG and fun <= branch_value(phi0, k, "cost") else phi0
     P, _ = points(phi_best)
     Pt = P[0, k]
     Qt, _, _ = evaluate(Pt)
@@ -244,7 +286,7 @@ def _plan(ev, targets, tol):
 
 def _left_basis(Ak, eigs, tol):
     """Orthonormal real basis W of the left invariant subspace of ``eigs`` and Lam = W^T Ak W."""
-    ev, U = sla.eig(Ak.T)
+    ev, U = eig_right(np.asarray_chkfinite(Ak.T))
     cols = []
     used = set()
     for e in eigs:

@@ -8,7 +8,6 @@ Numerics on top of :mod:`gncrepro.lq.poles` and :mod:`gncrepro.lq.margins`; figu
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import place_poles
 
 from gncrepro.lq.margins import frequency_grid, return_difference_minimum, state_feedback_margins
 from gncrepro.lq.poles import (
@@ -98,6 +97,17 @@ def _lqr_margins_met(summary) -> bool:
     )
 
 
+def _place_gain(A, B, targets):
+    """Gain of ``scipy.signal.place_poles`` (``u = -K x``), the plain placement compared with.
+
+    Imported on first use: importing ``scipy.signal`` costs about a second (it pulls in
+    ``scipy.stats``), and the sweep, which imports this module, never calls it.
+    """
+    from scipy.signal import place_poles
+
+    return place_poles(A, B, targets).gain_matrix
+
+
 def run_example(A, B, targets, *, name: str) -> dict:
     """Assign ``targets`` with Q >= 0, compare with ``scipy.signal.place_poles``.
 
@@ -115,7 +125,7 @@ def run_example(A, B, targets, *, name: str) -> dict:
     B = np.asarray(B, dtype=float)
     targets = np.asarray(targets, dtype=complex)
     Q, K, info = lqr_pole_assignment(A, B, targets)
-    Kp = place_poles(A, B, targets).gain_matrix
+    Kp = _place_gain(A, B, targets)
     omega = frequency_grid(np.linalg.eigvals(A), targets)
     lq = _feedback_summary(A, B, K, omega)
     pl = _feedback_summary(A, B, Kp, omega)
@@ -182,7 +192,7 @@ def damping_reach(model, levels, families=REACH_FAMILIES, trace_level=None) -> d
                 row.update(reason=str(exc), error=type(exc).__name__)
                 rows.append(row)
                 continue
-            Kp = place_poles(A, B, tg).gain_matrix
+            Kp = _place_gain(A, B, tg)
             row.update(
                 assigned=True,
                 method=info.method,
