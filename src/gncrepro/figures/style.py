@@ -20,6 +20,7 @@ Two steps keep the files small without changing what a reader sees:
 
 from __future__ import annotations
 
+import contextlib
 import io
 import re
 from pathlib import Path
@@ -150,12 +151,81 @@ def _lean_log_ticks(fig) -> None:
                 axis.set_minor_formatter(_plain_formatter(axis.get_minor_formatter()))
 
 
+def _tick_state(axis):
+    """What an axis' ticks are computed from: its view and data limits, the number of
+    labels that fit along it (``get_tick_space``, the one way the axes' size enters the
+    locators), and its locators and formatters.  Tick positions are data coordinates, so the
+    axes' place in the figure does not enter (it does enter the labels' extents)."""
+    return (
+        tuple(axis.get_view_interval()),
+        tuple(axis.get_data_interval()),
+        axis.get_minpos(),
+        axis.get_tick_space(),
+        id(axis.major.locator),
+        id(axis.major.formatter),
+        id(axis.minor.locator),
+        id(axis.minor.formatter),
+    )
+
+
+@contextlib.contextmanager
+def _memoized_ticks():
+    """Compute each axis' ticks once per state while a figure is saved.
+
+    matplotlib recomputes an axis' ticks (locator, formatter, tick objects) every time it
+    needs them: for its tight bounding box in each constrained-layout pass, for the labels of
+    every sibling axis, for each spine's extent and for drawing; that is a dozen times per
+    axis and draw, most of the figures' drawing time.  Within one save nothing changes the
+    ticks except the inputs in :func:`_tick_state` (the layout moves the axes between its
+    passes), so the result is kept per state; a repeated request returns the same ticks and
+    puts the formatters in the state a recomputation would leave them in (shared axes share
+    their formatters).  The figure drawn is the same, byte for byte
+    (``tests/test_figures.py``).
+    """
+    from matplotlib.axis import Axis
+
+    compute = getattr(Axis, "_update_ticks", None)
+    extents = getattr(Axis, "_get_ticklabel_bboxes", None)
+    if compute is None or extents is None:  # another matplotlib: draw as it does
+        yield
+        return
+    memo, boxes = {}, {}
+
+    def update_ticks(axis):
+        key = (id(axis), _tick_state(axis))
+        hit = memo.get(key)
+        formatters = (axis.major.formatter, axis.minor.formatter)
+        if hit is None:
+            ticks = compute(axis)
+            memo[key] = hit = (ticks, [dict(f.__dict__) for f in formatters])
+        else:
+            for f, state in zip(formatters, hit[1], strict=True):
+                f.__dict__.update(state)
+        return list(hit[0])
+
+    def ticklabel_bboxes(axis, ticks, renderer):
+        # the labels' extents follow from the same state (positions, texts, the axes' place)
+        key = (id(axis), _tick_state(axis), axis.axes.bbox.bounds, id(renderer))
+        key += tuple(map(id, ticks))
+        hit = boxes.get(key)
+        if hit is None:
+            hit = boxes[key] = extents(axis, ticks, renderer)
+        return list(hit[0]), list(hit[1])
+
+    Axis._update_ticks, Axis._get_ticklabel_bboxes = update_ticks, ticklabel_bboxes
+    try:
+        yield
+    finally:
+        Axis._update_ticks, Axis._get_ticklabel_bboxes = compute, extents
+
+
 def save_svg(fig, path: str | Path) -> None:
     """Save ``fig`` as a compact, byte-stable SVG and close it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     _lean_log_ticks(fig)
     buf = io.StringIO()
-    fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+    with _memoized_ticks():
+        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
     plt.close(fig)
     path.write_text(compact_svg(buf.getvalue()))
