@@ -23,7 +23,8 @@ The d x d inverse problems:
   ``det(Lam - G~ P~) = mu1 mu2`` (a conic in the three entries of ``P~``); among its points
   with ``Q~ >= 0`` the one with the smallest gain increment ``||R^-1 B^T W P~||_F`` is chosen
   (a search over the conic followed by a local refinement); closed-form spectral factor when
-  one input acts on the pair.
+  one input acts on the pair.  A pair whose 2x2 return-difference condition fails (no
+  ``Q~ >= 0`` exists, whatever ``G~``) is refused before the search.
 
 The method is not complete: one block at a time cannot reach every pole set an LQR can have
 (a coupled weight can, for instance, lower a modal frequency slightly).  A failed step raises
@@ -47,10 +48,26 @@ from gncrepro.lq.riccati import lqr
 __all__ = ["StepwiseFailure", "stepwise_weight", "single_input_spectral_factor"]
 
 _BIG = 1e300  # objective value of an infeasible point in the local searches
+#: A pair step whose 2x2 return-difference condition (:func:`_spectral_condition`) fails by
+#: more than this (relative) is refused before the conic search, which cannot succeed there
+#: (the search accepts ``min eig(Q~) >= -1e-12 ||Q~||``: the margin keeps every request it
+#: could accept at the rounding level).
+_RD_SKIP = 1e-6
 
 
 class StepwiseFailure(ArithmeticError):
     """A step of the step-wise method found no nonnegative block weight (not a certificate)."""
+
+
+def _values(z) -> str:
+    """Eigenvalues for a message, ``[-0.1+2j, -0.1-2j]`` (6 significant digits; numpy's array
+    printing costs more than the step it reports on)."""
+    zs = [complex(v) for v in np.ravel(z)]
+    return "[" + ", ".join(f"{v.real:.6g}" if v.imag == 0 else f"{v:.6g}" for v in zs) + "]"
+
+
+def _move(Lam, mu) -> str:
+    return f"{_values(np.linalg.eigvals(Lam))} to {_values(mu)}"
 
 
 def _shift_real(lam: float, mu: float, g: float) -> tuple[np.ndarray, np.ndarray]:
@@ -68,6 +85,22 @@ def _sym(v):
     return np.array([[v[0], v[1]], [v[1], v[2]]])
 
 
+def _spectral_condition(Lam, mu):
+    """The 2x2 return-difference condition for moving ``eig(Lam)`` to ``mu``.
+
+    With ``Delta(s) = s^2 + a1 s + a0`` (of ``Lam``) and ``Delta_cl(s) = s^2 + c1 s + c0``,
+    ``|Delta_cl(jw)|^2 - |Delta(jw)|^2 = n0sq + n1sq w^2``, ``n0sq = c0^2 - a0^2``,
+    ``n1sq = c1^2 - 2 c0 - a1^2 + 2 a0``: both must be >= 0 for a weight ``Q~ >= 0`` to exist,
+    whatever ``G~`` (every LQR has ``|det(I + L(jw))| >= 1``); with one effective input they
+    also suffice.  Returns ``(n0sq, n1sq, scale)``, ``scale = max(1, |c0|, c1^2)``.
+    """
+    a1, a0 = -np.trace(Lam), np.linalg.det(Lam)
+    c1, c0 = -(mu[0] + mu[1]).real, (mu[0] * mu[1]).real
+    n0sq = c0 * c0 - a0 * a0
+    n1sq = c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0
+    return n0sq, n1sq, max(1.0, abs(c0), c1 * c1)
+
+
 def _shift_pair_rank1(Lam, g, mu):
     """2x2 inverse LQR with a rank-one ``G~ = g g^T`` (one effective input): spectral factor.
 
@@ -77,21 +110,17 @@ def _shift_pair_rank1(Lam, g, mu):
     ``n1^2 = c1^2 - 2 c0 - a1^2 + 2 a0 >= 0``; then ``Q~ = h h^T``, where ``h`` solves
     ``h^T g = n1``, ``h^T (Lam - tr(Lam) I) g = n0`` (``adj(sI - Lam) = sI + Lam - tr(Lam) I``).
     """
-    a1, a0 = -np.trace(Lam), np.linalg.det(Lam)
-    c1, c0 = -(mu[0] + mu[1]).real, (mu[0] * mu[1]).real
-    n0sq = c0 * c0 - a0 * a0
-    n1sq = c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0
-    scale = max(1.0, abs(c0), c1 * c1)
+    n0sq, n1sq, scale = _spectral_condition(Lam, mu)
     if n0sq < -1e-12 * scale or n1sq < -1e-12 * scale:
         raise StepwiseFailure(
-            f"no nonnegative weight moves {np.linalg.eigvals(Lam)} to {mu} with one effective "
-            f"input: the spectral condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
+            f"no nonnegative weight moves {_move(Lam, mu)} with one effective input: the "
+            f"spectral condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
             f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0"
         )
     n0, n1 = np.sqrt(max(n0sq, 0.0)), np.sqrt(max(n1sq, 0.0))
     Mh = np.vstack([g, (Lam - np.trace(Lam) * np.eye(2)) @ g])
     if abs(np.linalg.det(Mh)) <= 1e-12 * np.linalg.norm(Mh) ** 2:
-        raise StepwiseFailure(f"eigenvalues {np.linalg.eigvals(Lam)} are not controllable")
+        raise StepwiseFailure(f"eigenvalues {_values(np.linalg.eigvals(Lam))} are not controllable")
     h = np.linalg.solve(Mh, np.array([n1, n0]))
     Qt = np.outer(h, h)
     _, Pt, _ = lqr(Lam, g[:, None], Qt, 1.0)
@@ -117,7 +146,16 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
     if np.linalg.norm(a) <= 1e-14 * max(1.0, np.abs(Lam).max()):
         raise StepwiseFailure(
-            f"eigenvalues {np.linalg.eigvals(Lam)} are uncontrollable; they cannot move"
+            f"eigenvalues {_values(np.linalg.eigvals(Lam))} are uncontrollable; they cannot move"
+        )
+    n0sq, n1sq, rd_scale = _spectral_condition(Lam, mu)
+    if min(n0sq, n1sq) < -_RD_SKIP * rd_scale:
+        # no Q~ >= 0 moves this pair there (a certificate for this step): skip the search
+        raise StepwiseFailure(
+            f"no nonnegative weight moves the pair {_move(Lam, mu)}: the 2x2 return-difference "
+            f"condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
+            f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0; this step's failure is not a proof "
+            "that no Q >= 0 exists"
         )
     p0 = tau * a / (a @ a)
     _, _, vt = np.linalg.svd(a[None, :])
@@ -234,7 +272,7 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         if fun >= _BIG or -fun < -feas_tol:
             raise StepwiseFailure(
                 f"the step-wise method finds no nonnegative weight moving the pair "
-                f"{np.linalg.eigvals(Lam)} to {mu} (best min eig(Q~)/||Q~|| = "
+                f"{_move(Lam, mu)} (best min eig(Q~)/||Q~|| = "
                 f"{-fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
             )
         phi0 = x
