@@ -217,12 +217,16 @@ class Problem:
         # row k: U diag(c_k) (L^T W)^T + W diag(c_k) (L^T U)^T = X_k Y with one shared Y; only
         # the real (or imaginary) part of each row is needed: two real products, not four
         n = self.n
-        X = np.concatenate([U[None] * c[:, None, :], W[None] * c[:, None, :]], axis=2)
-        Y = np.concatenate([(L.T @ W).T, (L.T @ U).T], axis=0)  # (2n, n)
-        Jr = np.empty((len(self.sel), n, L.shape[1]))
+        rows, k = len(self.sel), L.shape[1]
+        X = np.empty((rows, n, 2 * n), dtype=np.result_type(U, W, c))  # [U c_k, W c_k]
+        np.multiply(U[None], c[:, None, :], out=X[:, :, :n])
+        np.multiply(W[None], c[:, None, :], out=X[:, :, n:])
+        LW, LU = L.T @ W, L.T @ U
+        Y = np.empty((2 * n, k), dtype=np.result_type(LW, LU))  # [(L^T W)^T; (L^T U)^T]
+        Y[:n], Y[n:] = LW.T, LU.T
+        Jr = np.empty((rows, n, k))
         re, im = self._re, self._im
         Xr, Xi = X.real, X.imag
-        k = L.shape[1]
         if self._any_re:  # Re(X Y) = Xr Yr - Xi Yi
             Jr[re] = (
                 Xr[re].reshape(-1, 2 * n) @ Y.real - Xi[re].reshape(-1, 2 * n) @ Y.imag
@@ -233,7 +237,7 @@ class Problem:
             ).reshape(-1, n, k)
         if self.constrained:
             Jr = self.N.T[None] @ Jr
-        return Jr.reshape(len(self.sel), -1), floor
+        return Jr.reshape(rows, -1), floor
 
 
 def scaled_problem(A, B, Rinv, targets, X=None):
