@@ -23,7 +23,8 @@ The d x d inverse problems:
   ``det(Lam - G~ P~) = mu1 mu2`` (a conic in the three entries of ``P~``); among its points
   with ``Q~ >= 0`` the one with the smallest gain increment ``||R^-1 B^T W P~||_F`` is chosen
   (a search over the conic followed by a local refinement); closed-form spectral factor when
-  one input acts on the pair.
+  one input acts on the pair.  A pair whose 2x2 return-difference condition fails (no
+  ``Q~ >= 0`` exists, whatever ``G~``) is refused before the search.
 
 The method is not complete: one block at a time cannot reach every pole set an LQR can have
 (a coupled weight can, for instance, lower a modal frequency slightly).  A failed step raises
@@ -36,20 +37,37 @@ Sign convention: ``u = -K x``, ``K = R^-1 B^T P``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
-import scipy.linalg as sla
-from scipy.optimize import minimize_scalar
 
 from gncrepro.lq.poles_feasibility import InfeasiblePolesError
+from gncrepro.lq.poles_kernels import eig_right, fminbound
 from gncrepro.lq.riccati import lqr
 
 __all__ = ["StepwiseFailure", "stepwise_weight", "single_input_spectral_factor"]
 
 _BIG = 1e300  # objective value of an infeasible point in the local searches
+#: A pair step whose 2x2 return-difference condition (:func:`_spectral_condition`) fails by
+#: more than this (relative) is refused before the conic search, which cannot succeed there
+#: (the search accepts ``min eig(Q~) >= -1e-12 ||Q~||``: the margin keeps every request it
+#: could accept at the rounding level).
+_RD_SKIP = 1e-6
 
 
 class StepwiseFailure(ArithmeticError):
     """A step of the step-wise method found no nonnegative block weight (not a certificate)."""
+
+
+def _values(z) -> str:
+    """Eigenvalues for a message, ``[-0.1+2j, -0.1-2j]`` (6 significant digits; numpy's array
+    printing costs more than the step it reports on)."""
+    zs = [complex(v) for v in np.ravel(z)]
+    return "[" + ", ".join(f"{v.real:.6g}" if v.imag == 0 else f"{v:.6g}" for v in zs) + "]"
+
+
+def _move(Lam, mu) -> str:
+    return f"{_values(np.linalg.eigvals(Lam))} to {_values(mu)}"
 
 
 def _shift_real(lam: float, mu: float, g: float) -> tuple[np.ndarray, np.ndarray]:
@@ -67,6 +85,22 @@ def _sym(v):
     return np.array([[v[0], v[1]], [v[1], v[2]]])
 
 
+def _spectral_condition(Lam, mu):
+    """The 2x2 return-difference condition for moving ``eig(Lam)`` to ``mu``.
+
+    With ``Delta(s) = s^2 + a1 s + a0`` (of ``Lam``) and ``Delta_cl(s) = s^2 + c1 s + c0``,
+    ``|Delta_cl(jw)|^2 - |Delta(jw)|^2 = n0sq + n1sq w^2``, ``n0sq = c0^2 - a0^2``,
+    ``n1sq = c1^2 - 2 c0 - a1^2 + 2 a0``: both must be >= 0 for a weight ``Q~ >= 0`` to exist,
+    whatever ``G~`` (every LQR has ``|det(I + L(jw))| >= 1``); with one effective input they
+    also suffice.  Returns ``(n0sq, n1sq, scale)``, ``scale = max(1, |c0|, c1^2)``.
+    """
+    a1, a0 = -np.trace(Lam), np.linalg.det(Lam)
+    c1, c0 = -(mu[0] + mu[1]).real, (mu[0] * mu[1]).real
+    n0sq = c0 * c0 - a0 * a0
+    n1sq = c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0
+    return n0sq, n1sq, max(1.0, abs(c0), c1 * c1)
+
+
 def _shift_pair_rank1(Lam, g, mu):
     """2x2 inverse LQR with a rank-one ``G~ = g g^T`` (one effective input): spectral factor.
 
@@ -76,21 +110,17 @@ def _shift_pair_rank1(Lam, g, mu):
     ``n1^2 = c1^2 - 2 c0 - a1^2 + 2 a0 >= 0``; then ``Q~ = h h^T``, where ``h`` solves
     ``h^T g = n1``, ``h^T (Lam - tr(Lam) I) g = n0`` (``adj(sI - Lam) = sI + Lam - tr(Lam) I``).
     """
-    a1, a0 = -np.trace(Lam), np.linalg.det(Lam)
-    c1, c0 = -(mu[0] + mu[1]).real, (mu[0] * mu[1]).real
-    n0sq = c0 * c0 - a0 * a0
-    n1sq = c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0
-    scale = max(1.0, abs(c0), c1 * c1)
+    n0sq, n1sq, scale = _spectral_condition(Lam, mu)
     if n0sq < -1e-12 * scale or n1sq < -1e-12 * scale:
         raise StepwiseFailure(
-            f"no nonnegative weight moves {np.linalg.eigvals(Lam)} to {mu} with one effective "
-            f"input: the spectral condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
+            f"no nonnegative weight moves {_move(Lam, mu)} with one effective input: the "
+            f"spectral condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
             f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0"
         )
     n0, n1 = np.sqrt(max(n0sq, 0.0)), np.sqrt(max(n1sq, 0.0))
     Mh = np.vstack([g, (Lam - np.trace(Lam) * np.eye(2)) @ g])
     if abs(np.linalg.det(Mh)) <= 1e-12 * np.linalg.norm(Mh) ** 2:
-        raise StepwiseFailure(f"eigenvalues {np.linalg.eigvals(Lam)} are not controllable")
+        raise StepwiseFailure(f"eigenvalues {_values(np.linalg.eigvals(Lam))} are not controllable")
     h = np.linalg.solve(Mh, np.array([n1, n0]))
     Qt = np.outer(h, h)
     _, Pt, _ = lqr(Lam, g[:, None], Qt, 1.0)
@@ -116,7 +146,16 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
     if np.linalg.norm(a) <= 1e-14 * max(1.0, np.abs(Lam).max()):
         raise StepwiseFailure(
-            f"eigenvalues {np.linalg.eigvals(Lam)} are uncontrollable; they cannot move"
+            f"eigenvalues {_values(np.linalg.eigvals(Lam))} are uncontrollable; they cannot move"
+        )
+    n0sq, n1sq, rd_scale = _spectral_condition(Lam, mu)
+    if min(n0sq, n1sq) < -_RD_SKIP * rd_scale:
+        # no Q~ >= 0 moves this pair there (a certificate for this step): skip the search
+        raise StepwiseFailure(
+            f"no nonnegative weight moves the pair {_move(Lam, mu)}: the 2x2 return-difference "
+            f"condition needs c0^2 - a0^2 = {n0sq:.4g} >= 0 and "
+            f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0; this step's failure is not a proof "
+            "that no Q >= 0 exists"
         )
     p0 = tau * a / (a @ a)
     _, _, vt = np.linalg.svd(a[None, :])
@@ -126,13 +165,14 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     c0 = np.linalg.det(M0) - delta
     P0 = _sym(p0)
 
+    adj = np.array([[M0[1, 1], -M0[0, 1]], [-M0[1, 0], M0[0, 0]]])
+
     def points(phi):
         """Conic points on the line at angle(s) phi: array (len(phi), 2, 2, 2) and validity."""
         phi = np.atleast_1d(phi)
         c, s_ = np.cos(phi)[:, None, None], np.sin(phi)[:, None, None]
         D = c * D1 + s_ * D2
         c2 = D[:, 0, 0] * D[:, 1, 1] - D[:, 0, 1] * D[:, 1, 0]
-        adj = np.array([[M0[1, 1], -M0[0, 1]], [-M0[1, 0], M0[0, 0]]])
         c1 = np.einsum("ij,kji->k", adj, D)
         disc = c1 * c1 - 4 * c2 * c0
         lin = np.abs(c2) <= 1e-14 * (np.abs(c1) + abs(c0) + 1e-300)
@@ -148,6 +188,45 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         Pt = P0[None, None] + r[:, :, None, None] * Dsym[:, None]
         return np.nan_to_num(Pt), ok & np.isfinite(r)
 
+    # The same operations for one angle and one branch in float arithmetic (the local
+    # searches evaluate it one angle at a time): ``points(phi)[0][0, k]`` or None where
+    # ``points(phi)[1][0, k]`` is False.
+    d1, d2 = D1.ravel().tolist(), D2.ravel().tolist()
+    e1, e2, p0 = E1.ravel().tolist(), E2.ravel().tolist(), P0.ravel().tolist()
+    c0f = float(c0)
+
+    def point(phi, k):
+        ph = np.array([phi], dtype=float)
+        c, s_ = float(np.cos(ph)[0]), float(np.sin(ph)[0])
+        D = [c * d1[i] + s_ * d2[i] for i in range(4)]
+        c2 = D[0] * D[3] - D[1] * D[2]
+        c1 = float(np.einsum("ij,kji->k", adj, np.array(D).reshape(1, 2, 2))[0])
+        disc = c1 * c1 - 4 * c2 * c0f
+        lin = abs(c2) <= 1e-14 * (abs(c1) + abs(c0f) + 1e-300)
+        if k == 0:
+            if not (disc >= 0 or lin):
+                return None
+            if lin:
+                if c1 == 0.0:
+                    return None
+                r = -c0f / c1
+            else:
+                if c2 == 0.0:
+                    return None
+                q = -0.5 * (c1 + math.copysign(math.sqrt(max(disc, 0.0)), c1))
+                r = q / c2
+        else:
+            if not (disc >= 0 and not lin):
+                return None
+            q = -0.5 * (c1 + math.copysign(math.sqrt(max(disc, 0.0)), c1))
+            if q == 0.0:
+                return None
+            r = c0f / q
+        if not math.isfinite(r):
+            return None
+        Pt = np.array([p0[i] + r * (c * e1[i] + s_ * e2[i]) for i in range(4)]).reshape(2, 2)
+        return Pt if np.isfinite(Pt).all() else np.nan_to_num(Pt)
+
     def evaluate(Pt):
         Qt = Pt @ Gt @ Pt - Lam.T @ Pt - Pt @ Lam
         Qt = 0.5 * (Qt + np.swapaxes(Qt, -1, -2))
@@ -155,6 +234,15 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         qn = qmin / np.maximum(np.linalg.norm(Qt, axis=(-2, -1)), 1e-300)
         cost = np.linalg.norm(BtW @ Pt, axis=(-2, -1))
         return Qt, qn, cost
+
+    def evaluate_one(Pt):
+        """``evaluate`` for one 2x2 ``Pt`` (the same operations, without the batch dispatch)."""
+        Qt = Pt @ Gt @ Pt - Lam.T @ Pt - Pt @ Lam
+        Qt = 0.5 * (Qt + Qt.T)
+        qmin = np.linalg.eigvalsh(Qt)[0]
+        qn = qmin / max(np.sqrt(np.add.reduce(Qt * Qt, axis=(-2, -1))), 1e-300)
+        BP = BtW @ Pt
+        return Qt, qn, np.sqrt(np.add.reduce(BP * BP, axis=(-2, -1)))
 
     feas_tol = 1e-12
     phis = np.linspace(0.0, np.pi, n_angles, endpoint=False)
@@ -164,10 +252,10 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     step = np.pi / n_angles
 
     def branch_value(phi, k, which):
-        P, o = points(phi)
-        if not o[0, k]:
+        P = point(phi, k)
+        if P is None:
             return _BIG
-        _, q, c = evaluate(P[0, k])
+        _, q, c = evaluate_one(P)
         if which == "qn":
             return -q
         return c if q >= -feas_tol else _BIG
@@ -178,28 +266,20 @@ def _shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         phi0 = phis[j]
     else:
         j, k = np.unravel_index(np.argmax(qn), qn.shape)
-        res = minimize_scalar(
-            branch_value,
-            bounds=(phis[j] - step, phis[j] + step),
-            args=(k, "qn"),
-            method="bounded",
-            options={"xatol": 1e-13},
+        x, fun = fminbound(
+            lambda phi: branch_value(phi, k, "qn"), phis[j] - step, phis[j] + step, xatol=1e-13
         )
-        if res.fun >= _BIG or -res.fun < -feas_tol:
+        if fun >= _BIG or -fun < -feas_tol:
             raise StepwiseFailure(
                 f"the step-wise method finds no nonnegative weight moving the pair "
-                f"{np.linalg.eigvals(Lam)} to {mu} (best min eig(Q~)/||Q~|| = "
-                f"{-res.fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
+                f"{_move(Lam, mu)} (best min eig(Q~)/||Q~|| = "
+                f"{-fun:.3g} < 0); this step's failure is not a proof that no Q >= 0 exists"
             )
-        phi0 = res.x
-    res = minimize_scalar(
-        branch_value,
-        bounds=(phi0 - step, phi0 + step),
-        args=(k, "cost"),
-        method="bounded",
-        options={"xatol": 1e-12},
+        phi0 = x
+    x, fun = fminbound(
+        lambda phi: branch_value(phi, k, "cost"), phi0 - step, phi0 + step, xatol=1e-12
     )
-    phi_best = res.x if res.fun < _BIG and res.fun <= branch_value(phi0, k, "cost") else phi0
+    phi_best = x if fun < _BIG and fun <= branch_value(phi0, k, "cost") else phi0
     P, _ = points(phi_best)
     Pt = P[0, k]
     Qt, _, _ = evaluate(Pt)
@@ -244,7 +324,7 @@ def _plan(ev, targets, tol):
 
 def _left_basis(Ak, eigs, tol):
     """Orthonormal real basis W of the left invariant subspace of ``eigs`` and Lam = W^T Ak W."""
-    ev, U = sla.eig(Ak.T)
+    ev, U = eig_right(np.asarray_chkfinite(Ak.T))
     cols = []
     used = set()
     for e in eigs:
