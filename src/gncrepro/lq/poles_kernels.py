@@ -93,19 +93,9 @@ def eig_right(a):
         return w, vr
     # complex eigenvectors from the real pairs (columns i, i+1: re, im), as scipy forms them
     v = np.array(vr, dtype=w.dtype.char)
-    im = wi.tolist()
-    idx = [i for i in range(len(im)) if im[i] > 0 or (i + 1 < len(im) and im[i + 1] < 0)]
-    if (
-        len(idx) > 1
-        and idx[-1] + 1 < len(im)
-        and all(b - a > 1 for a, b in zip(idx[:-1], idx[1:], strict=True))
-    ):
-        ix = np.array(idx)  # disjoint pairs: all columns at once
-        v.imag[:, ix] = vr[:, ix + 1]
-        v[:, ix + 1] = np.conj(v[:, ix])
-        return w, v
-    for i in idx:
-        v.imag[:, i] = vr[:, i + 1]
+    vi, im = v.imag, wi.tolist()
+    for i in [i for i in range(len(im)) if im[i] > 0 or (i + 1 < len(im) and im[i + 1] < 0)]:
+        vi[:, i] = vr[:, i + 1]
         np.conj(v[:, i], v[:, i + 1])
     return w, v
 
