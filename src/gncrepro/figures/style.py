@@ -5,7 +5,9 @@ gives the same bytes.  Text stays text (``svg.fonttype: none``), set in DejaVu S
 whichever the browser has; log-axis tick labels are plain text with superscript digits rather
 than mathtext (:func:`plain_log_label`).  Margins come from each figure's constrained layout
 alone (no second, "tight" bounding-box pass at save time): together with the plain labels this
-halved the figure jobs' time (39 s -> 19 s for all areas, one core).
+halved the figure jobs' time (39 s -> 19 s for all areas, one core).  While a figure is saved,
+each axis' ticks and tick-label extents are computed once per layout state instead of a dozen
+times (:func:`_memoized_ticks`; the same SVG bytes), about a quarter of the jobs' time.
 
 Two steps keep the files small without changing what a reader sees:
 
