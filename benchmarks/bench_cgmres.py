@@ -31,6 +31,11 @@ its removal (benchmarks/results/cgmres_specialised_before.json: first by the ear
 wall time on a quiet machine, then by this script's method, interleaved with the library's).
 ``compile`` times a new problem (the tether, both bound treatments) in fresh processes: cold
 (an empty cache directory) and cached (the same directory again).
+
+``numba_before`` is the same library with its kernel compiled by numba instead of C (commit
+8501043, the last one with it), measured by this script at that commit on the same machine in
+the same session (benchmarks/results/cgmres_numba_before.json): its per-update times and its
+compile times, beside this run's.
 """
 
 import argparse
@@ -245,6 +250,9 @@ def main():
     x0 = np.array([cfg["deployment"]["start"], 0.0, 0.0, 0.0])
     n = int(round((args.orbits or cfg["orbits"]) * tm.ORBIT / cfg["dt"]))
     before = json.loads((ROOT / "benchmarks/results/cgmres_specialised_before.json").read_text())
+    nb_file = ROOT / "benchmarks/results/cgmres_numba_before.json"
+    nb_before = json.loads(nb_file.read_text()) if nb_file.is_file() else None
+    nb_rows = {r["N"]: r["numba"] for r in nb_before["rows"]} if nb_before else {}
     # the same clock and method as here (see that file)
     old = {r["N"]: r for r in before["same_method_as_cgmres_json"]["rows"]}
     compile_times = bench_compile()
@@ -255,6 +263,15 @@ def main():
         for backend in ("compiled", "numpy"):
             row[backend] = bench_cgmres(ocp, cfg, N, x0, n, backend, args.repeats)
             print(N, backend, row[backend], flush=True)
+        if N in nb_rows:
+            keys = ("per_update_in_loop_s", "per_update_call_s")
+            row["numba_before"] = {k: nb_rows[N][k] for k in keys}
+            row["in_loop_ratio_to_numba"] = (
+                row["compiled"]["per_update_in_loop_s"] / nb_rows[N]["per_update_in_loop_s"]
+            )
+            row["call_ratio_to_numba"] = (
+                row["compiled"]["per_update_call_s"] / nb_rows[N]["per_update_call_s"]
+            )
         if N in old:
             row["specialised_before"] = {k: old[N][k] for k in
                                          ("per_update_in_loop_s", "per_update_call_s")}  # fmt: skip
@@ -290,6 +307,7 @@ def main():
         "case": {"deployment": cfg["deployment"], "orbits": n * cfg["dt"] / tm.ORBIT,
                  "dt": cfg["dt"], "start": "grow (as the specialised kernel was measured)"},
         "compile": compile_times,
+        "compile_numba_before": nb_before["compile"] if nb_before else None,
         "rows": rows,
         "kmax_sweep_N20": sweep,
     }  # fmt: skip

@@ -36,6 +36,9 @@ with job_log(sm.log[0], f"plot {sm.params.area}"):
         draw = import_module(module)
         for part in path.split("."):  # "FIGURES.bode": an entry of the module's FIGURES
             draw = draw[part] if isinstance(draw, dict) else getattr(draw, part)
-        data = [cache.setdefault(a, load(a)) for a in args]
+        for a in args:  # each input loaded once for all the area's figures
+            if a not in cache:
+                cache[a] = load(a)
+        data = [cache[a] for a in args]
         save_svg(draw(*data), sm.output[fid])
         print(f"drew {fid}")
