@@ -95,13 +95,16 @@ def _open_loop_readings(models, rhos, zeta_grid, zeta_light, err):
     a_best, b_best = [], []
     for m in models:
         w, b, cq, cd = single_mode_params(m)
-        e11 = np.zeros((rhos.size, zeta_grid.size))
-        e14 = np.zeros((rhos.size, zeta_grid.size))
-        for j, z in enumerate(zeta_grid):
-            K = single_mode.lqr_gain(w, z, b, cq, cd, rhos)
-            k11, k14, _ = asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos)
-            e11[:, j] = _reading_error(err, k11, K)
-            e14[:, j] = _reading_error(err, k14, K) if z > 0 else np.inf
+        # the exact gains on the whole (damping, rho) grid at once, (nz, nr, 2): elementwise,
+        # the same numbers as damping by damping; the errors likewise (norms over the last
+        # axis only)
+        K = single_mode.lqr_gain(w, zeta_grid[:, None], b, cq, cd, rhos)
+        asymptotes = [asy.single_mode_asymptotic_gains(w, z, b, cq, cd, rhos) for z in zeta_grid]
+        k11 = np.stack([a[0] for a in asymptotes])
+        k14 = np.stack([a[1] for a in asymptotes])
+        e11 = _reading_error(err, k11, K).T  # (nr, nz)
+        e14 = _reading_error(err, k14, K).T
+        e14[:, ~(zeta_grid > 0)] = np.inf
         # A: the widest damping range [0, hi] with Eq. 11 accurate, over rho
         his = [range_below(zeta_grid, e11[r]) for r in range(rhos.size)]
         a_best.append(

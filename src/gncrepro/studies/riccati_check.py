@@ -74,17 +74,21 @@ def riccati_check(
     for i, z in enumerate(zetas):
         m = model.with_damping(z)
         solves = _row_solves(m, Q, weights, residual_tol)
+        # the gains' closed forms for the row at once (elementwise: the same numbers as point
+        # by point)
+        K_cf = single_mode.lqr_gain(w, z, b, cq, cd, weights)
+        L_cf = single_mode.kalman_gain(w, z, bw, yq, yd, weights)
         for j, wt in enumerate(weights):
             K, P, info, L, kinfo = solves(j)
-            gain_err[i, j] = _rel(K, single_mode.lqr_gain(w, z, b, cq, cd, wt))
+            gain_err[i, j] = _rel(K, K_cf[j])
             ric_err[i, j] = _rel(P, single_mode.lqr_riccati(w, z, b, cq, cd, wt))
-            kal_err[i, j] = _rel(L, single_mode.kalman_gain(w, z, bw, yq, yd, wt))
+            kal_err[i, j] = _rel(L, L_cf[j])
             residual[i, j] = max(info.residual, kinfo.residual)
             if compare_python_control:
                 # method="scipy": what control.lqr does without slycot (the pipeline's
                 # environment), and the same whether or not slycot is installed.
                 Kc, _, _ = control.lqr(m.A, m.Bu, Q, np.array([[wt]]), method="scipy")
-                pc_err[i, j] = _rel(np.asarray(Kc), single_mode.lqr_gain(w, z, b, cq, cd, wt))
+                pc_err[i, j] = _rel(np.asarray(Kc), K_cf[j])
     summary = {
         "max_gain_error": float(gain_err.max()),
         "max_riccati_error": float(ric_err.max()),
