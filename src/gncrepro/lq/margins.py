@@ -32,7 +32,6 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.optimize import brentq, minimize_scalar
 
 from gncrepro.validation import real_matrix, square_matrix
 
@@ -184,6 +183,8 @@ def _refine_roots(f, candidates, grid):
         if a == b:
             r = a
         else:
+            from scipy.optimize import brentq  # 0.25 s to import: only when a root is bracketed
+
             r = brentq(lambda x: f(np.array([x]))[0], a, b, xtol=1e-14, rtol=1e-13)
         if all(abs(r - q) > 1e-9 * max(1.0, abs(q)) for q in roots):
             roots.append(float(r))
@@ -357,6 +358,8 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
         lo, hi = omega[j - 1], omega[j + 1]
         if lo <= 0:
             lo = min(omega[j], hi) * 1e-3
+        from scipy.optimize import minimize_scalar
+
         res = minimize_scalar(
             lambda u: _sigma_min(A, B, K, np.exp(u))[0],
             bounds=(np.log(lo), np.log(hi)),
