@@ -104,7 +104,7 @@ def test_dry_run_lists_every_rule(project):
                  "tether"):  # fmt: skip
         assert jobs[f"plot_{area}"] == 1, area
     assert jobs["selection_study"] == 1
-    assert jobs["rhc_compile"] == 2 and jobs["rhc_lq_check"] == 1
+    assert jobs["rhc_compile"] == 1 and jobs["rhc_lq_check"] == 1
     assert jobs["root_locus"] == 1 and jobs["riccati_check"] == 1  # one job over the plants
     assert jobs["scale_study"] == 2
     assert jobs["pole_examples"] == 1 and jobs["pole_reach"] == 1 and jobs["pole_sweep"] == 1
@@ -376,7 +376,7 @@ def test_kernel_template_edit_reruns_every_compiled_job(project):
     finally:
         mod.write_text(good)
     assert jobs == {
-        "rhc_compile": 2,
+        "rhc_compile": 1,
         "rhc_lq_check": 1,
         "tether_run": 2,
         "tether_feedback": 1,

@@ -8,11 +8,13 @@ rule check:
         code=code("check_claims.py"),
     output:
         "results/checks.json",
+    params:
+        **job(),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/check.log",
     benchmark:
         "results/benchmarks/check.tsv"
-    script:
-        "../scripts/check_claims.py"
+    shell:
+        run_script("check_claims.py")

@@ -1,4 +1,7 @@
 # Helpers shared by the rules.
+import json
+import shlex
+
 from gncrepro.claims import claim_inputs, load_claims
 from gncrepro.config import config_hash
 from gncrepro.depgraph import module_deps, script_deps
@@ -19,9 +22,47 @@ CONFIG_HASH = config_hash(config)
 
 
 def code(script):
-    """The script and every gncrepro module it imports: a change to any reruns the job."""
+    """The script, the runner and every gncrepro module the script imports: a change to any
+    reruns the job."""
     path = f"workflow/scripts/{script}"
-    return [path, *script_deps(path)]
+    return [path, RUNNER, *script_deps(path)]
+
+
+# Jobs run their script through workflow/run_script.py (a shell command) rather than
+# Snakemake's script: directive, whose preamble imports Snakemake in every job and costs about
+# 0.2 s of CPU per job (a third of a cold build's 46 jobs' start-up).  The script sees the same
+# `snakemake` object (input, output, log, params, wildcards); job() carries them as JSON.
+RUNNER = "workflow/run_script.py"
+
+
+def _files(named):
+    return {"files": [str(f) for f in named], "names": {n: ix for n, ix in named._get_names()}}
+
+
+def job(**params):
+    """The rule's params as the two params run_script() hands to the script: ``values``, a
+    function of the wildcards alone giving the params as JSON (a callable value is called with
+    the wildcards), so that Snakemake's params trigger reruns the job when one changes; and
+    ``files``, the inputs and outputs with their names (derived from them, which Snakemake
+    leaves out of the params trigger: its other triggers follow the files)."""
+
+    def values(wildcards):
+        return json.dumps(
+            {"params": {k: (v(wildcards) if callable(v) else v) for k, v in params.items()},
+             "wildcards": dict(wildcards.items())},
+            sort_keys=True,
+        )  # fmt: skip
+
+    def files(wildcards, input, output):
+        return json.dumps({"input": _files(input), "output": _files(output)}, sort_keys=True)
+
+    return {"values": values, "files": files}
+
+
+def run_script(script):
+    """The shell command of a job that runs ``workflow/scripts/<script>`` (see RUNNER)."""
+    return (f"{shlex.quote(sys.executable)} {RUNNER} workflow/scripts/{script} {{log:q}} "
+            "{params.values:q} {params.files:q}")  # fmt: skip
 
 
 # Campbell & Crawley Sections III and IV: the study registry (gncrepro.studies.registry).

@@ -25,14 +25,16 @@ for _area, _job in FIGURE_JOBS.items():
         output:
             **{fid: FIGURES[fid] for fid in _job["figures"]},
         params:
-            area=_area,
-            figures={k: list(v) for k, v in _job["figures"].items()},
-            kinds={k: kind for k, (kind, _) in _job["inputs"].items()},
+            **job(
+                area=_area,
+                figures={k: list(v) for k, v in _job["figures"].items()},
+                kinds={k: kind for k, (kind, _) in _job["inputs"].items()},
+            ),
         conda:
             "../envs/gncrepro.yaml"
         log:
             f"results/logs/plot/{_area}.log",
         benchmark:
             f"results/benchmarks/plot_{_area}.tsv"
-        script:
-            "../scripts/plot_figures.py"
+        shell:
+            run_script("plot_figures.py")

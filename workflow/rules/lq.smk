@@ -12,17 +12,19 @@ rule riccati_check:
     output:
         expand("results/tables/riccati_check/{plant}.json", plant=RC_PLANTS),
     params:
-        zeta=config["riccati_check"]["zeta"],
-        weight=config["riccati_check"]["weight"],
-        residual_tol=config["riccati_check"]["residual_tol"],
+        **job(
+            zeta=config["riccati_check"]["zeta"],
+            weight=config["riccati_check"]["weight"],
+            residual_tol=config["riccati_check"]["residual_tol"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/riccati_check.log",
     benchmark:
         "results/benchmarks/riccati_check.tsv"
-    script:
-        "../scripts/riccati_check.py"
+    shell:
+        run_script("riccati_check.py")
 
 
 rule root_locus:
@@ -32,16 +34,18 @@ rule root_locus:
     output:
         expand("results/tables/root_locus/{plant}.json", plant=RL_PLANTS),
     params:
-        zeta=config["root_locus"]["zeta"],
-        rho=config["root_locus"]["rho"],
+        **job(
+            zeta=config["root_locus"]["zeta"],
+            rho=config["root_locus"]["rho"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/root_locus.log",
     benchmark:
         "results/benchmarks/root_locus.tsv"
-    script:
-        "../scripts/root_locus.py"
+    shell:
+        run_script("root_locus.py")
 
 
 FIGURE_JOBS["backbone"] = {

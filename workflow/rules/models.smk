@@ -7,12 +7,14 @@ rule model:
     output:
         "results/models/{plant}.json",
     params:
-        plant=lambda wc: config["plants"][wc.plant],
+        **job(
+            plant=lambda wc: config["plants"][wc.plant],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/model/{plant}.log",
     benchmark:
         "results/benchmarks/model/{plant}.tsv"
-    script:
-        "../scripts/write_model.py"
+    shell:
+        run_script("write_model.py")

@@ -14,15 +14,17 @@ rule pole_examples:
     output:
         "results/tables/pole_assignment/examples.json",
     params:
-        examples=PA_EXAMPLES,
+        **job(
+            examples=PA_EXAMPLES,
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/pole_examples.log",
     benchmark:
         "results/benchmarks/pole_examples.tsv"
-    script:
-        "../scripts/pole_examples.py"
+    shell:
+        run_script("pole_examples.py")
 
 
 rule pole_reach:
@@ -32,15 +34,17 @@ rule pole_reach:
     output:
         "results/tables/pole_assignment/reach.json",
     params:
-        reach=PA["damping_reach"],
+        **job(
+            reach=PA["damping_reach"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/pole_reach.log",
     benchmark:
         "results/benchmarks/pole_reach.tsv"
-    script:
-        "../scripts/pole_reach.py"
+    shell:
+        run_script("pole_reach.py")
 
 
 rule pole_sweep:
@@ -49,15 +53,17 @@ rule pole_sweep:
     output:
         "results/tables/pole_assignment/sweep.json",
     params:
-        sweep=PA["sweep"],
+        **job(
+            sweep=PA["sweep"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/pole_sweep.log",
     benchmark:
         "results/benchmarks/pole_sweep.tsv"
-    script:
-        "../scripts/pole_sweep.py"
+    shell:
+        run_script("pole_sweep.py")
 
 
 FIGURE_JOBS["pole_assignment"] = {

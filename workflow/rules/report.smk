@@ -8,17 +8,19 @@ rule provenance:
     output:
         "results/provenance.json",
     params:
-        # Parameters, so that a new commit, a dirty tree or a config change reruns this job.
-        git=GIT,
-        config_hash=CONFIG_HASH,
+        **job(
+            # Parameters, so that a new commit, a dirty tree or a config change reruns this job.
+            git=GIT,
+            config_hash=CONFIG_HASH,
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/provenance.log",
     benchmark:
         "results/benchmarks/provenance.tsv"
-    script:
-        "../scripts/provenance.py"
+    shell:
+        run_script("provenance.py")
 
 
 rule report:
@@ -35,18 +37,20 @@ rule report:
     output:
         "report/index.html",
     params:
-        figures=FIGURES,
-        title=config["report"]["title"],
-        timestamp=config["report"]["timestamp"],
-        benchmarks="results/benchmarks",
+        **job(
+            figures=FIGURES,
+            title=config["report"]["title"],
+            timestamp=config["report"]["timestamp"],
+            benchmarks="results/benchmarks",
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/report.log",
     benchmark:
         "results/benchmarks/report.tsv"
-    script:
-        "../scripts/build_report.py"
+    shell:
+        run_script("build_report.py")
 
 
 TARGETS += list(FIGURES.values())

@@ -15,19 +15,21 @@ rule scale_study:
     wildcard_constraints:
         family="|".join(SC_FAMILIES),
     params:
-        spec=lambda wc: SC["families"][wc.family],
-        modes=SC["modes"],
-        kappa=SC["kappa"],
-        theta=SC["theta"],
-        check_modes=SC["check_modes"],
+        **job(
+            spec=lambda wc: SC["families"][wc.family],
+            modes=SC["modes"],
+            kappa=SC["kappa"],
+            theta=SC["theta"],
+            check_modes=SC["check_modes"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/scale/{family}.log",
     benchmark:
         "results/benchmarks/scale_study/{family}.tsv"
-    script:
-        "../scripts/scale_study.py"
+    shell:
+        run_script("scale_study.py")
 
 
 FIGURE_JOBS["scale"] = {

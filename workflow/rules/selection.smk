@@ -9,15 +9,17 @@ rule selection_study:
     output:
         "results/tables/selection/study.json",
     params:
-        cfg=config["selection"],
+        **job(
+            cfg=config["selection"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/selection_study.log",
     benchmark:
         "results/benchmarks/selection_study.tsv"
-    script:
-        "../scripts/selection_study.py"
+    shell:
+        run_script("selection_study.py")
 
 
 FIGURE_JOBS["selection"] = {

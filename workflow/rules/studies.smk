@@ -12,17 +12,19 @@ rule study:
         area="|".join(STUDY_AREAS),
         study="|".join(s.name for s in registry.STUDIES),
     params:
-        area=lambda wc: wc.area,
-        study=lambda wc: wc.study,
-        cfg=study_cfg,
+        **job(
+            area=lambda wc: wc.area,
+            study=lambda wc: wc.study,
+            cfg=study_cfg,
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/study/{area}/{study}.log",
     benchmark:
         "results/benchmarks/study/{area}/{study}.tsv"
-    script:
-        "../scripts/study.py"
+    shell:
+        run_script("study.py")
 
 
 for _area in STUDY_AREAS:

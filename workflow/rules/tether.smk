@@ -16,7 +16,8 @@ TETHER_SOLVER_CFG = {
 
 
 # the compiled problems a rule needs: the config's bound treatment (and the other one for the
-# runs that compare both), one compile job per treatment so that the two compile in parallel
+# runs that compare both); one job builds both (a build is a few tenths of a second of the C
+# compiler: a second job would cost more in start-up than it saves)
 TETHER_BOUND = config["tether"]["bound"]
 COMPILED = "results/cache/tether_{bound}.json"
 
@@ -25,18 +26,18 @@ rule rhc_compile:
     input:
         code=code("rhc_compile.py"),
     output:
-        COMPILED,
-    wildcard_constraints:
-        bound="fb|dummy",
+        **{b: COMPILED.format(bound=b) for b in ("fb", "dummy")},
+    params:
+        **job(),
     priority: 10  # on the critical path of every C/GMRES job
     conda:
         "../envs/gncrepro.yaml"
     log:
-        "results/logs/tether/rhc_compile_{bound}.log",
+        "results/logs/tether/rhc_compile.log",
     benchmark:
-        "results/benchmarks/rhc_compile/{bound}.tsv"
-    script:
-        "../scripts/rhc_compile.py"
+        "results/benchmarks/rhc_compile.tsv"
+    shell:
+        run_script("rhc_compile.py")
 
 
 # One job per manoeuvre, both formulations (the config's formulations apply to both
@@ -54,18 +55,20 @@ rule tether_run:
     wildcard_constraints:
         case="deployment|retrieval",
     params:
-        case=lambda wc: config["tether"][wc.case],
-        formulations=TETHER_FORMULATIONS,
-        cfg=TETHER_SOLVER_CFG,
-        kmax_sweep=config["tether"]["kmax_sweep"],
+        **job(
+            case=lambda wc: config["tether"][wc.case],
+            formulations=TETHER_FORMULATIONS,
+            cfg=TETHER_SOLVER_CFG,
+            kmax_sweep=config["tether"]["kmax_sweep"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/tether/{case}.log",
     benchmark:
         "results/benchmarks/tether_run/{case}.tsv"
-    script:
-        "../scripts/tether_run.py"
+    shell:
+        run_script("tether_run.py")
 
 
 rule tether_physics:
@@ -73,14 +76,16 @@ rule tether_physics:
         code=code("tether_physics.py"),
     output:
         "results/tables/tether/physics.json",
+    params:
+        **job(),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/tether/physics.log",
     benchmark:
         "results/benchmarks/tether_physics.tsv"
-    script:
-        "../scripts/tether_physics.py"
+    shell:
+        run_script("tether_physics.py")
 
 
 rule tether_feedback:
@@ -90,17 +95,19 @@ rule tether_feedback:
     output:
         "results/tables/tether/feedback.json",
     params:
-        case=config["tether"]["deployment"],
-        perturbation=config["tether"]["perturbation"],
-        cfg=TETHER_SOLVER_CFG,
+        **job(
+            case=config["tether"]["deployment"],
+            perturbation=config["tether"]["perturbation"],
+            cfg=TETHER_SOLVER_CFG,
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/tether/feedback.log",
     benchmark:
         "results/benchmarks/tether_feedback.tsv"
-    script:
-        "../scripts/tether_feedback.py"
+    shell:
+        run_script("tether_feedback.py")
 
 
 rule tether_sensitivity:
@@ -110,18 +117,20 @@ rule tether_sensitivity:
     output:
         "results/tables/tether/sensitivity.json",
     params:
-        case=config["tether"]["deployment"],
-        grid=config["tether"]["sensitivity"],
-        cfg=TETHER_SOLVER_CFG,
-        kmax_probe=max(config["tether"]["kmax_sweep"], default=None),
+        **job(
+            case=config["tether"]["deployment"],
+            grid=config["tether"]["sensitivity"],
+            cfg=TETHER_SOLVER_CFG,
+            kmax_probe=max(config["tether"]["kmax_sweep"], default=None),
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/tether/sensitivity.log",
     benchmark:
         "results/benchmarks/tether_sensitivity.tsv"
-    script:
-        "../scripts/tether_sensitivity.py"
+    shell:
+        run_script("tether_sensitivity.py")
 
 
 rule tether_fixed_final_time:
@@ -131,16 +140,18 @@ rule tether_fixed_final_time:
     output:
         "results/tables/tether/fixed_final_time.json",
     params:
-        study=config["tether"]["fixed_final_time"],
-        cfg=TETHER_SOLVER_CFG,
+        **job(
+            study=config["tether"]["fixed_final_time"],
+            cfg=TETHER_SOLVER_CFG,
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/tether/fixed_final_time.log",
     benchmark:
         "results/benchmarks/tether_fixed_final_time.tsv"
-    script:
-        "../scripts/tether_fixed_final_time.py"
+    shell:
+        run_script("tether_fixed_final_time.py")
 
 
 rule rhc_lq_check:
@@ -149,15 +160,17 @@ rule rhc_lq_check:
     output:
         "results/tables/rhc/lq_check.json",
     params:
-        cfg=config["rhc_lq"],
+        **job(
+            cfg=config["rhc_lq"],
+        ),
     conda:
         "../envs/gncrepro.yaml"
     log:
         "results/logs/rhc/lq_check.log",
     benchmark:
         "results/benchmarks/rhc_lq_check.tsv"
-    script:
-        "../scripts/rhc_lq_check.py"
+    shell:
+        run_script("rhc_lq_check.py")
 
 
 FIGURE_JOBS["tether"] = {

@@ -1,8 +1,9 @@
-"""Compile one of the tether's C/GMRES problems once, before the jobs that use it.
+"""Compile the tether's C/GMRES problems (both bound treatments) once, before the jobs that
+use them.
 
 Generates (or finds) each problem's C source in the cache (GNCREPRO_CACHE_DIR, set by the
 tether rules to results/cache) and builds its library there with the C compiler; the tether
-jobs then only load it.  Writes a manifest of the problems.
+jobs then only load it.  Writes one manifest per bound treatment.
 """
 
 import time
@@ -12,8 +13,9 @@ from gncrepro.joblog import job_log
 from gncrepro.studies.tether import compile_problems
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
-with job_log(sm.log[0], f"rhc compile {sm.wildcards.bound}"):
-    t0 = time.perf_counter()
-    manifest = compile_problems([sm.wildcards.bound])
-    print(f"compiled or loaded {sorted(manifest)} in {time.perf_counter() - t0:.2f} s")
-    write_json(sm.output[0], manifest)
+with job_log(sm.log[0], "rhc compile"):
+    for bound in ("fb", "dummy"):
+        t0 = time.perf_counter()
+        manifest = compile_problems([bound])
+        print(f"compiled or loaded {sorted(manifest)} in {time.perf_counter() - t0:.2f} s")
+        write_json(sm.output[bound], manifest)
