@@ -20,6 +20,10 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 from snakemake.utils import update_config
 
+import hashlib
+import json
+
+from gncrepro.parsecache import memo, sources_digest
 from gncrepro.config import (
     ConfigError,
     canonical_config,
@@ -44,8 +48,18 @@ configfile: "config/config.yaml"
 # Nested --config entries arrive with every scalar a string ('tether={N: 30}' gives "30"):
 # type them and merge them again over the files.
 update_config(config, typed_overrides(workflow.config_settings.overwrite_config or {}))
+# The validated config and the scripts' imports are kept between runs, keyed by everything
+# they depend on (the config and every package source, schema and script): gncrepro.parsecache.
+_PARSE_CACHE = Path(workflow.basedir) / ".snakemake" / "gncrepro"
+_SOURCES = sources_digest(
+    [*Path(SRC).rglob("*.py"), *(Path(workflow.basedir) / "workflow").rglob("*.*")]
+)
 try:
-    _valid = canonical_config(validate_config(config, source=_SOURCE))
+    _valid = memo(
+        _PARSE_CACHE / "config.json",
+        hashlib.sha256((json.dumps(config, sort_keys=True) + _SOURCES).encode()).hexdigest(),
+        lambda: canonical_config(validate_config(config, source=_SOURCE)),
+    )
 except ConfigError as err:
     sys.exit(f"gncrepro: {err}\nNothing was run; existing results are untouched.")
 config.clear()

@@ -14,7 +14,7 @@ import ast
 from functools import cache
 from pathlib import Path
 
-__all__ = ["script_deps", "module_deps"]
+__all__ = ["script_deps", "module_deps", "import_table", "preload"]
 
 _PKG = "gncrepro"
 _SRC = Path(__file__).resolve().parent.parent  # .../src
@@ -46,8 +46,20 @@ def _parse(path: Path) -> ast.Module:
     return ast.parse(path.read_text(), filename=str(path))
 
 
+#: Imports and data files found earlier (:func:`preload`), by path: ``(imports, data files)``.
+_PRELOADED: dict[str, tuple[frozenset[str], list[Path]]] = {}
+
+
+def _module_data(path: Path) -> list[Path]:
+    if str(path) in _PRELOADED:
+        return _PRELOADED[str(path)][1]
+    return _data_files(_parse(path), path)
+
+
 @cache
 def _imports(path: Path, modname: str | None) -> frozenset[str]:
+    if str(path) in _PRELOADED:
+        return _PRELOADED[str(path)][0]
     tree = _parse(path)
     found: set[str] = set()
     pkg = None
@@ -89,7 +101,7 @@ def module_deps(name: str) -> tuple[str, ...]:
             if p is None:
                 continue
             files.add(p)
-            files.update(_data_files(_parse(p), p))
+            files.update(_module_data(p))
             stack.extend(_imports(p, m))
     root = _SRC.parent
     return tuple(sorted(str(f.relative_to(root)) for f in files))
@@ -112,3 +124,28 @@ def script_deps(script: str | Path) -> list[str]:
     for mod in sorted(_imports(Path(script), None)):
         out.update(module_deps(mod))
     return sorted(out)
+
+
+def _modname(path: Path) -> str:
+    parts = list(path.relative_to(_SRC).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def import_table(scripts: list[str | Path]) -> dict:
+    """The imports and data files of every package module and of ``scripts``, as JSON-able
+    data for :func:`preload` (what a parse-time cache keeps between runs)."""
+    out = {}
+    for p in sorted((_SRC / _PKG).rglob("*.py")):
+        out[str(p)] = [sorted(_imports(p, _modname(p))), [str(f) for f in _module_data(p)]]
+    for s in scripts:
+        s = Path(s)
+        out[str(s)] = [sorted(_imports(s, None)), []]
+    return out
+
+
+def preload(table: dict) -> None:
+    """Take the results of :func:`import_table` instead of parsing the files again."""
+    for path, (imports, data) in table.items():
+        _PRELOADED[path] = (frozenset(imports), [Path(f) for f in data])

@@ -4,10 +4,17 @@ import shlex
 
 from gncrepro.claims import claim_inputs, load_claims
 from gncrepro.config import config_hash
-from gncrepro.depgraph import module_deps, script_deps
+from gncrepro.depgraph import import_table, module_deps, preload, script_deps
 from gncrepro.studies import registry
 from gncrepro.provenance import git_state
 
+preload(
+    memo(
+        _PARSE_CACHE / "imports.json",
+        _SOURCES,
+        lambda: import_table(sorted(str(p) for p in Path("workflow/scripts").glob("*.py"))),
+    )
+)
 PLANTS = sorted(config["plants"])
 # Every table, figure and model the pipeline makes: all of them are targets of rule all, so
 # that a deleted intermediate file is rebuilt (Snakemake does not rebuild a missing file whose
