@@ -244,6 +244,8 @@ def main():
     ap.add_argument("--N", type=int, nargs="+", default=[10, 20, 50])
     ap.add_argument("--repeats", type=int, default=15, help="whole compiled runs per N")
     ap.add_argument("--no-casadi", action="store_true", help="skip IPOPT and SQP")
+    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "cgmres.json"),
+                    help="results file (default benchmarks/results/cgmres.json)")  # fmt: skip
     args = ap.parse_args()
     cfg = load_config(ROOT / "config" / "config.yaml")["tether"]
     ocp = tether_problem(cfg["deployment"], cfg)
@@ -315,7 +317,7 @@ def main():
         import casadi
 
         out["casadi"] = casadi.__version__
-    dst = ROOT / "benchmarks" / "results" / "cgmres.json"
+    dst = Path(args.out)
     dst.write_text(json.dumps(out, indent=2) + "\n")
     print(f"wrote {dst}")
 
