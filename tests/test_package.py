@@ -13,23 +13,22 @@ def test_lazy_top_level_api():
     assert "lqr" in dir(gncrepro)
 
 
-def test_import_is_cheap_and_needs_no_snakemake():
-    code = (
-        "import sys, gncrepro; "
-        "heavy = [m for m in ('snakemake', 'control', 'matplotlib', 'scipy') if m in sys.modules];"
-        "print(heavy)"
-    )
+def _heavy_after(imports: str, heavy: tuple[str, ...]) -> list[str]:
+    """Which of ``heavy`` a fresh interpreter has loaded after ``import <imports>``."""
+    code = f"import sys, {imports}; print([m for m in {heavy!r} if m in sys.modules])"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    return eval(out.stdout)  # noqa: S307  (a list of names printed by the child above)
+
+
+def test_import_is_cheap_and_needs_no_snakemake():
+    assert _heavy_after("gncrepro", ("snakemake", "control", "matplotlib", "scipy")) == []
 
 
 def test_the_snakefile_imports_no_numpy():
     # the modules the Snakefile imports at parse time (every run, a no-op rebuild included:
     # budget 2 s) leave numpy, scipy and sympy out (numpy alone costs about 0.1 s to import)
-    code = (
-        "import sys, gncrepro.config, gncrepro.claims, gncrepro.depgraph,"
-        " gncrepro.studies.registry, gncrepro.provenance, gncrepro.recovery;"
-        "print([m for m in ('numpy', 'scipy', 'sympy') if m in sys.modules])"
+    snakefile_imports = (
+        "gncrepro.config, gncrepro.claims, gncrepro.depgraph, gncrepro.studies.registry,"
+        " gncrepro.provenance, gncrepro.recovery, gncrepro.parsecache"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    assert _heavy_after(snakefile_imports, ("numpy", "scipy", "sympy")) == []

@@ -22,7 +22,6 @@ complete file or write identical ones.
 
 from __future__ import annotations
 
-import ctypes
 import hashlib
 import os
 import shutil
@@ -30,9 +29,10 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-import numpy as np
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
+
+from gncrepro.rhc.clib import CompiledProblem
 
 __all__ = [
     "CFLAGS",
@@ -324,107 +324,3 @@ def compile_problem(spec, path: str | os.PathLike | None = None) -> CompiledProb
         _write_once(library, lambda tmp: _build(source, tmp), 0o755)
     _LOADED[name] = CompiledProblem(name, source, library)
     return _LOADED[name]
-
-
-def _ptr(a: np.ndarray, name: str, size: int | None = None) -> int:
-    """The address of a float64 C-contiguous array (checked: the kernel trusts its sizes)."""
-    if not (isinstance(a, np.ndarray) and a.dtype == np.float64 and a.flags.c_contiguous):
-        raise TypeError(f"{name} must be a C-contiguous float64 array")
-    if size is not None and a.size < size:
-        raise ValueError(f"{name} must hold at least {size} values, it holds {a.size}")
-    return a.ctypes.data
-
-
-class CompiledProblem:
-    """A problem's compiled C/GMRES (the library built by :func:`compile_problem`).
-
-    The entry points take the kernel's memory ``mem`` (``memory_size(N, kcap)`` floats: the
-    settings, parameters, ``U``, ``Udot`` and the workspace, ``kernel.c``) and ``VA``
-    (``(min(kcap, N NW) + 3, N NW)``: the Krylov basis, then two scratch rows), as
-    :class:`gncrepro.rhc.compiled.CompiledCGMRES` lays them out.  Every array is float64 and
-    C-contiguous; sizes are checked before the call.
-
-    Attributes
-    ----------
-    __name__ : str
-        The problem's name (``gncrepro_ocp_<key>``).
-    __file__ : str
-        The generated C source.
-    library : str
-        The shared library.
-    NX, NU, NW, NP, NQ : int
-        States, inputs, unknowns per step, parameters, shared values per step.
-    PROJECT : bool
-        Whether the dummy inputs are projected after each update.
-    """
-
-    def __init__(self, name: str, source: Path, library: Path):
-        self.__name__ = name
-        self.__file__ = str(source)
-        self.library = str(library)
-        lib = ctypes.CDLL(str(library))
-        P, L, D = ctypes.c_void_p, ctypes.c_long, ctypes.c_double
-        for fn, args, res in (
-            ("gnc_memory_size", [L, L], L),
-            ("gnc_sizes", [P], None),
-            ("gnc_residual_into", [P, P, P, D, P], None),
-            ("gnc_update", [P, P, L, P, D, D], D),
-            ("gnc_closed_loop", [P, P, L, P, P, P, L, L, D, P], L),
-            ("gnc_continuation", [P, P, L, P, P, D, L, L], L),
-        ):
-            f = getattr(lib, fn)
-            f.argtypes, f.restype = args, res
-        self.lib = lib
-        sizes = np.zeros(6, dtype=np.int64)
-        lib.gnc_sizes(sizes.ctypes.data)
-        self.NX, self.NU, self.NW, self.NP, project, self.NQ = (int(v) for v in sizes)
-        self.PROJECT = bool(project)
-
-    def memory_size(self, N: int, kcap: int) -> int:
-        """Floats of ``mem`` for ``N`` steps and Krylov dimensions up to ``kcap``."""
-        return int(self.lib.gnc_memory_size(int(N), int(kcap)))
-
-    def _mem(self, mem, VA=None) -> tuple[int, int, int, int]:
-        N, kcap = int(mem[7]), int(mem[8])
-        n = N * self.NW
-        pm = _ptr(mem, "mem", self.memory_size(N, kcap))
-        if VA is None:
-            return pm, 0, 0, n
-        if VA.ndim != 2 or VA.shape[1] != n or VA.shape[0] < min(kcap, n) + 3:
-            raise ValueError(f"VA must have shape ({min(kcap, n) + 3}, {n}), got {VA.shape}")
-        return pm, _ptr(VA, "VA"), VA.shape[0], n
-
-    def residual_into(self, mem, U, x, T, F) -> None:
-        """``F`` (N NW,) = the stacked stationarity residual of ``U`` (N NW,) at ``x`` (NX,)
-        for the horizon length ``T``."""
-        pm, _, _, n = self._mem(mem)
-        self.lib.gnc_residual_into(pm, _ptr(U, "U", n), _ptr(x, "x", self.NX), float(T),
-                                   _ptr(F, "F", n))  # fmt: skip
-
-    def update(self, mem, VA, x, t, dt) -> float:
-        """One real-time update in place at the state ``x`` (NX,); returns ``||F||`` before it
-        (NaN or above the bound: nothing changed)."""
-        pm, pv, rows, _ = self._mem(mem, VA)
-        return self.lib.gnc_update(pm, pv, rows, _ptr(x, "x", self.NX), float(t), float(dt))
-
-    def closed_loop(self, mem, VA, X, Ucmd, NF, k0, k1, dt, plant) -> int:
-        """Steps ``k0 .. k1 - 1`` of the closed loop (``X`` (>= k1 + 1, NX), ``Ucmd``
-        (>= k1, NU), ``NF`` (>= k1,), ``plant`` ``[gain, low_0, high_0, ...]``); returns the
-        first diverged step or ``-1``."""
-        pm, pv, rows, _ = self._mem(mem, VA)
-        k0, k1 = int(k0), int(k1)
-        if X.ndim != 2 or X.shape[1] != self.NX or not 0 <= k0 <= k1 < X.shape[0]:
-            raise ValueError(f"X must have shape (> {k1}, {self.NX}) and 0 <= k0 <= k1")
-        if Ucmd.ndim != 2 or Ucmd.shape[1] != self.NU:
-            raise ValueError(f"Ucmd must have {self.NU} columns")
-        return int(self.lib.gnc_closed_loop(
-            pm, pv, rows, _ptr(X, "X"), _ptr(Ucmd, "Ucmd", k1 * self.NU), _ptr(NF, "NF", k1),
-            k0, k1, float(dt), _ptr(plant, "plant", 1 + 2 * self.NU)))  # fmt: skip
-
-    def continuation(self, mem, VA, U, x, T_target, steps, inner) -> None:
-        """The stabilized continuation in the horizon length at ``x``, ``U`` (N NW,) in place
-        (``kernel.c``)."""
-        pm, pv, rows, n = self._mem(mem, VA)
-        if self.lib.gnc_continuation(pm, pv, rows, _ptr(U, "U", n), _ptr(x, "x", self.NX),
-                                     float(T_target), int(steps), int(inner)) != 0:  # fmt: skip
-            raise MemoryError("the continuation's work array could not be allocated")
