@@ -87,6 +87,19 @@ onstart:
         print(_msg, file=sys.stderr)
 
 
+# The run is over: let the process exit at once (gncrepro.recovery.stop_rescheduling_timers).
+onsuccess:
+    from gncrepro.recovery import stop_rescheduling_timers
+
+    stop_rescheduling_timers()
+
+
+onerror:
+    from gncrepro.recovery import stop_rescheduling_timers
+
+    stop_rescheduling_timers()
+
+
 rule all:
     default_target: True
     input:

@@ -1,8 +1,10 @@
 """What an interrupted run left (gncrepro.recovery), on a fabricated .snakemake folder."""
 
 import base64
+import threading
+import time
 
-from gncrepro.recovery import incomplete_outputs, recovery_message
+from gncrepro.recovery import incomplete_outputs, recovery_message, stop_rescheduling_timers
 
 
 def _mark(root, path):
@@ -25,3 +27,16 @@ def test_marks_are_decoded_sorted_and_named(tmp_path):
     msg = recovery_message(tmp_path, limit=2)
     assert "rebuilding the 3 output(s)" in msg and "and 1 more" in msg
     assert "results/figures/a b.svg" in msg and "rerun-incomplete" in msg
+
+
+def test_pending_timers_are_cancelled_so_a_finished_run_exits_at_once():
+    """A one-minute timer (Snakemake arms one-second ones) ends within a second of the call
+    and never fires."""
+    fired = []
+    timer = threading.Timer(60.0, lambda: fired.append(True))
+    timer.start()
+    t0 = time.perf_counter()
+    assert stop_rescheduling_timers() >= 1
+    timer.join(5.0)
+    assert not timer.is_alive() and time.perf_counter() - t0 < 1.0
+    assert fired == []

@@ -1,4 +1,5 @@
-"""What an interrupted run left behind: the outputs Snakemake marked incomplete.
+"""What an interrupted run left behind (the outputs Snakemake marked incomplete), and a
+finished run's prompt exit.
 
 Snakemake marks each output of a job as incomplete when the job starts and clears the mark
 when it finishes, in ``.snakemake/incomplete/`` (one empty file per output, named by the
@@ -13,7 +14,7 @@ import base64
 import binascii
 from pathlib import Path
 
-__all__ = ["incomplete_outputs", "recovery_message"]
+__all__ = ["incomplete_outputs", "recovery_message", "stop_rescheduling_timers"]
 
 
 def incomplete_outputs(workdir: str | Path = ".") -> list[str]:
@@ -42,3 +43,21 @@ def recovery_message(workdir: str | Path = ".", limit: int = 8) -> str | None:
         f"left incomplete ({shown}) and everything downstream of them "
         "(profiles/default: rerun-incomplete)."
     )
+
+
+def stop_rescheduling_timers() -> int:
+    """Cancel the scheduler's pending wake-up timers once a run is over; returns how many.
+
+    Snakemake's job-rate limiter (on by default: 100 jobs per second) arms a one-second
+    ``threading.Timer`` at every scheduling pass to wake the scheduler again.  They are not
+    daemon threads, so the last ones kept a finished run's process alive for up to a second
+    (0.9-1.8 s measured between the last job's end and the exit of a cold build).  The
+    workflow's ``onsuccess`` and ``onerror`` handlers call this; nothing else in the process
+    uses ``threading.Timer``.
+    """
+    import threading
+
+    timers = [t for t in threading.enumerate() if isinstance(t, threading.Timer)]
+    for t in timers:
+        t.cancel()
+    return len(timers)

@@ -12,6 +12,7 @@ rule check:
         **job(),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("check")
     log:
         "results/logs/check.log",
     benchmark:

@@ -6,6 +6,7 @@ from gncrepro.claims import claim_inputs, load_claims
 from gncrepro.config import config_hash
 from gncrepro.depgraph import import_table, module_deps, preload, script_deps
 from gncrepro.studies import registry
+from gncrepro.priorities import PRIORITIES_FILE
 from gncrepro.provenance import git_state
 
 preload(
@@ -26,6 +27,16 @@ FIGURE_JOBS = {}
 CLAIMS_FILE = "config/claims.yaml"
 GIT = git_state(workflow.basedir)
 CONFIG_HASH = config_hash(config)
+
+
+# The order in which ready jobs start (never a result or a rerun decision): the measured
+# critical-path priority of each rule (gncrepro.priorities; `python -m gncrepro.cluster
+# priorities` rewrites the file).  Rules not in the file get 0 and start after the others.
+PRIORITIES = load_yaml_strict(Path(workflow.basedir) / PRIORITIES_FILE) or {}
+
+
+def priority(rule):
+    return PRIORITIES.get(rule, 0)
 
 
 def code(script):
@@ -66,9 +77,24 @@ def job(**params):
     return {"values": values, "files": files}
 
 
+def _interpreter():
+    """The interpreter running Snakemake (it runs the jobs), spelled the same whichever way
+    Snakemake was started (`snakemake` runs as <env>/bin/python3, `python -m snakemake` as
+    <env>/bin/python): the command text is Snakemake's code trigger, and a different spelling
+    of the same interpreter would rerun every job."""
+    for name in ("python3", "python"):
+        path = Path(sys.prefix) / "bin" / name
+        if path.exists() and os.path.samefile(path, sys.executable):
+            return str(path)
+    return sys.executable
+
+
+PYTHON = shlex.quote(_interpreter())
+
+
 def run_script(script):
     """The shell command of a job that runs ``workflow/scripts/<script>`` (see RUNNER)."""
-    return (f"{shlex.quote(sys.executable)} {RUNNER} workflow/scripts/{script} {{log:q}} "
+    return (f"{PYTHON} {RUNNER} workflow/scripts/{script} {{log:q}} "
             "{params.values:q} {params.files:q}")  # fmt: skip
 
 

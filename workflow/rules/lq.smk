@@ -19,6 +19,7 @@ rule riccati_check:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("riccati_check")
     log:
         "results/logs/riccati_check.log",
     benchmark:
@@ -40,6 +41,7 @@ rule root_locus:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("root_locus")
     log:
         "results/logs/root_locus.log",
     benchmark:

@@ -12,6 +12,7 @@ rule model:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("model")
     log:
         "results/logs/model/{plant}.log",
     benchmark:

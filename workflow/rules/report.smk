@@ -15,6 +15,7 @@ rule provenance:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("provenance")
     log:
         "results/logs/provenance.log",
     benchmark:
@@ -45,6 +46,7 @@ rule report:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("report")
     log:
         "results/logs/report.log",
     benchmark:

@@ -19,6 +19,7 @@ rule study:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("study")
     log:
         "results/logs/study/{area}/{study}.log",
     benchmark:

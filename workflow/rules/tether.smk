@@ -29,9 +29,9 @@ rule rhc_compile:
         **{b: COMPILED.format(bound=b) for b in ("fb", "dummy")},
     params:
         **job(),
-    priority: 10  # on the critical path of every C/GMRES job
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("rhc_compile")
     log:
         "results/logs/tether/rhc_compile.log",
     benchmark:
@@ -63,6 +63,7 @@ rule tether_run:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("tether_run")
     log:
         "results/logs/tether/{case}.log",
     benchmark:
@@ -80,6 +81,7 @@ rule tether_physics:
         **job(),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("tether_physics")
     log:
         "results/logs/tether/physics.log",
     benchmark:
@@ -102,6 +104,7 @@ rule tether_feedback:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("tether_feedback")
     log:
         "results/logs/tether/feedback.log",
     benchmark:
@@ -125,6 +128,7 @@ rule tether_sensitivity:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("tether_sensitivity")
     log:
         "results/logs/tether/sensitivity.log",
     benchmark:
@@ -146,6 +150,7 @@ rule tether_fixed_final_time:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("tether_fixed_final_time")
     log:
         "results/logs/tether/fixed_final_time.log",
     benchmark:
@@ -165,6 +170,7 @@ rule rhc_lq_check:
         ),
     conda:
         "../envs/gncrepro.yaml"
+    priority: priority("rhc_lq_check")
     log:
         "results/logs/rhc/lq_check.log",
     benchmark:
