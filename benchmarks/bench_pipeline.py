@@ -1,10 +1,18 @@
-"""Cold and no-op build times of the pipeline (median of 3), in a temporary copy.
+"""Cold and no-op build times of the pipeline, in temporary copies, against the same build in
+Snakemake's own job order (no priorities) measured in the same run.
 
-Run:  python benchmarks/bench_pipeline.py
-Writes benchmarks/results/pipeline.json.  Each cold build starts from a copy without
-results/, report/index.html or .snakemake/; each no-op build follows a complete one.
+Run:  python benchmarks/bench_pipeline.py [--repeat 3] [--note TEXT]
+
+Each repetition makes two fresh copies (no results/, report/index.html or .snakemake/) and
+builds both cold, one as the project runs and one with an empty workflow/priorities.yaml
+(every rule's priority 0: Snakemake's own order of ready jobs), alternating which goes first;
+then a no-op build of the first.
+The machine's speed is recorded before and after (seconds for a 10^7-iteration Python loop:
+this VM's varies by up to a factor of two within an hour).  The run is appended to
+benchmarks/results/pipeline.json (earlier runs are kept).
 """
 
+import argparse
 import json
 import shutil
 import statistics
@@ -19,6 +27,7 @@ from _machine import machine  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
+RESULTS = Path(__file__).resolve().parent / "results" / "pipeline.json"
 
 
 def fresh_copy(dst: Path) -> None:
@@ -32,10 +41,10 @@ def fresh_copy(dst: Path) -> None:
             shutil.copy2(src, dst / name)
 
 
-def timed(cwd: Path) -> float:
+def timed(cwd: Path, *args: str) -> float:
     t0 = time.perf_counter()
     subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "2", "-q"],
+        [sys.executable, "-m", "snakemake", "--cores", "2", "-q", *args],
         cwd=cwd,
         check=True,
         capture_output=True,
@@ -43,24 +52,73 @@ def timed(cwd: Path) -> float:
     return time.perf_counter() - t0
 
 
-def main():
-    cold, noop = [], []
-    for _ in range(3):
-        with tempfile.TemporaryDirectory() as tmp:
-            d = Path(tmp)
-            fresh_copy(d)
-            cold.append(timed(d))
-            noop.append(timed(d))
-    out = {
+def loop_seconds() -> float:
+    """Seconds for a 10^7-iteration Python loop in a fresh interpreter (0.8-0.95 s when the
+    VM is at its normal speed)."""
+    code = "import time\nt=time.perf_counter()\ns=0\nfor i in range(10**7): s+=i\n"
+    code += "print(time.perf_counter()-t)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(out.stdout)
+
+
+def commit() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
+                             capture_output=True, text=True, check=True)  # fmt: skip
+        dirty = subprocess.run(["git", "status", "--porcelain"], cwd=ROOT,
+                               capture_output=True, text=True, check=True).stdout  # fmt: skip
+        return out.stdout.strip() + (" (dirty tree)" if dirty.strip() else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--note", default="")
+    args = ap.parse_args(argv)
+    before = loop_seconds()
+    cold, cold_unprioritised, noop = [], [], []
+    for i in range(args.repeat):
+        with tempfile.TemporaryDirectory() as a, tempfile.TemporaryDirectory() as b:
+            fresh_copy(Path(a))
+            fresh_copy(Path(b))
+            (Path(b) / "workflow" / "priorities.yaml").write_text("# none: all 0\n")
+            if i % 2 == 0:
+                cold.append(timed(Path(a)))
+                cold_unprioritised.append(timed(Path(b)))
+            else:
+                cold_unprioritised.append(timed(Path(b)))
+                cold.append(timed(Path(a)))
+            noop.append(timed(Path(a)))
+        print(f"{i + 1}/{args.repeat}: cold {cold[-1]:.1f} s (without priorities "
+              f"{cold_unprioritised[-1]:.1f} s), "
+              f"no-op {noop[-1]:.2f} s", flush=True)  # fmt: skip
+    run = {
+        "commit": commit(),
+        "note": args.note,
         "machine": machine(),
+        "loop_s_before_after": [before, loop_seconds()],
         "cold_s": cold,
+        "cold_without_priorities_s": cold_unprioritised,
         "noop_s": noop,
         "cold_median_s": statistics.median(cold),
+        "cold_without_priorities_median_s": statistics.median(cold_unprioritised),
         "noop_median_s": statistics.median(noop),
     }
-    print(json.dumps(out, indent=1))
-    path = Path(__file__).resolve().parent / "results" / "pipeline.json"
-    path.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+    print(json.dumps(run, indent=1))
+    doc = json.loads(RESULTS.read_text()) if RESULTS.exists() else {}
+    doc.setdefault("runs", []).append(run)
+    keys = ("commit", "cold_median_s", "cold_without_priorities_median_s", "noop_median_s",
+            "loop_s_before_after")  # fmt: skip
+    doc["latest"] = {k: run[k] for k in keys}
+    for stale in ("cold_median_s", "noop_median_s", "summary"):
+        doc.pop(stale, None)
+    doc["note"] = (
+        "runs of benchmarks/bench_pipeline.py, oldest first; loop_s_before_after is the "
+        "machine's speed (a 10^7-iteration Python loop, about 0.85-0.95 s at normal speed)"
+    )
+    RESULTS.write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
 
 
 if __name__ == "__main__":

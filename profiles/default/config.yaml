@@ -8,8 +8,3 @@
 # "IncompleteFilesException".  A run stopped with Ctrl-C (SIGINT) or SIGTERM cleans up by itself.
 rerun-incomplete: true
 
-# Snakemake's default job selector solves an integer program with an external solver (CBC,
-# through PuLP) at every scheduling pass, to weigh temporary files this workflow does not
-# have; the greedy selector picks the same jobs, by the rules' priorities
-# (workflow/priorities.yaml), without starting a solver process each time.
-scheduler: greedy

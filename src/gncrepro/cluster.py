@@ -96,7 +96,6 @@ executor: slurm
 jobs: 20                 # Slurm jobs queued or running at once
 latency-wait: 60         # seconds to wait for a job's outputs on a shared file system
 rerun-incomplete: true
-scheduler: greedy       # by the rules' priorities, as the default profile
 default-resources:
   # slurm_partition: <partition>  # unset: the cluster's default partition
   # slurm_account: <account>      # unset: the plugin guesses one (sacct) or submits without
