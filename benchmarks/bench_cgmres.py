@@ -12,9 +12,9 @@ and solves the same discretised horizon (Euler over N steps, the tension bound
 0 <= That <= T_max: Fischer-Burmeister for C/GMRES, variable bounds for IPOPT and SQP).  Per
 update:
 
-* ``compiled``: the generic kernel generated for the tether (``gncrepro.rhc``, k = 5 GMRES
-  iterations), timed inside its compiled closed loop (total loop time / updates, median of
-  ``--repeats`` whole runs; the RK4 plant step included) and per call from Python
+* ``compiled``: the generic kernel generated for the tether (``gncrepro.rhc``, the config's
+  kmax GMRES iterations), timed inside its compiled closed loop (total loop time / updates,
+  median of ``--repeats`` whole runs; the RK4 plant step included) and per call from Python
   (``CompiledCGMRES.update`` called once per step over the same run's states, total / updates,
   median of 7; ``per_update_call_reset_s``: the earlier method, one update repeated at the state
   one orbit in with ``U`` and ``Udot`` reset before each call, which adds two copies; wall
@@ -238,6 +238,15 @@ def bench_compile() -> dict:
     return out
 
 
+def loop_seconds() -> float:
+    """The machine's speed: seconds for a 10^7-iteration Python loop in a fresh interpreter
+    (0.85-0.95 s on the AMD EPYC VM at its normal speed)."""
+    code = "import time\nt=time.perf_counter()\ns=0\nfor i in range(10**7): s+=i\n"
+    code += "print(time.perf_counter()-t)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(out.stdout)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--orbits", type=float, default=None, help="run length (default: config)")
@@ -257,6 +266,7 @@ def main():
     nb_rows = {r["N"]: r["numba"] for r in nb_before["rows"]} if nb_before else {}
     # the same clock and method as here (see that file)
     old = {r["N"]: r for r in before["same_method_as_cgmres_json"]["rows"]}
+    loop_before = loop_seconds()
     compile_times = bench_compile()
     print("compile", compile_times, flush=True)
     rows = []
@@ -275,13 +285,22 @@ def main():
                 row["compiled"]["per_update_call_s"] / nb_rows[N]["per_update_call_s"]
             )
         if N in old:
+            # compared at the kmax the specialised kernel was measured with (5), not the
+            # config's: the time per update grows about linearly with kmax
+            k_old = old[N].get("kmax", 5)  # that file's description: "k = 5"
+            same = row["compiled"]
+            if k_old != cfg["kmax"]:
+                same = bench_cgmres(ocp, {**cfg, "kmax": k_old}, N, x0, n, "compiled",
+                                    args.repeats)  # fmt: skip
+                row["compiled_at_specialised_kmax"] = {"kmax": k_old, **same}
             row["specialised_before"] = {k: old[N][k] for k in
-                                         ("per_update_in_loop_s", "per_update_call_s")}  # fmt: skip
+                                         ("kmax", "per_update_in_loop_s", "per_update_call_s")
+                                         if k in old[N]}  # fmt: skip
             row["in_loop_ratio_to_specialised"] = (
-                row["compiled"]["per_update_in_loop_s"] / old[N]["per_update_in_loop_s"]
+                same["per_update_in_loop_s"] / old[N]["per_update_in_loop_s"]
             )
             row["call_ratio_to_specialised"] = (
-                row["compiled"]["per_update_call_s"] / old[N]["per_update_call_s"]
+                same["per_update_call_s"] / old[N]["per_update_call_s"]
             )
         for method in () if args.no_casadi else ("ipopt", "sqp"):
             try:
@@ -305,7 +324,7 @@ def main():
         sweep.append(r)
     out = {
         "machine": machine(),
-        "loaded": "see the closing note: the machine was shared with other sessions",
+        "loop_s_before_after": [loop_before, loop_seconds()],
         "case": {"deployment": cfg["deployment"], "orbits": n * cfg["dt"] / tm.ORBIT,
                  "dt": cfg["dt"], "start": "grow (as the specialised kernel was measured)"},
         "compile": compile_times,
