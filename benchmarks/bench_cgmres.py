@@ -50,7 +50,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import machine, median_time  # noqa: E402
+from _machine import loop_seconds, machine, median_time  # noqa: E402
 
 from gncrepro.config import load_config  # noqa: E402
 from gncrepro.models import tether as tm  # noqa: E402
@@ -236,15 +236,6 @@ def bench_compile() -> dict:
             imp, comp = map(float, r.stdout.split())
             out[name] = {"import_s": imp, "two_problems_s": comp}
     return out
-
-
-def loop_seconds() -> float:
-    """The machine's speed: seconds for a 10^7-iteration Python loop in a fresh interpreter
-    (0.85-0.95 s on the AMD EPYC VM at its normal speed)."""
-    code = "import time\nt=time.perf_counter()\ns=0\nfor i in range(10**7): s+=i\n"
-    code += "print(time.perf_counter()-t)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    return float(out.stdout)
 
 
 def main():

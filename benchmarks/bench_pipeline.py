@@ -5,7 +5,8 @@ Run:  python benchmarks/bench_pipeline.py [--repeat 3] [--note TEXT]
 
 Each repetition makes two fresh copies (no results/, report/index.html or .snakemake/) and
 builds both cold, one as the project runs and one with an empty workflow/priorities.yaml
-(every rule's priority 0: Snakemake's own order of ready jobs), alternating which goes first;
+(every rule's priority 0: Snakemake's own order of ready jobs; before the priorities file,
+rhc_compile alone had priority 10), alternating which goes first;
 then a no-op build of the first.
 The machine's speed is recorded before and after (seconds for a 10^7-iteration Python loop:
 this VM's varies by up to a factor of two within an hour).  The run is appended to
@@ -23,7 +24,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import machine  # noqa: E402
+from _machine import loop_seconds, machine  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
@@ -50,15 +51,6 @@ def timed(cwd: Path, *args: str) -> float:
         capture_output=True,
     )
     return time.perf_counter() - t0
-
-
-def loop_seconds() -> float:
-    """Seconds for a 10^7-iteration Python loop in a fresh interpreter (0.8-0.95 s when the
-    VM is at its normal speed)."""
-    code = "import time\nt=time.perf_counter()\ns=0\nfor i in range(10**7): s+=i\n"
-    code += "print(time.perf_counter()-t)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    return float(out.stdout)
 
 
 def commit() -> str:

@@ -1,6 +1,8 @@
 """Job priorities: each rule's critical path from measured times, kept in step with the
 workflow's rule graph."""
 
+import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -9,9 +11,28 @@ import pytest
 import yaml
 
 from gncrepro import cluster
-from gncrepro.priorities import PRIORITIES_FILE, levels, parse_rulegraph, priorities, render
+from gncrepro.priorities import (
+    PRIORITIES_FILE,
+    levels,
+    load,
+    parse_rulegraph,
+    priorities,
+    render,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
+COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
+
+
+def _copy(dst: Path) -> Path:
+    for name in COPY:
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy2(src, dst / name)
+    return dst
+
 
 # Snakemake's rulegraph format: numbered nodes with labels, edges dependency -> dependant.
 DOT = """digraph snakemake_dag {
@@ -47,11 +68,19 @@ def test_a_level_is_the_longest_measured_path_to_the_end():
     lv = levels(parse_rulegraph(DOT), secs)
     assert lv == {"all": 0.0, "report": 0.5, "plot": 2.5, "study": 3.5, "model": 3.75}
     assert priorities(parse_rulegraph(DOT), secs) == {
-        "model": 38,  # round(37.5) to even: Python's round
+        "model": 38,
         "plot": 25,
         "report": 5,
         "study": 35,
     }
+
+
+def test_an_unmeasured_rule_still_ranks_above_what_it_feeds():
+    """A rule added without a benchmark gets the level of the path below it (here 2.5 s)."""
+    secs = {"report": 0.5, "plot": 2.0, "study": 1.0}  # model not measured
+    prio = priorities(parse_rulegraph(DOT), secs)
+    assert prio["model"] == 35 and prio["model"] >= prio["study"]
+    assert "all" not in prio
 
 
 def test_a_cycle_or_a_broken_graph_is_refused():
@@ -63,10 +92,20 @@ def test_a_cycle_or_a_broken_graph_is_refused():
         parse_rulegraph('0[label = "a"];\n0 -> 7\n')
 
 
-def test_the_file_is_yaml_highest_first(tmp_path):
+def test_the_file_is_yaml_highest_first():
     text = render({"a": 3, "b": 10}, "a test")
     assert yaml.safe_load(text) == {"a": 3, "b": 10}
     assert text.index("b:") < text.index("a:")
+
+
+def test_a_missing_file_means_snakemake_s_order_and_a_broken_one_is_named(tmp_path):
+    assert load(tmp_path / "none.yaml") == {}
+    (tmp_path / "empty.yaml").write_text("# nothing\n")
+    assert load(tmp_path / "empty.yaml") == {}
+    for text in ["- a\n- b\n", "a: high\n", "a: 1.5\n", "a: true\n", "a: [\n"]:
+        (tmp_path / "bad.yaml").write_text(text)
+        with pytest.raises(ValueError, match="bad.yaml"):
+            load(tmp_path / "bad.yaml")
 
 
 def test_the_command_writes_the_file_from_benchmarks_and_a_saved_graph(tmp_path):
@@ -83,12 +122,13 @@ def test_the_command_writes_the_file_from_benchmarks_and_a_saved_graph(tmp_path)
 
 
 @pytest.mark.workflow
-def test_the_workflow_s_priorities_name_every_rule_and_outrank_their_consumers():
-    """A rule added without measuring it, or a dependency that reverses the order, fails
-    here (a stale file only orders jobs worse; this keeps it from going stale silently)."""
+def test_the_workflow_s_priorities_name_every_rule_and_outrank_their_consumers(tmp_path):
+    """A rule added without measuring it, or a dependency added without regenerating the
+    file, fails here (a stale file only orders jobs worse; this keeps it from going stale
+    silently).  Stale times are not detected."""
     dot = subprocess.run(
         [sys.executable, "-m", "snakemake", "--rulegraph", "--forceall", "--quiet", "all"],
-        cwd=ROOT, capture_output=True, text=True, check=True,
+        cwd=_copy(tmp_path), capture_output=True, text=True, check=True,
     ).stdout  # fmt: skip
     consumers = parse_rulegraph(dot)
     prio = yaml.safe_load((ROOT / PRIORITIES_FILE).read_text())
@@ -96,3 +136,37 @@ def test_the_workflow_s_priorities_name_every_rule_and_outrank_their_consumers()
     for rule, users in consumers.items():
         for user in users - {"all"}:
             assert prio[rule] >= prio[user], (rule, user)
+
+
+@pytest.mark.workflow
+def test_a_broken_priorities_file_stops_the_run_before_any_job_naming_it(tmp_path):
+    proj = _copy(tmp_path)
+    (proj / PRIORITIES_FILE).write_text("- not a mapping\n")
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n"], cwd=proj,
+                          capture_output=True, text=True)  # fmt: skip
+    assert proc.returncode != 0
+    assert "priorities.yaml: must map rule names to integer priorities" in proc.stderr
+
+
+@pytest.mark.workflow
+def test_the_job_commands_are_the_same_however_snakemake_is_started(tmp_path):
+    """The command text is Snakemake's code trigger: `snakemake` and `python -m snakemake`
+    (two spellings of one interpreter) must give the same commands, or every job reruns."""
+    entry = Path(sys.executable).parent / "snakemake"
+    if not entry.exists():
+        pytest.skip("no snakemake entry script next to the interpreter")
+    proj = _copy(tmp_path)
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    args = ["-n", "-p", "--forceall", "--cores", "1"]
+
+    def commands(cmd):
+        out = subprocess.run([*cmd, *args], cwd=proj, capture_output=True, text=True, env=env,
+                             check=True).stdout  # fmt: skip
+        return sorted(line for line in out.splitlines() if "workflow/run_script.py" in line)
+
+    by_entry = commands([str(entry)])  # the entry script's interpreter: <env>/bin/python3
+    assert len(by_entry) >= 40
+    for name in ("python", f"python3.{sys.version_info.minor}"):  # the other spellings
+        other = Path(sys.prefix) / "bin" / name
+        if other.exists():
+            assert commands([str(other), "-m", "snakemake"]) == by_entry, name

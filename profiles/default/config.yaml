@@ -7,4 +7,3 @@
 # exactly those (Snakemake lists them as the reason of each such job) instead of stopping with
 # "IncompleteFilesException".  A run stopped with Ctrl-C (SIGINT) or SIGTERM cleans up by itself.
 rerun-incomplete: true
-

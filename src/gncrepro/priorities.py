@@ -25,7 +25,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping
 
-__all__ = ["PRIORITIES_FILE", "parse_rulegraph", "levels", "priorities", "render"]
+__all__ = ["PRIORITIES_FILE", "parse_rulegraph", "levels", "priorities", "render", "load"]
 
 PRIORITIES_FILE = "workflow/priorities.yaml"
 
@@ -81,9 +81,43 @@ def levels(consumers: Mapping[str, set[str]], seconds: Mapping[str, float]) -> d
 
 
 def priorities(consumers: Mapping[str, set[str]], seconds: Mapping[str, float]) -> dict[str, int]:
-    """``round(10 * level)`` per rule, ``all`` and unmeasured rules with no consumer left out."""
+    """``round(10 * level)`` per rule; ``all`` left out (it runs nothing).  A rule without a
+    measured time still gets the level of the path below it, so it keeps ranking above the
+    rules it feeds."""
     lv = levels(consumers, seconds)
-    return {rule: round(10 * v) for rule, v in sorted(lv.items()) if rule in seconds}
+    return {rule: round(10 * v) for rule, v in sorted(lv.items()) if rule != "all"}
+
+
+def load(path) -> dict[str, int]:
+    """The priorities in ``path`` (rule -> int); ``{}`` if the file does not exist (every rule
+    then gets Snakemake's default 0: the jobs run in Snakemake's own order, with the same
+    results).
+
+    Raises
+    ------
+    ValueError
+        Naming the file, if it is not a mapping of rule names to integers.
+    """
+    from pathlib import Path
+
+    import yaml
+
+    path = Path(path)
+    if not path.exists():
+        return {}
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise ValueError(f"{path}: not valid YAML ({err}); regenerate it with "
+                         "`python -m gncrepro.cluster priorities`") from None  # fmt: skip
+    doc = {} if doc is None else doc
+    if not isinstance(doc, dict) or not all(
+        isinstance(k, str) and isinstance(v, int) and not isinstance(v, bool)
+        for k, v in doc.items()
+    ):
+        raise ValueError(f"{path}: must map rule names to integer priorities (rule: 42); "
+                         "regenerate it with `python -m gncrepro.cluster priorities`")  # fmt: skip
+    return doc
 
 
 def render(prio: Mapping[str, int], source: str) -> str:

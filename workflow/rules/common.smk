@@ -1,5 +1,6 @@
 # Helpers shared by the rules.
 import json
+import re
 import shlex
 
 from gncrepro.claims import claim_inputs, load_claims
@@ -7,6 +8,7 @@ from gncrepro.config import config_hash
 from gncrepro.depgraph import import_table, module_deps, preload, script_deps
 from gncrepro.studies import registry
 from gncrepro.priorities import PRIORITIES_FILE
+from gncrepro.priorities import load as load_priorities
 from gncrepro.provenance import git_state
 
 preload(
@@ -32,7 +34,10 @@ CONFIG_HASH = config_hash(config)
 # The order in which ready jobs start (never a result or a rerun decision): the measured
 # critical-path priority of each rule (gncrepro.priorities; `python -m gncrepro.cluster
 # priorities` rewrites the file).  Rules not in the file get 0 and start after the others.
-PRIORITIES = load_yaml_strict(Path(workflow.basedir) / PRIORITIES_FILE) or {}
+try:
+    PRIORITIES = load_priorities(Path(workflow.basedir) / PRIORITIES_FILE)
+except ValueError as err:
+    sys.exit(f"gncrepro: {err}")
 
 
 def priority(rule):
@@ -80,12 +85,14 @@ def job(**params):
 def _interpreter():
     """The interpreter running Snakemake (it runs the jobs), spelled the same whichever way
     Snakemake was started (`snakemake` runs as <env>/bin/python3, `python -m snakemake` as
-    <env>/bin/python): the command text is Snakemake's code trigger, and a different spelling
-    of the same interpreter would rerun every job."""
-    for name in ("python3", "python"):
-        path = Path(sys.prefix) / "bin" / name
-        if path.exists() and os.path.samefile(path, sys.executable):
-            return str(path)
+    <env>/bin/python, `python3.11 -m snakemake` as <env>/bin/python3.11): the command text is
+    Snakemake's code trigger, and a different spelling of the same environment's interpreter
+    would rerun every job.  Any `python*` of <env>/bin is named <env>/bin/python3 (in a venv
+    made with --copies they are copies of one binary, not links)."""
+    exe = Path(sys.executable)
+    py3 = Path(sys.prefix) / "bin" / "python3"
+    if exe.parent == py3.parent and re.fullmatch(r"python(3(\.\d+)?)?", exe.name) and py3.exists():
+        return str(py3)
     return sys.executable
 
 
