@@ -104,8 +104,6 @@ def main(argv=None):
     keys = ("commit", "cold_median_s", "cold_without_priorities_median_s", "noop_median_s",
             "loop_s_before_after")  # fmt: skip
     doc["latest"] = {k: run[k] for k in keys}
-    for stale in ("cold_median_s", "noop_median_s", "summary"):
-        doc.pop(stale, None)
     doc["note"] = (
         "runs of benchmarks/bench_pipeline.py, oldest first; loop_s_before_after is the "
         "machine's speed (a 10^7-iteration Python loop, about 0.85-0.95 s at normal speed)"

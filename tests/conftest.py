@@ -1,15 +1,36 @@
 """Shared fixtures."""
 
+import shutil
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+#: What a copy of the project needs to build (no results, no report, no virtual environment).
+PROJECT_FILES = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
 
 
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT
+
+
+def _copy_project(dst: Path) -> Path:
+    for name in PROJECT_FILES:
+        src = ROOT / name
+        if src.is_dir():
+            ignore = shutil.ignore_patterns("__pycache__", "index.html", "*.egg-info")
+            shutil.copytree(src, dst / name, ignore=ignore)
+        else:
+            shutil.copy2(src, dst / name)
+    return dst
+
+
+@pytest.fixture(scope="session")
+def copy_project():
+    """``copy_project(dst)``: the project's sources copied into ``dst`` (returned), for tests
+    that run Snakemake away from the checkout."""
+    return _copy_project
 
 
 @pytest.fixture

@@ -2,7 +2,6 @@
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -25,7 +24,6 @@ from gncrepro.cluster import (
 )
 
 PROFILE = Path(__file__).resolve().parents[1] / "profiles" / "slurm" / "config.yaml"
-COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
 HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
 
 
@@ -187,16 +185,6 @@ def test_the_slurm_profile_repeats_the_default_workflow_profile():
         assert slurm.get(key) == value, key
 
 
-def _copy(root: Path, dst: Path) -> Path:
-    for name in COPY:
-        src = root / name
-        if src.is_dir():
-            shutil.copytree(src, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dst / name)
-    return dst
-
-
 def _snakemake(cwd: Path, *args: str) -> str:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
     proc = subprocess.run(
@@ -207,9 +195,9 @@ def _snakemake(cwd: Path, *args: str) -> str:
 
 
 @pytest.mark.workflow
-def test_the_profile_names_exactly_the_rules_and_takes_effect(root, tmp_path):
+def test_the_profile_names_exactly_the_rules_and_takes_effect(tmp_path, copy_project):
     """Adding a rule without measuring it (or renaming one) fails here, not on the cluster."""
-    proj = _copy(root, tmp_path)
+    proj = copy_project(tmp_path)
     rules = set(_snakemake(proj, "--list-rules").split()) - {"all"}
     profile = yaml.safe_load(PROFILE.read_text())
     assert set(profile["set-resources"]) == rules

@@ -4,7 +4,7 @@ conic search cannot place."""
 import numpy as np
 import pytest
 
-from gncrepro.lq import poles_stepwise as ps
+from gncrepro.lq import poles_moves as ps
 
 
 def _pair_requests(count=400, seed=5):
@@ -19,7 +19,7 @@ def _pair_requests(count=400, seed=5):
 
 def _step(request):
     try:
-        return ps._shift_pair(*request)
+        return ps.shift_pair(*request)
     except ps.StepwiseFailure:
         return None
 

@@ -2,7 +2,6 @@
 workflow's rule graph."""
 
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -21,17 +20,6 @@ from gncrepro.priorities import (
 )
 
 ROOT = Path(__file__).resolve().parents[1]
-COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
-
-
-def _copy(dst: Path) -> Path:
-    for name in COPY:
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dst / name)
-    return dst
 
 
 # Snakemake's rulegraph format: numbered nodes with labels, edges dependency -> dependant.
@@ -122,13 +110,15 @@ def test_the_command_writes_the_file_from_benchmarks_and_a_saved_graph(tmp_path)
 
 
 @pytest.mark.workflow
-def test_the_workflow_s_priorities_name_every_rule_and_outrank_their_consumers(tmp_path):
+def test_the_workflow_s_priorities_name_every_rule_and_outrank_their_consumers(
+    tmp_path, copy_project
+):
     """A rule added without measuring it, or a dependency added without regenerating the
     file, fails here (a stale file only orders jobs worse; this keeps it from going stale
     silently).  Stale times are not detected."""
     dot = subprocess.run(
         [sys.executable, "-m", "snakemake", "--rulegraph", "--forceall", "--quiet", "all"],
-        cwd=_copy(tmp_path), capture_output=True, text=True, check=True,
+        cwd=copy_project(tmp_path), capture_output=True, text=True, check=True,
     ).stdout  # fmt: skip
     consumers = parse_rulegraph(dot)
     prio = yaml.safe_load((ROOT / PRIORITIES_FILE).read_text())
@@ -139,8 +129,8 @@ def test_the_workflow_s_priorities_name_every_rule_and_outrank_their_consumers(t
 
 
 @pytest.mark.workflow
-def test_a_broken_priorities_file_stops_the_run_before_any_job_naming_it(tmp_path):
-    proj = _copy(tmp_path)
+def test_a_broken_priorities_file_stops_the_run_before_any_job_naming_it(tmp_path, copy_project):
+    proj = copy_project(tmp_path)
     (proj / PRIORITIES_FILE).write_text("- not a mapping\n")
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-n"], cwd=proj,
                           capture_output=True, text=True)  # fmt: skip
@@ -149,13 +139,13 @@ def test_a_broken_priorities_file_stops_the_run_before_any_job_naming_it(tmp_pat
 
 
 @pytest.mark.workflow
-def test_the_job_commands_are_the_same_however_snakemake_is_started(tmp_path):
+def test_the_job_commands_are_the_same_however_snakemake_is_started(tmp_path, copy_project):
     """The command text is Snakemake's code trigger: `snakemake` and `python -m snakemake`
     (two spellings of one interpreter) must give the same commands, or every job reruns."""
     entry = Path(sys.executable).parent / "snakemake"
     if not entry.exists():
         pytest.skip("no snakemake entry script next to the interpreter")
-    proj = _copy(tmp_path)
+    proj = copy_project(tmp_path)
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
     args = ["-n", "-p", "--forceall", "--cores", "1"]
 

@@ -2,7 +2,6 @@
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 
@@ -10,8 +9,6 @@ import pytest
 import yaml
 
 pytestmark = pytest.mark.workflow
-
-COPY = ["Snakefile", "config", "workflow", "report", "src", "profiles"]
 
 
 def _snakemake(cwd, *args, check=True):
@@ -52,18 +49,8 @@ def _edit_config(cwd, edit):
 
 
 @pytest.fixture(scope="module")
-def project(root, tmp_path_factory):
-    dst = tmp_path_factory.mktemp("project")
-    for name in COPY:
-        src = root / name
-        if src.is_dir():
-            shutil.copytree(
-                src,
-                dst / name,
-                ignore=shutil.ignore_patterns("__pycache__", "index.html", "*.egg-info"),
-            )
-        else:
-            shutil.copy2(src, dst / name)
+def project(tmp_path_factory, copy_project):
+    dst = copy_project(tmp_path_factory.mktemp("project"))
 
     def small(cfg):
         cfg["riccati_check"]["weight"]["points_per_decade"] = 1

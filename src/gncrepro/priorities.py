@@ -24,6 +24,9 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
+from pathlib import Path
+
+import yaml
 
 __all__ = ["PRIORITIES_FILE", "parse_rulegraph", "levels", "priorities", "render", "load"]
 
@@ -98,10 +101,6 @@ def load(path) -> dict[str, int]:
     ValueError
         Naming the file, if it is not a mapping of rule names to integers.
     """
-    from pathlib import Path
-
-    import yaml
-
     path = Path(path)
     if not path.exists():
         return {}
