@@ -33,6 +33,7 @@ import numpy as np
 
 from gncrepro.rhc.gmres import gmres_fixed
 from gncrepro.rhc.settings import CGMRESSettings
+from gncrepro.validation import real_array
 
 __all__ = ["Problem", "CGMRES", "CGMRESDiverged", "gmres_fixed"]
 
@@ -312,7 +313,12 @@ class CGMRES:
         (``inner`` iterations per step); no iteration on a two-point boundary-value problem.
         Sets ``U`` (``Udot`` to zero) and returns the final ``||F||`` (before any polishing).
         """
-        guess = np.tile(np.asarray(w_guess, dtype=float), self.N)
+        w = real_array("w_guess", w_guess, ndim=1)
+        if w.size != self.problem.nw:
+            raise ValueError(
+                f"w_guess must hold one step's {self.problem.nw} unknowns, got {w.size}"
+            )
+        guess = np.tile(w, self.N)
         U, _ = self.newton(x, 1e-12, guess)
         dT = T_target / steps
         zeta_T = 1.0 / dT

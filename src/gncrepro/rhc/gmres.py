@@ -14,7 +14,10 @@ def gmres_fixed(matvec, b: np.ndarray, x0: np.ndarray, kmax: int) -> np.ndarray:
     """``kmax`` iterations of GMRES (Arnoldi with modified Gram-Schmidt, no restart).
 
     Returns the iterate minimising ``||b - A x||`` over ``x0 + K_k`` (stops early on a
-    breakdown, i.e. an exact solution).
+    breakdown, i.e. an exact solution: the new direction's norm ``h_{j+1,j}`` at most
+    ``1e-14 ||A v_j||``, a test that does not depend on the scale of ``b``; it was relative to
+    ``||r0||`` before, which stopped GMRES after one iteration whenever ``||b||`` exceeded about
+    ``1e14 ||A||``).
 
     See Also
     --------
@@ -39,11 +42,12 @@ def gmres_fixed(matvec, b: np.ndarray, x0: np.ndarray, kmax: int) -> np.ndarray:
     j_used = k
     for j in range(k):
         w = matvec(V[j])
+        scale = np.linalg.norm(w)  # ||A v_j||: the breakdown test is relative to it
         for i in range(j + 1):
             Hm[i, j] = w @ V[i]
             w = w - Hm[i, j] * V[i]
         Hm[j + 1, j] = np.linalg.norm(w)
-        if Hm[j + 1, j] <= 1e-14 * beta:
+        if Hm[j + 1, j] <= 1e-14 * scale:
             j_used = j + 1
             break
         V[j + 1] = w / Hm[j + 1, j]

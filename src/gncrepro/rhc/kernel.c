@@ -266,9 +266,11 @@ static void gmres(const double *U, double *ws, double *V, double *aux, const lay
         double *vj = V + j * n, *vn = V + (j + 1) * n;
         matvec(U, ws, L, xh, Th, th, N, p, h, vj, Uh, Ft, R, E);
         double hij = 0.0; /* modified Gram-Schmidt: H[m][j] = vn . v_m, then vn -= H[m][j] v_m */
+        double av = 0.0;  /* ||A v_j||^2: the breakdown test's scale */
         for (long i = 0; i < n; i++) {
             vn[i] = Ft[i];
             hij += vn[i] * V[i];
+            av += vn[i] * vn[i];
         }
         for (long m = 0; m < j + 1; m++) { /* each subtraction in one pass with the next product */
             const double *vm = V + m * n, *vq = vm + n; /* v_{m+1}; after v_j, vn itself */
@@ -299,7 +301,7 @@ static void gmres(const double *U, double *ws, double *V, double *aux, const lay
         H[(j + 1) * k + j] = 0.0;
         g[j + 1] = -sn[j] * g[j];
         g[j] = cs[j] * g[j];
-        if (nw <= 1e-14 * beta) { /* breakdown: the Krylov space holds the solution */
+        if (nw <= 1e-14 * sqrt(av)) { /* breakdown: the Krylov space holds the solution */
             used = j + 1;
             break;
         }
