@@ -50,7 +50,7 @@ def test_the_continuation_starts_by_newton_at_zero_horizon_and_leaves_the_rates_
     assert nf < 1e-4  # 200 explicit Euler steps in T: a first-order march
     assert calls.args[0] == (tuple(X), 1e-12, 0.0)
     assert {a[0] for a in calls.args} == {tuple(X)}
-    np.testing.assert_array_equal(s.Udot, np.zeros(4))
+    assert s.Udot.shape == (4,) and s.Udot.dtype == np.float64 and not s.Udot.any()
     default = list(calls.args)
     s.residual_T = calls = Calls(lambda U, T: U**3 + U - (1.0 + T))
     assert s.continuation_in_horizon(X, 1.0, [0.5], steps=200, inner=60) == nf
@@ -119,10 +119,12 @@ def test_a_residual_equal_to_the_bound_is_not_a_divergence(mode):
 def test_the_continuation_refuses_a_guess_that_is_not_one_steps_real_unknowns(mode):
     """``w_guess`` is one step's unknowns (``nw`` real numbers), refused by name before any
     work otherwise: a complex guess (numpy would drop the imaginary part with a warning) and a
-    guess of the wrong length (it would fail deep in the residual's reshape)."""
+    guess of the wrong length or shape (it would fail deep in the residual's reshape)."""
     s = CGMRES(mode, ST)
     with pytest.raises(ValueError, match="w_guess must be real"):
         s.continuation_in_horizon(X, 1.0, [0.5j])
     with pytest.raises(ValueError, match="w_guess must hold one step's 1 unknowns, got 2"):
         s.continuation_in_horizon(X, 1.0, [0.5, 0.1])
+    with pytest.raises(ValueError, match="w_guess must be 1-D"):
+        s.continuation_in_horizon(X, 1.0, [[0.5]])
     np.testing.assert_array_equal(s.U, np.zeros(4))  # nothing done
