@@ -16,8 +16,8 @@ ST = CGMRESSettings(N=4, horizon=1.0, alpha=0.0, kmax=4, zeta=10.0)
 
 @dataclasses.dataclass
 class Tracking:
-    """``x' = u``, cost ``(u - t)**2 / 2`` along the horizon, no terminal cost: the costate is
-    zero, and the stationarity residual of step ``i`` is ``u_i - t_i``.  ``f`` and ``hu``
+    """``x' = u**3 + t``, cost ``(u - t)**2 / 2`` along the horizon, no terminal cost: the
+    costate is zero, and the stationarity residual of step ``i`` is ``u_i - t_i``.  ``f`` and ``hu``
     use the arrays they are given as they are (no conversion): ``u**3`` in ``f`` overflows
     int64 for an integer ``u = 3e6``."""
 
@@ -26,7 +26,7 @@ class Tracking:
     nw: int = 1
 
     def f(self, x, w, t=0.0):
-        return w**3
+        return w**3 + t
 
     def hx(self, x, w, lam, t=0.0):
         return np.zeros(1)
@@ -52,10 +52,10 @@ def test_the_residual_reads_each_steps_time_and_the_time_defaults_to_zero():
 
 
 def test_the_prediction_has_n_plus_one_states_from_the_given_time_in_floats():
-    """``x_{i+1} = x_i + dtau u_i**3`` (N + 1 states, the first the given one), the same for
-    integer ``U`` as for the same floats although ``u**3`` would overflow int64, and ``t``
-    defaults to 0 (the problem's ``f`` ignores it here: the shape and the conversion are
-    what is checked)."""
+    """``x_{i+1} = x_i + dtau (u_i**3 + t_i)`` (N + 1 states, the first the given one), the
+    same for integer ``U`` as for the same floats although ``u**3`` would overflow int64 (the
+    time's share, 1e-9, is below the rounding there), and the time defaults to 0: with
+    ``U = 0`` over ``T = 1`` the last state is ``0.5 (t + t + 0.5)``."""
     s = CGMRES(Tracking(), dataclasses.replace(ST, N=2))
     U_int = [3_000_000, -2_000_000]
     xs = s.predicted(U_int, np.array([0.25]), 1e-9)
@@ -64,6 +64,8 @@ def test_the_prediction_has_n_plus_one_states_from_the_given_time_in_floats():
     expect = 0.25 + np.concatenate([[0.0], np.cumsum(0.5e-9 * u**3)])
     np.testing.assert_allclose(xs[:, 0], expect, rtol=1e-15)
     np.testing.assert_array_equal(xs, s.predicted(u, np.array([0.25]), 1e-9, 0.0))
+    assert s.predicted([0.0, 0.0], [0.0], 1.0)[-1, 0] == 0.25
+    assert s.predicted([0.0, 0.0], [0.0], 1.0, 1.0)[-1, 0] == 1.25
 
 
 def test_the_continuation_march_leaves_one_steps_euler_error():
