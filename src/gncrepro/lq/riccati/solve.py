@@ -390,8 +390,9 @@ def kalman(
     # The dual problem (A^T, C^T, Qf, V) for care(); its arguments are checked above except Qf,
     # which can overflow: as_matrix's check of it, then care's own checks (checked()).
     _check_method(method)
+    check_tolerances(residual_tol=residual_tol, correction_tol=correction_tol, error_tol=error_tol)
     if not np.isfinite(Qf).all():
-        raise ValueError("Q must be finite (it has NaN or infinite entries)")
+        raise ValueError("Bw W Bw^T must be finite (it overflows: NaN or infinite entries)")
     At, Cs, Qf, Vc = checked(A.T, C.T, Qf, V)
     tols = (residual_tol, correction_tol, error_tol)
     S, info = verified_solve(At, Cs, Qf, tols, "kalman", method, Unscaled(C.T, V), True, extended)
