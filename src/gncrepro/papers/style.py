@@ -33,6 +33,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
 
+from gncrepro.papers.svg_save_speedups import lean_svg_save  # noqa: E402
+
 __all__ = [
     "apply_style",
     "save_svg",
@@ -302,7 +304,7 @@ def svg_text(fig) -> str:
         fig.set_size_inches(FULL_WIDTH, height * FULL_WIDTH / width)
     _lean_log_ticks(fig)
     buf = io.StringIO()
-    with _memoized_ticks():
+    with _memoized_ticks(), lean_svg_save(fig):
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
     plt.close(fig)
     return compact_svg(buf.getvalue())
