@@ -84,3 +84,69 @@ def test_lean_matplotlib_import_draws_the_same_figure(tmp_path):
         code = textwrap.dedent(_DRAW.format(prelude=prelude))
         subprocess.run([sys.executable, "-c", code, str(tmp_path / f"{name}.svg")], check=True)
     assert (tmp_path / "lean.svg").read_bytes() == (tmp_path / "plain.svg").read_bytes()
+
+
+def _text_figure(title="$\\omega_n$ and $\\zeta$"):
+    """Mathtext and plain labels of several sizes, a multi-line label, a legend, a suptitle
+    and a log axis: the texts whose extents and parses :func:`lean_svg_save` shares."""
+    apply_style()
+    fig, axes = plt.subplots(1, 2, figsize=(6, 3), layout="constrained")
+    w = np.logspace(-2, 2, 80)
+    axes[0].loglog(w, 1 / (1 + w**2), label="$|g(j\\omega)|$")
+    axes[0].set_xlabel("$\\omega$ (rad/s)")
+    axes[0].set_ylabel("gain\n(second line)")
+    axes[0].legend(title="$\\zeta = 0.01$")
+    axes[1].plot([0, 1, 2], [2, 0.5, 1], "s-")
+    axes[1].set_title(title, fontsize=8)
+    axes[1].text(0.5, 1.0, "$\\sqrt{x^2 + 1}$", fontsize=12)
+    fig.suptitle("same text, $\\omega$, again", fontsize=9)
+    return fig
+
+
+def test_lean_save_draws_what_matplotlib_draws_across_figures_and_settings(tmp_path):
+    # the tables of text extents and mathtext parses outlive a save: the second and third
+    # figures reuse the first's entries; the third is drawn under other math settings, which
+    # change the parses without changing the font properties (the tables' rcParams key)
+    for k, rc in enumerate(({}, {}, {"mathtext.default": "regular", "font.size": 11})):
+        with plt.rc_context(rc):
+            save_svg(_text_figure(), tmp_path / f"lean{k}.svg")
+            plain = _plain_svg(_text_figure())
+        assert (tmp_path / f"lean{k}.svg").read_text() == plain, rc
+
+
+def test_lean_save_is_undone_after_each_save(tmp_path):
+    from matplotlib import mathtext, text
+
+    metrics, parse = text._get_text_metrics_with_cache, mathtext.MathTextParser._parse_cached
+    fig = _text_figure()
+    save_svg(fig, tmp_path / "a.svg")
+    assert "draw" not in vars(fig)
+    fig = _text_figure(title="$\\notacommand$")  # mathtext error while laying out
+    with pytest.raises(ValueError):
+        save_svg(fig, tmp_path / "b.svg")
+    assert "draw" not in vars(fig)
+    assert text._get_text_metrics_with_cache is metrics
+    assert mathtext.MathTextParser._parse_cached is parse
+
+
+def test_lean_save_leaves_the_disabled_draw_out(tmp_path):
+    # the first, disabled draw is replaced by the layout alone: the figure is drawn once
+    from gncrepro.papers.svg_save_speedups import lean_svg_save
+
+    fig = _text_figure()
+    style._lean_log_ticks(fig)
+    draws = []
+    real = type(fig).draw
+
+    def counting(self, renderer):
+        draws.append(renderer)
+        return real(self, renderer)
+
+    type(fig).draw = counting
+    try:
+        with lean_svg_save(fig):
+            fig.savefig(io.StringIO(), format="svg")
+    finally:
+        type(fig).draw = real
+    plt.close(fig)
+    assert len(draws) == 1
