@@ -17,7 +17,14 @@ hinting, whatever the renderer), so :func:`lean_svg_save` keeps
   entries);
 - the first, disabled draw down to the part of it that counts: the layout, run at the same
   moment, with the same renderer and dpi (72, the SVG renderer's) as matplotlib runs it.  The
-  draws that follow recompute everything they show, so leaving that one out changes nothing.
+  draws that follow recompute everything they show, so leaving that one out changes nothing;
+- with the matplotlib versions this was checked against (:data:`VERIFIED_MATPLOTLIB`), also
+  each text's layout (``Text._get_layout``: its lines' extents and offsets, a pure function
+  of the text, its font, alignment, rotation and line spacing for the SVG renderer), and a
+  cheaper copy of a marker style where matplotlib deep-copies one (``Line2D.update_from``,
+  once per tick line of every new tick): the copy shares the source's path and transform,
+  which nothing changes after a marker is made (a marker with a user transform, which
+  ``MarkerStyle.rotated`` changes in place, is still deep-copied).
 
 The SVG written is the same, byte for byte (``tests/test_figures.py`` compares it with what
 matplotlib's own path writes).  With another matplotlib, whose private functions are not the
@@ -30,12 +37,18 @@ import contextlib
 
 import matplotlib as mpl
 
-__all__ = ["lean_svg_save"]
+__all__ = ["lean_svg_save", "VERIFIED_MATPLOTLIB"]
+
+#: matplotlib versions (major.minor) whose ``Text._get_layout`` and ``MarkerStyle._set_marker``
+#: the layout memo and the marker copy were checked against (byte-identical SVGs); with any
+#: other version both are left out
+VERIFIED_MATPLOTLIB = ("3.11",)
 
 # rc key -> {metric or parse key -> result}; kept for the life of the process (a job draws
 # all its figures in one process, and they share most labels)
 _METRICS: dict[tuple, dict] = {}
 _PARSES: dict[tuple, dict] = {}
+_LAYOUTS: dict[tuple, dict] = {}
 _RC_PREFIXES = ("text.", "font.", "mathtext.")
 
 
@@ -78,6 +91,58 @@ def _patched_parse(original, table):
         return hit
 
     return parse_cached
+
+
+def _patched_layout(original, table, svg_renderer, text_class, bbox_class):
+    """``Text._get_layout`` kept per layout state for SVG renderers: the text, its font
+    properties (all of them, as their hash takes them), alignments, rotation (mode), line
+    spacing, math parsing and the figure's dpi.  Wrapped and TeX texts, subclasses that
+    lay out their own way and other renderers go matplotlib's way.  Each call returns a new
+    ``Bbox`` (callers may change it) and a new list of lines."""
+
+    def get_layout(self, renderer):
+        vector = getattr(renderer, "_renderer", renderer)
+        if (
+            type(vector) is not svg_renderer
+            or self.get_wrap()
+            or self.get_usetex()
+            or type(self)._get_layout is not text_class._get_layout
+        ):
+            return original(self, renderer)
+        key = (
+            type(self),
+            self.get_text(),
+            tuple(vars(self._fontproperties).items()),
+            self._linespacing,
+            self._multialignment,
+            self._horizontalalignment,
+            self._verticalalignment,
+            self.get_rotation(),
+            self.get_rotation_mode(),
+            self._parse_math,
+            self.get_figure(root=True).dpi,
+        )
+        hit = table.get(key)
+        if hit is None:
+            hit = table[key] = original(self, renderer)
+        bbox, lines, box = hit
+        return bbox_class(bbox.get_points().copy()), list(lines), box
+
+    return get_layout
+
+
+def _patched_set_marker(original, marker_class):
+    """``MarkerStyle._set_marker`` copying a source ``MarkerStyle`` without a user transform
+    by sharing its attributes (matplotlib deep-copies them); anything else as matplotlib
+    does."""
+
+    def set_marker(self, marker):
+        if type(marker) is marker_class and marker._user_transform is None:
+            self.__dict__ = dict(vars(marker))
+            return None
+        return original(self, marker)
+
+    return set_marker
 
 
 def _drawing_disabled(renderer) -> bool:
@@ -142,14 +207,30 @@ def lean_svg_save(fig):
     if metrics is None or parse is None or ConstrainedLayoutEngine is None:
         yield
         return
+    from matplotlib.markers import MarkerStyle
+    from matplotlib.transforms import Bbox
+
+    verified = ".".join(mpl.__version__.split(".")[:2]) in VERIFIED_MATPLOTLIB
+    layout = vars(text.Text).get("_get_layout") if verified else None
+    set_marker = vars(MarkerStyle).get("_set_marker") if verified else None
     rc = _rc_key()
     text._get_text_metrics_with_cache = _patched_text_metrics(
         metrics, _METRICS.setdefault(rc, {}), RendererSVG
     )
     mathtext.MathTextParser._parse_cached = _patched_parse(parse, _PARSES.setdefault(rc, {}))
+    if layout is not None:
+        text.Text._get_layout = _patched_layout(
+            layout, _LAYOUTS.setdefault(rc, {}), RendererSVG, text.Text, Bbox
+        )
+    if set_marker is not None:
+        MarkerStyle._set_marker = _patched_set_marker(set_marker, MarkerStyle)
     try:
         with _layout_without_disabled_draw(fig, PlaceHolderLayoutEngine, ConstrainedLayoutEngine):
             yield
     finally:
         text._get_text_metrics_with_cache = metrics
         mathtext.MathTextParser._parse_cached = parse
+        if layout is not None:
+            text.Text._get_layout = layout
+        if set_marker is not None:
+            MarkerStyle._set_marker = set_marker
