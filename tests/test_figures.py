@@ -87,8 +87,9 @@ def test_lean_matplotlib_import_draws_the_same_figure(tmp_path):
 
 
 def _text_figure(title="$\\omega_n$ and $\\zeta$"):
-    """Mathtext and plain labels of several sizes, a multi-line label, a legend, a suptitle
-    and a log axis: the texts whose extents and parses :func:`lean_svg_save` shares."""
+    """Mathtext and plain labels of several sizes, a multi-line label, a legend, a suptitle,
+    a log axis and one text at several rotations and alignments: the texts whose extents,
+    parses and layouts :func:`lean_svg_save` shares."""
     apply_style()
     fig, axes = plt.subplots(1, 2, figsize=(6, 3), layout="constrained")
     w = np.logspace(-2, 2, 80)
@@ -99,6 +100,11 @@ def _text_figure(title="$\\omega_n$ and $\\zeta$"):
     axes[1].plot([0, 1, 2], [2, 0.5, 1], "s-")
     axes[1].set_title(title, fontsize=8)
     axes[1].text(0.5, 1.0, "$\\sqrt{x^2 + 1}$", fontsize=12)
+    for k, (rot, ha, va, size) in enumerate(
+        ((0, "left", "baseline", 8), (30, "left", "baseline", 8), (30, "right", "baseline", 8))
+        + ((90, "center", "baseline", 8), (0, "left", "top", 8), (0, "left", "baseline", 11))
+    ):
+        axes[1].text(1, 0.3 * k, "one text\ntwo lines", rotation=rot, ha=ha, va=va, fontsize=size)
     fig.suptitle("same text, $\\omega$, again", fontsize=9)
     return fig
 
