@@ -225,16 +225,42 @@ def _lean_log_ticks(fig) -> None:
                 axis.set_minor_formatter(_plain_formatter(axis.get_minor_formatter()))
 
 
-def _tick_state(axis):
+def _tick_space(axis, spaces):
+    """``axis.get_tick_space()``, kept in ``spaces`` by what it is computed from: the axes'
+    box in display units, the figure's dpi scaling and the tick labels' size (matplotlib
+    builds two transforms and a font for it on every call).  Only for the cartesian axes,
+    whose tick space is computed so; any other axis computes it every time."""
+    from matplotlib import rcParams
+    from matplotlib.axis import XAxis, YAxis
+
+    if type(axis) not in (XAxis, YAxis):
+        return axis.get_tick_space()
+    name = axis.axis_name
+    key = (
+        type(axis),
+        axis.axes.bbox.get_points().tobytes(),
+        axis.get_figure(root=False).dpi_scale_trans.get_matrix().tobytes(),
+        axis._major_tick_kw.get("labelsize"),
+        rcParams[f"{name}tick.labelsize"],
+        rcParams["font.size"],
+    )
+    hit = spaces.get(key)
+    if hit is None:
+        hit = spaces[key] = axis.get_tick_space()
+    return hit
+
+
+def _tick_state(axis, spaces=None):
     """What an axis' ticks are computed from: its view and data limits, the number of
     labels that fit along it (``get_tick_space``, the one way the axes' size enters the
-    locators), and its locators and formatters.  Tick positions are data coordinates, so the
-    axes' place in the figure does not enter (it does enter the labels' extents)."""
+    locators; kept in ``spaces`` if given, :func:`_tick_space`), and its locators and
+    formatters.  Tick positions are data coordinates, so the axes' place in the figure does
+    not enter (it does enter the labels' extents)."""
     return (
         tuple(axis.get_view_interval()),
         tuple(axis.get_data_interval()),
         axis.get_minpos(),
-        axis.get_tick_space(),
+        axis.get_tick_space() if spaces is None else _tick_space(axis, spaces),
         id(axis.major.locator),
         id(axis.major.formatter),
         id(axis.minor.locator),
@@ -263,10 +289,10 @@ def _memoized_ticks():
     if compute is None or extents is None:  # another matplotlib: draw as it does
         yield
         return
-    memo, boxes = {}, {}
+    memo, boxes, spaces = {}, {}, {}
 
     def update_ticks(axis):
-        key = (id(axis), _tick_state(axis))
+        key = (id(axis), _tick_state(axis, spaces))
         hit = memo.get(key)
         formatters = (axis.major.formatter, axis.minor.formatter)
         if hit is None:
@@ -279,7 +305,7 @@ def _memoized_ticks():
 
     def ticklabel_bboxes(axis, ticks, renderer):
         # the labels' extents follow from the same state (positions, texts, the axes' place)
-        key = (id(axis), _tick_state(axis), axis.axes.bbox.bounds, id(renderer))
+        key = (id(axis), _tick_state(axis, spaces), axis.axes.bbox.bounds, id(renderer))
         key += tuple(map(id, ticks))
         hit = boxes.get(key)
         if hit is None:
