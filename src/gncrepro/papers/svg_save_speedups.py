@@ -194,7 +194,12 @@ def _layout_without_disabled_draw(fig, placeholder, layout_class):
 def lean_svg_save(fig):
     """Within this context, ``fig.savefig(..., format="svg")`` does less work and writes the
     same bytes (the module's docstring says how).  Falls back to matplotlib's own path if its
-    private functions are not there."""
+    private functions are not there.
+
+    Not for a save with ``bbox_inches="tight"``: matplotlib measures that box after its full
+    first draw, which this context leaves out (with ``savefig.bbox: tight`` in the rcParams
+    the draw is kept; :func:`gncrepro.papers.style.svg_text` never asks for a tight box).
+    """
     from matplotlib import mathtext, text
     from matplotlib.backends.backend_svg import RendererSVG
 
@@ -202,6 +207,8 @@ def lean_svg_save(fig):
         from matplotlib.layout_engine import ConstrainedLayoutEngine, PlaceHolderLayoutEngine
     except ImportError:
         ConstrainedLayoutEngine = PlaceHolderLayoutEngine = None
+    if mpl.rcParams["savefig.bbox"] == "tight":
+        ConstrainedLayoutEngine = None
     metrics = getattr(text, "_get_text_metrics_with_cache", None)
     parse = vars(mathtext.MathTextParser).get("_parse_cached")
     if metrics is None or parse is None or ConstrainedLayoutEngine is None:
