@@ -8,6 +8,10 @@ alone (no second, "tight" bounding-box pass at save time): together with the pla
 halved the figure jobs' time (39 s -> 19 s for all areas, one core).  While a figure is saved,
 each axis' ticks and tick-label extents are computed once per layout state instead of a dozen
 times (:func:`_memoized_ticks`; the same SVG bytes), about a quarter of the jobs' time.
+The save itself goes through :func:`gncrepro.papers.svg_save_speedups.lean_svg_save`: text
+extents, mathtext parses and text layouts shared across renderers and figures, and the
+constrained layout without matplotlib's wasted disabled draw (the same SVG bytes again; the
+seven figure jobs' CPU, user+sys, about 26-29 % less, 26.6 s -> 19.8 s on the slow machine).
 
 Two steps keep the files small without changing what a reader sees:
 
