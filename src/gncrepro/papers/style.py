@@ -8,6 +8,10 @@ alone (no second, "tight" bounding-box pass at save time): together with the pla
 halved the figure jobs' time (39 s -> 19 s for all areas, one core).  While a figure is saved,
 each axis' ticks and tick-label extents are computed once per layout state instead of a dozen
 times (:func:`_memoized_ticks`; the same SVG bytes), about a quarter of the jobs' time.
+The save itself goes through :func:`gncrepro.papers.svg_save_speedups.lean_svg_save`: text
+extents, mathtext parses and text layouts shared across renderers and figures, and the
+constrained layout without matplotlib's wasted disabled draw (the same SVG bytes again; the
+seven figure jobs' CPU, user+sys, about 26-29 % less, 26.6 s -> 19.8 s on the slow machine).
 
 Two steps keep the files small without changing what a reader sees:
 
@@ -32,6 +36,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
+
+from gncrepro.papers.svg_save_speedups import lean_svg_save  # noqa: E402
 
 __all__ = [
     "apply_style",
@@ -223,16 +229,42 @@ def _lean_log_ticks(fig) -> None:
                 axis.set_minor_formatter(_plain_formatter(axis.get_minor_formatter()))
 
 
-def _tick_state(axis):
+def _tick_space(axis, spaces):
+    """``axis.get_tick_space()``, kept in ``spaces`` by what it is computed from: the axes'
+    box in display units, the figure's dpi scaling and the tick labels' size (matplotlib
+    builds two transforms and a font for it on every call).  Only for the cartesian axes,
+    whose tick space is computed so; any other axis computes it every time."""
+    from matplotlib import rcParams
+    from matplotlib.axis import XAxis, YAxis
+
+    if type(axis) not in (XAxis, YAxis):
+        return axis.get_tick_space()
+    name = axis.axis_name
+    key = (
+        type(axis),
+        axis.axes.bbox.get_points().tobytes(),
+        axis.get_figure(root=False).dpi_scale_trans.get_matrix().tobytes(),
+        axis._major_tick_kw.get("labelsize"),
+        rcParams[f"{name}tick.labelsize"],
+        rcParams["font.size"],
+    )
+    hit = spaces.get(key)
+    if hit is None:
+        hit = spaces[key] = axis.get_tick_space()
+    return hit
+
+
+def _tick_state(axis, spaces=None):
     """What an axis' ticks are computed from: its view and data limits, the number of
     labels that fit along it (``get_tick_space``, the one way the axes' size enters the
-    locators), and its locators and formatters.  Tick positions are data coordinates, so the
-    axes' place in the figure does not enter (it does enter the labels' extents)."""
+    locators; kept in ``spaces`` if given, :func:`_tick_space`), and its locators and
+    formatters.  Tick positions are data coordinates, so the axes' place in the figure does
+    not enter (it does enter the labels' extents)."""
     return (
         tuple(axis.get_view_interval()),
         tuple(axis.get_data_interval()),
         axis.get_minpos(),
-        axis.get_tick_space(),
+        axis.get_tick_space() if spaces is None else _tick_space(axis, spaces),
         id(axis.major.locator),
         id(axis.major.formatter),
         id(axis.minor.locator),
@@ -261,10 +293,10 @@ def _memoized_ticks():
     if compute is None or extents is None:  # another matplotlib: draw as it does
         yield
         return
-    memo, boxes = {}, {}
+    memo, boxes, spaces = {}, {}, {}
 
     def update_ticks(axis):
-        key = (id(axis), _tick_state(axis))
+        key = (id(axis), _tick_state(axis, spaces))
         hit = memo.get(key)
         formatters = (axis.major.formatter, axis.minor.formatter)
         if hit is None:
@@ -277,7 +309,7 @@ def _memoized_ticks():
 
     def ticklabel_bboxes(axis, ticks, renderer):
         # the labels' extents follow from the same state (positions, texts, the axes' place)
-        key = (id(axis), _tick_state(axis), axis.axes.bbox.bounds, id(renderer))
+        key = (id(axis), _tick_state(axis, spaces), axis.axes.bbox.bounds, id(renderer))
         key += tuple(map(id, ticks))
         hit = boxes.get(key)
         if hit is None:
@@ -302,7 +334,7 @@ def svg_text(fig) -> str:
         fig.set_size_inches(FULL_WIDTH, height * FULL_WIDTH / width)
     _lean_log_ticks(fig)
     buf = io.StringIO()
-    with _memoized_ticks():
+    with _memoized_ticks(), lean_svg_save(fig):
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
     plt.close(fig)
     return compact_svg(buf.getvalue())
