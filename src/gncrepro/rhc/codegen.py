@@ -243,10 +243,31 @@ def problem_key(spec) -> str:
              Path(cfunctions.__file__).read_text(), KERNEL.read_text(),
              KERNEL_MS.read_text(), KERNEL_CB.read_text(), os.environ.get("CC") or "cc",
              " ".join(CFLAGS)]  # fmt: skip
-    for name in ("f", "hx", "hw", "phix"):
-        parts.append(sp.srepr(tuple(getattr(spec, name))))
+    parts += _expressions_text(spec)
     parts += [repr((len(spec.x), spec.nu, len(spec.w), len(spec.p), tuple(spec.project)))]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:20]
+
+
+#: ``srepr`` of a problem's expressions, by problem object (:func:`_expressions_text`): a
+#: run's every solver start asks for the key of the same problem, and printing its expressions
+#: is most of the key's cost (about 10 ms for the tether).
+_EXPRESSIONS: dict = {}
+_EXPRESSIONS_KEPT = 64
+
+
+def _expressions_text(spec) -> list[str]:
+    """``srepr`` of ``spec.f``, ``hx``, ``hw``, ``phix`` (the key's parts from the problem),
+    remembered per problem object (by identity, the object kept alive with its text: a
+    :class:`~gncrepro.rhc.ocp_spec.ProblemSpec` is frozen and its sympy expressions are
+    immutable, so its text cannot change)."""
+    hit = _EXPRESSIONS.get(id(spec))
+    if hit is not None and hit[0] is spec:
+        return list(hit[1])
+    text = [sp.srepr(tuple(getattr(spec, name))) for name in ("f", "hx", "hw", "phix")]
+    if len(_EXPRESSIONS) >= _EXPRESSIONS_KEPT:
+        _EXPRESSIONS.clear()
+    _EXPRESSIONS[id(spec)] = (spec, text)
+    return list(text)
 
 
 def _build(source: Path, tmp: Path) -> bytes:

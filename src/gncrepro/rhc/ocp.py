@@ -375,10 +375,13 @@ class OCP:
         x = np.asarray(x0, dtype=float).copy()
         J = 0.0
         num = self._numeric()
+        stage, dyn, p, nu = num["l"], num["f"], self.p, self.nu
+        # dummy_cost is zero without dummy inputs: its 0.0 added as it would be (same bits)
+        dummy = self.dummy_cost if self.bound == "dummy" and self.bounded else None
         w = np.zeros(self.nw)
         for i, u in enumerate(useq):
             ti = t + i * dtau
-            J += dtau * (float(num["l"](x, u, self.p, ti)) + float(self.dummy_cost(u)))
-            w[: self.nu] = u
-            x = x + dtau * np.array(num["f"](x, w, self.p, ti), dtype=float)
+            J += dtau * (float(stage(x, u, p, ti)) + (0.0 if dummy is None else float(dummy(u))))
+            w[:nu] = u
+            x = x + dtau * np.array(dyn(x, w, p, ti), dtype=float)
         return J + self.terminal_cost(x, t + N * dtau)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from gncrepro.papers.tether import model as tm
+from gncrepro.papers.tether.baseline_runs import shared_baselines
 from gncrepro.papers.tether.baselines import length_rate_law, lqr_tension_law
 from gncrepro.papers.tether.tables import TetherCaseTable, TetherTiming
 from gncrepro.rhc import verify
@@ -303,8 +304,7 @@ def tether_case(
         "lqr": lqr_tension_law(target, b["lqr_q"], b["lqr_r"]),
         "length_rate": length_rate_law(target, b["kp"], b["kd"]),
     }
-    base = {k: run_law(lambda k_, x, law=law: law(x), ocp, x0, target, cfg)
-            for k, law in laws.items()}  # fmt: skip
+    base = shared_baselines(ocp, x0, target, cfg, laws, run_law)
     ev = cfg["store_every"]
     run = run.with_summary(first_update=_first_update_probe(ocp, x0, cfg))
     if timings is not None:
