@@ -44,6 +44,8 @@ def to_jsonable(obj: Any) -> Any:
     if np_ is not None and isinstance(obj, np_.ndarray):
         if np_.iscomplexobj(obj):
             return {"re": to_jsonable(obj.real.tolist()), "im": to_jsonable(obj.imag.tolist())}
+        if obj.dtype.kind in "biu" or (obj.dtype.kind == "f" and np_.isfinite(obj).all()):
+            return obj.tolist()  # plain bools, ints or finite floats: nothing to convert
         return to_jsonable(obj.tolist())
     if np_ is not None and isinstance(obj, np_.generic):
         return to_jsonable(obj.item())
@@ -58,7 +60,9 @@ def write_json(path: str | Path, obj: Any) -> None:
     """Write ``obj`` as JSON with sorted keys and a trailing newline (byte-stable)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(to_jsonable(obj), sort_keys=True, indent=1, allow_nan=False)
+    from gncrepro.json_text import dumps  # json.dumps(..., sort_keys, indent=1), faster
+
+    text = dumps(to_jsonable(obj))
     path.write_text(text + "\n")
 
 
