@@ -68,6 +68,11 @@ class CompiledCGMRES(CGMRES):
         self._update = mod.lib.gnc_update
         self._args = (self.mem.ctypes.data, self.VA.ctypes.data, self.VA.shape[0])
         self._xp = self._x.ctypes.data
+        # residual_T's per-call path: U and x copied into fixed buffers of known addresses (the
+        # checks of CompiledProblem.residual_into hold for them by construction)
+        self._residual = mod.lib.gnc_residual_into
+        self._rU, self._rF = np.zeros(n), np.zeros(n)
+        self._rUp, self._rFp = self._rU.ctypes.data, self._rF.ctypes.data
         super().__init__(problem, settings)
 
     @property
@@ -87,6 +92,14 @@ class CompiledCGMRES(CGMRES):
         self._Udv[:] = value
 
     def residual_T(self, U, x, T, t=0.0):
+        rU = self._rU
+        arrays = type(U) is np.ndarray and type(x) is np.ndarray
+        if arrays and U.shape == rU.shape and x.shape == self._x.shape:
+            # the common call: copies into the buffers instead of four checked addresses
+            rU[:] = U
+            self._x[:] = x
+            self._residual(self._args[0], self._rUp, self._xp, float(T), float(t), self._rFp)
+            return self._rF.copy()
         F = np.empty(self._Uv.size)
         self.mod.residual_into(self.mem, np.ascontiguousarray(U, dtype=float),
                                np.ascontiguousarray(x, dtype=float), float(T), F,
