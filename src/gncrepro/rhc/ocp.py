@@ -253,19 +253,10 @@ class OCP:
         return self.spec.uses_time
 
     def _numeric(self):
-        if self._num is None:
-            s = self.spec
-            args = (s.x, s.w, s.lam, s.p, s.t)
-            mods = ["math", "numpy"]
-            self._num = {
-                "f": sp.lambdify((s.x, s.w, s.p, s.t), list(s.f), mods),
-                "hx": sp.lambdify(args, list(s.hx), mods),
-                "hw": sp.lambdify(args, list(s.hw), mods),
-                "phix": sp.lambdify((s.x, s.p, s.t), list(s.phix), mods),
-                "l": sp.lambdify((s.x, s.w[: s.nu], s.p, s.t), s.stage, "numpy"),
-                "phi": sp.lambdify((s.x, s.p, s.t), s.phi, "numpy"),
-                "v": sp.lambdify((s.w[: s.nu], s.p), list(s.v_exprs), "numpy"),
-            }
+        if self._num is None:  # the lambdified functions, shared by equal problems
+            from gncrepro.rhc.ocp_numeric import numeric_functions
+
+            self._num = numeric_functions(self.spec, sp.lambdify)
         return self._num
 
     # the numpy evaluation (the reference solver's problem protocol), one point at a time;
