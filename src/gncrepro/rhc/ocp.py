@@ -253,19 +253,10 @@ class OCP:
         return self.spec.uses_time
 
     def _numeric(self):
-        if self._num is None:
-            s = self.spec
-            args = (s.x, s.w, s.lam, s.p, s.t)
-            mods = ["math", "numpy"]
-            self._num = {
-                "f": sp.lambdify((s.x, s.w, s.p, s.t), list(s.f), mods),
-                "hx": sp.lambdify(args, list(s.hx), mods),
-                "hw": sp.lambdify(args, list(s.hw), mods),
-                "phix": sp.lambdify((s.x, s.p, s.t), list(s.phix), mods),
-                "l": sp.lambdify((s.x, s.w[: s.nu], s.p, s.t), s.stage, "numpy"),
-                "phi": sp.lambdify((s.x, s.p, s.t), s.phi, "numpy"),
-                "v": sp.lambdify((s.w[: s.nu], s.p), list(s.v_exprs), "numpy"),
-            }
+        if self._num is None:  # the lambdified functions, shared by equal problems
+            from gncrepro.rhc.ocp_numeric import numeric_functions
+
+            self._num = numeric_functions(self.spec, sp.lambdify)
         return self._num
 
     # the numpy evaluation (the reference solver's problem protocol), one point at a time;
@@ -375,10 +366,13 @@ class OCP:
         x = np.asarray(x0, dtype=float).copy()
         J = 0.0
         num = self._numeric()
+        stage, dyn, p, nu = num["l"], num["f"], self.p, self.nu
+        # dummy_cost is zero without dummy inputs: its 0.0 added as it would be (same bits)
+        dummy = self.dummy_cost if self.bound == "dummy" and self.bounded else None
         w = np.zeros(self.nw)
         for i, u in enumerate(useq):
             ti = t + i * dtau
-            J += dtau * (float(num["l"](x, u, self.p, ti)) + float(self.dummy_cost(u)))
-            w[: self.nu] = u
-            x = x + dtau * np.array(num["f"](x, w, self.p, ti), dtype=float)
+            J += dtau * (float(stage(x, u, p, ti)) + (0.0 if dummy is None else float(dummy(u))))
+            w[:nu] = u
+            x = x + dtau * np.array(dyn(x, w, p, ti), dtype=float)
         return J + self.terminal_cost(x, t + N * dtau)
