@@ -79,9 +79,13 @@ include: "workflow/rules/report.smk"
 onstart:
     # after the lock is taken and before any job: say what an interrupted run left to redo
     from gncrepro.pipeline.recovery import recovery_message
+    from gncrepro.pipeline.scheduling import drop_local_rate_limiter
 
     if (_msg := recovery_message()) is not None:
         print(_msg, file=sys.stderr)
+    # a local run schedules when a job ends, not also at every tick of the job-rate limiter's
+    # timers (about a fifth of a cold build's CPU): gncrepro.pipeline.scheduling
+    drop_local_rate_limiter(workflow)
 
 
 # The run is over: let the process exit at once (gncrepro.pipeline.recovery.stop_rescheduling_timers).

@@ -1,0 +1,50 @@
+"""How Snakemake schedules a local run: without its job-rate limiter.
+
+Snakemake (8 and 9) limits job submissions to ``--max-jobs-per-timespan`` (default 100 per
+second) for every executor, the local one included.  To apply the limit its scheduler arms a
+one-second ``threading.Timer`` at the end of every scheduling pass, and each timer's firing
+starts another pass, which arms another timer; a finished job starts a pass too, so every job
+adds one more self-renewing chain of passes.  Late in a cold build some fifty passes a second
+run while two jobs hold both cores, each re-evaluating the params of every waiting job and
+calling ``stat`` on all their inputs (the code inputs alone are hundreds of files).  That cost
+the Snakemake process itself 28-52 s of CPU in a cold build on the 2-core machine (measured with
+``/proc/<pid>/stat`` while the build ran; 10-14 s with the limiter's timers a hundred times
+rarer), CPU taken from the jobs.
+
+A limit on submissions protects a cluster's queue; on one machine ``--cores`` already bounds
+what runs.  :func:`drop_local_rate_limiter` removes the limiter of a local run (the workflow's
+``onstart`` handler calls it, after Snakemake made its scheduler and before the first pass):
+the scheduler then runs a pass when a job ends, as Snakemake's dry runs always do, and as
+Snakemake 7 did for local runs.  A run on a cluster (``profiles/slurm``) keeps its limiter.
+Standard library only (the Snakefile imports this module on every run).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = ["drop_local_rate_limiter"]
+
+
+def drop_local_rate_limiter(workflow: Any) -> bool:
+    """Remove the job-rate limiter of a local run's scheduler; ``True`` when one was removed.
+
+    Parameters
+    ----------
+    workflow : snakemake.workflow.Workflow
+        The Snakefile's ``workflow`` (its ``scheduler`` made, no scheduling pass run yet: the
+        ``onstart`` handler).  Left as it is when the run is not local (a cluster executor),
+        when it has no scheduler or no limiter (a dry run), or when a Snakemake version lacks
+        these attributes (then the run is scheduled as Snakemake does by default).
+    """
+    scheduler = getattr(workflow, "scheduler", None)
+    if scheduler is None or getattr(scheduler, "job_rate_limiter", None) is None:
+        return False
+    try:
+        local = bool(workflow.local_exec)
+    except Exception:  # an executor plugin that cannot say: keep Snakemake's default
+        return False
+    if not local:
+        return False
+    scheduler.job_rate_limiter = None
+    return True
