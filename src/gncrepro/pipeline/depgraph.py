@@ -94,6 +94,12 @@ def module_deps(name: str) -> tuple[str, ...]:
     """Source files (relative to the project root) of module ``name`` and all it imports."""
     if name in _PRELOADED_DEPS:
         return _PRELOADED_DEPS[name]
+    if _PRELOADED_DEPS and _module_path(name) is None:
+        # a name inside a module ("gncrepro.io.read_json", from "from gncrepro.io import
+        # read_json"): the files of the module that holds it, rather than a walk of the graph
+        parent = name.rpartition(".")[0]
+        if parent in _PRELOADED_DEPS:
+            return _PRELOADED_DEPS[parent]
     seen: set[str] = set()
     stack = [name]
     files: set[Path] = set()
