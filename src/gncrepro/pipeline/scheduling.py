@@ -15,7 +15,8 @@ A limit on submissions protects a cluster's queue; on one machine ``--cores`` al
 what runs.  :func:`drop_local_rate_limiter` removes the limiter of a local run (the workflow's
 ``onstart`` handler calls it, after Snakemake made its scheduler and before the first pass):
 the scheduler then runs a pass when a job ends, as Snakemake's dry runs always do, and as
-Snakemake 7 did for local runs.  A run on a cluster (``profiles/slurm``) keeps its limiter.
+Snakemake 7 did for local runs.  A run on a cluster (``profiles/slurm``) keeps its limiter, and
+so does a run given a ``--max-jobs-per-timespan`` of its own.
 Standard library only (the Snakefile imports this module on every run).
 """
 
@@ -35,7 +36,9 @@ def drop_local_rate_limiter(workflow: Any) -> bool:
         The Snakefile's ``workflow`` (its ``scheduler`` made, no scheduling pass run yet: the
         ``onstart`` handler).  Left as it is when the run is not local (a cluster executor),
         when it has no scheduler or no limiter (a dry run), or when a Snakemake version lacks
-        these attributes (then the run is scheduled as Snakemake does by default).
+        these attributes (then the run is scheduled as Snakemake does by default), and when
+        the run was given a limit of its own (a ``--max-jobs-per-timespan`` other than
+        Snakemake's default, 100 per second).
     """
     scheduler = getattr(workflow, "scheduler", None)
     if scheduler is None or getattr(scheduler, "job_rate_limiter", None) is None:
@@ -44,7 +47,13 @@ def drop_local_rate_limiter(workflow: Any) -> bool:
         local = bool(workflow.local_exec)
     except Exception:  # an executor plugin that cannot say: keep Snakemake's default
         return False
-    if not local:
+    if not local or not _is_default(getattr(workflow, "scheduling_settings", None)):
         return False
     scheduler.job_rate_limiter = None
     return True
+
+
+def _is_default(settings: Any) -> bool:
+    """Whether the run's ``max_jobs_per_timespan`` is Snakemake's default, 100 jobs per 1 s."""
+    limit = getattr(settings, "max_jobs_per_timespan", None)
+    return getattr(limit, "max_jobs", None) == 100 and getattr(limit, "timespan", None) == 1
