@@ -57,3 +57,13 @@ def test_the_installed_snakemake_has_what_it_changes():
     default = MaxJobsPerTimespan.parse_choice("100/1s")
     assert (default.max_jobs, default.timespan) == (100, 1)
     assert '"100/1s"' in inspect.getsource(snakemake.cli.get_argument_parser)
+
+
+def test_the_module_is_standard_library_only():
+    # the Snakefile's onstart imports it on every run (a no-op rebuild's budget is 2 s)
+    import subprocess
+    import sys
+
+    code = "import sys, gncrepro.pipeline.scheduling; print(sorted({'numpy', 'snakemake'} & set(sys.modules)))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
