@@ -64,6 +64,9 @@ def test_the_module_is_standard_library_only():
     import subprocess
     import sys
 
-    code = "import sys, gncrepro.pipeline.scheduling; print(sorted({'numpy', 'snakemake'} & set(sys.modules)))"
+    code = (
+        "import sys, gncrepro.pipeline.scheduling; "
+        "print(sorted({'numpy', 'snakemake'} & set(sys.modules)))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
