@@ -84,7 +84,7 @@ onstart:
     if (_msg := recovery_message()) is not None:
         print(_msg, file=sys.stderr)
     # a local run schedules when a job ends, not also at every tick of the job-rate limiter's
-    # timers (about a fifth of a cold build's CPU): gncrepro.pipeline.scheduling
+    # timers (a tenth to a fifth of a cold build's CPU): gncrepro.pipeline.scheduling
     drop_local_rate_limiter(workflow)
 
 

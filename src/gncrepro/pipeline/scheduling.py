@@ -6,10 +6,11 @@ one-second ``threading.Timer`` at the end of every scheduling pass, and each tim
 starts another pass, which arms another timer; a finished job starts a pass too, so every job
 adds one more self-renewing chain of passes.  Late in a cold build some fifty passes a second
 run while two jobs hold both cores, each re-evaluating the params of every waiting job and
-calling ``stat`` on all their inputs (the code inputs alone are hundreds of files).  That cost
-the Snakemake process itself 28-52 s of CPU in a cold build on the 2-core machine (measured with
-``/proc/<pid>/stat`` while the build ran; 10-14 s with the limiter's timers a hundred times
-rarer), CPU taken from the jobs.
+calling ``stat`` on all their inputs (the code inputs alone are hundreds of files).  The
+chains tick once a second each, so the cost grows with the build's wall time: the Snakemake
+process's own CPU in a cold build on the 2-core machine (``/proc/<pid>/stat`` read while the
+build ran) was 13-14 s in builds of 80-110 s and 35-56 s in builds of 8-12 minutes on a loaded
+machine, against 7-8 s and 11-13 s without the limiter: CPU taken from the jobs.
 
 A limit on submissions protects a cluster's queue; on one machine ``--cores`` already bounds
 what runs.  :func:`drop_local_rate_limiter` removes the limiter of a local run (the workflow's
