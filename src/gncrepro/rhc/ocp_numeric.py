@@ -37,6 +37,16 @@ def numeric_functions(spec, lambdify) -> dict:
         ``f(x, w, p, t)``, ``hx(x, w, lam, p, t)``, ``hw(...)``, ``phix(x, p, t)`` (lists,
         ``math`` then ``numpy`` functions), ``l(x, u, p, t)``, ``phi(x, p, t)``, ``v(u, p)``
         (``numpy``).
+
+    See Also
+    --------
+    gncrepro.rhc.ocp.OCP : Its caller (``OCP._numeric``).
+    sympy.lambdify : What makes each function.
+
+    References
+    ----------
+    Meurer et al., "SymPy: symbolic computing in Python", PeerJ Computer Science 3:e103 (2017)
+    (``lambdify``; structural equality of expressions).
     """
     try:
         made = _MADE.get((spec, lambdify))
