@@ -237,7 +237,11 @@ def test_diverging_run_stops_naming_case_and_time(project):
     good = (project / "config" / "config.yaml").read_text()
     try:
         _edit_config(project, lambda c: c["tether"].update(f_bound=1e-30))
-        proc = _snakemake(project, "results/figures/tether_runs_deployment.svg", check=False)
+        # --keep-going: every tether job diverges at t = 0, and which one Snakemake starts first
+        # (and so whose failure stops a plain run) depends on its scheduling order
+        proc = _snakemake(
+            project, "--keep-going", "results/figures/tether_runs_deployment.svg", check=False
+        )
         msg = proc.stdout + proc.stderr
         assert proc.returncode != 0
         failed = re.findall(r"tether case '(\w+) (deployment|retrieval) [^']*' diverged", msg)
