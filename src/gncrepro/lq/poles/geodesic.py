@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gncrepro.lq.poles.iterate import STALL_WINDOW, _iterate
+from gncrepro.lq.poles.iterate import STALL_WINDOW, _iterate, accepted_if_lower
 
 __all__ = ["ALPHA", "FD_STEP", "geodesic_levenberg_marquardt"]
 
@@ -69,10 +69,8 @@ def _geodesic_step(prob, M, r, J, f, state):
             a = -(J.T @ (S @ rvv))
             if np.linalg.norm(a) <= ALPHA * np.linalg.norm(v):
                 M2 = M + (v + 0.5 * a).reshape(M.shape)
-                r2, _, _, state2 = prob.evaluate(M2, jacobian=False)
-                if r2 @ r2 < f:
-                    state2["mu"] = max(mu / 5, 1e-15)
-                    return M2, r2, state2
+                if (step := accepted_if_lower(prob, M2, f, mu)) is not None:
+                    return step
         except FloatingPointError:
             pass
         mu *= 5

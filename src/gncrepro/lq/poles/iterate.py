@@ -49,6 +49,17 @@ def _gn_step(prob, M, r, J, f, state):
     return None
 
 
+def accepted_if_lower(prob, M2, f, mu):
+    """``(M2, r2, state2)`` when the residual at ``M2`` is below ``f = ||r||^2`` (the next
+    step's damping, ``mu / 5``, kept in ``state2``), else ``None``; a damped step's trial.
+    Raises ``FloatingPointError`` as ``prob.evaluate`` does."""
+    r2, _, _, state2 = prob.evaluate(M2, jacobian=False)
+    if r2 @ r2 < f:
+        state2["mu"] = max(mu / 5, 1e-15)
+        return M2, r2, state2
+    return None
+
+
 def _lm_step(prob, M, r, J, f, state):
     """Levenberg-Marquardt step, ``mu`` raised until ``||r||^2`` falls (``mu`` kept in
     ``state`` between steps)."""
@@ -58,10 +69,8 @@ def _lm_step(prob, M, r, J, f, state):
     while mu <= 1e8:
         M2 = M + (J.T @ np.linalg.solve(JJ + mu * s * np.eye(JJ.shape[0]), -r)).reshape(M.shape)
         try:
-            r2, _, _, state2 = prob.evaluate(M2, jacobian=False)
-            if r2 @ r2 < f:
-                state2["mu"] = max(mu / 5, 1e-15)
-                return M2, r2, state2
+            if (step := accepted_if_lower(prob, M2, f, mu)) is not None:
+                return step
         except FloatingPointError:
             pass
         mu *= 5
