@@ -36,7 +36,10 @@ TARGETS = (
         ("tests/test_riccati", "tests/test_carex", "tests/mutation_kills/test_riccati"),
     ),
     ("gncrepro.lq.poles.", ("tests/test_poles", "tests/mutation_kills/test_poles")),
-    ("gncrepro.rhc.", ("tests/test_rhc", "tests/mutation_kills/test_rhc")),
+    (
+        "gncrepro.rhc.",
+        ("tests/test_rhc", "tests/test_tether", "tests/test_timings", "tests/mutation_kills/test_rhc"),
+    ),
 )
 
 
