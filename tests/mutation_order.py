@@ -38,7 +38,12 @@ TARGETS = (
     ("gncrepro.lq.poles.", ("tests/test_poles", "tests/mutation_kills/test_poles")),
     (
         "gncrepro.rhc.",
-        ("tests/test_rhc", "tests/test_tether", "tests/test_timings", "tests/mutation_kills/test_rhc"),
+        (
+            "tests/test_rhc",
+            "tests/test_tether",
+            "tests/test_timings",
+            "tests/mutation_kills/test_rhc",
+        ),
     ),
 )
 
