@@ -9,14 +9,14 @@ the survivors' names (``mutmut show NAME`` prints each one's diff).  Not part of
 docs/mutation.md explains the set-up.
 
 A module group with no mutant checked in ``mutants/`` keeps its entry of the previous record
-(marked ``recorded_at`` with that record's commit).  ``--wall`` (repeatable) records each module
-group's measured wall time; the cap on a test's duration under a mutant
-(``GNCREPRO_MUTATION_MAX_TEST_S``, tests/mutation_order.py) is recorded from the environment.
-Groups not given keep the wall time of the previous record at the same commit.
-One module group at a time (docs/mutation.md):
+(marked ``recorded_at`` with that record's commit).  ``--wall-s`` records the run's wall time;
+``--fresh`` says the run checked every mutant from scratch, whose wall time is kept as
+``full_run`` until the next such run (a later re-check of what changed keeps it).  ``--wall``
+(repeatable) records a module group's own wall time where groups were run apart.  The cap on
+a test's duration under a mutant (``GNCREPRO_MUTATION_MAX_TEST_S``, tests/mutation_order.py)
+is recorded from the environment.
 
-Run: OPENBLAS_NUM_THREADS=1 nice -n 10 mutmut run --max-children 2 "gncrepro.lq.riccati*"
-     python benchmarks/mutation_summary.py --wall "lq/riccati=SECONDS"
+Usually called by ``python benchmarks/mutation_run.py`` (docs/mutation.md), which runs mutmut.
 """
 
 from __future__ import annotations
@@ -42,10 +42,7 @@ GROUPS = [
     ("models", "models/"),
     ("pipeline/claims.py", "pipeline/claims.py"),
 ]
-DEFAULT_COMMAND = (
-    'OPENBLAS_NUM_THREADS=1 nice -n 10 mutmut run --max-children 2 "gncrepro.<module>*" '
-    "(one module group at a time)"
-)
+DEFAULT_COMMAND = "python benchmarks/mutation_run.py"
 
 
 EQUIVALENT = ROOT / "tests" / "equivalent_mutants.md"
@@ -155,6 +152,9 @@ def main(argv=None) -> int:
     ap.add_argument("--mutants", default=str(ROOT / "mutants"), help="mutmut's mutants folder")
     ap.add_argument("--command", default=DEFAULT_COMMAND, help="the command that was run")
     ap.add_argument("--wall-s", type=float, default=None, help="wall time of the run, seconds")
+    ap.add_argument(
+        "--fresh", action="store_true", help="the run checked every mutant from scratch"
+    )
     ap.add_argument("--commit", default=None, help="the commit the run tested (default: HEAD)")
     ap.add_argument(
         "--wall",
@@ -195,7 +195,11 @@ def main(argv=None) -> int:
         m["wall_s"] = walls.get(name, old.get("wall_s") if same else None)
     checked = sum(m["mutants"] - m["not_checked"] for m in modules.values())
     caught = sum(m["killed"] + m["timeouts"] for m in modules.values())
+    full_run = previous.get("full_run")
+    if args.fresh:
+        full_run = {"commit": commit, "wall_s": args.wall_s, "date_utc": machine()["date_utc"]}
     doc = {
+        "full_run": full_run,
         "commit": commit,
         "tool": "mutmut",
         "tool_version": version("mutmut"),

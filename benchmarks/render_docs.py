@@ -341,7 +341,7 @@ BENCHMARKS = [
     ),
     ("bench_pipeline.py", "pipeline.json", pipeline, "The whole pipeline"),
     (
-        "mutation_summary.py",
+        "mutation_run.py",
         "mutation.json",
         lambda d: render_sections.mutation(d, table),
         "Mutation testing of the numerical core and the ledger",

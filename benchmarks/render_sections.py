@@ -209,8 +209,16 @@ def mutation(d: dict, table) -> list[str]:
             else ""
         ),
         "",
-        *table(head, rows),
     ]
+    full = d.get("full_run")
+    if full and full.get("wall_s"):
+        out += [
+            f"The last run from scratch (`python benchmarks/mutation_run.py --fresh`, commit "
+            f"{full['commit']}, {full['date_utc']} UTC) took {full['wall_s'] / 60:.0f} min on "
+            f"{d['machine'].get('cores', '?')} cores.",
+            "",
+        ]
+    out += table(head, rows)
     files = [(f, c) for m in d["modules"].values() for f, c in m["files"].items() if c["checked"]]
     if files:
         out += ["Per file, where mutants were checked (a file with unchecked mutants was not "
