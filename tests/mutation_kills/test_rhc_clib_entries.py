@@ -4,6 +4,8 @@ bypass on their per-call path: each called directly on a solver's memory against
 reference solver of the same settings (the same generated expressions by lambdify), and each
 array's size check refused by the array's name.  One compiled problem for the module."""
 
+import functools
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -15,8 +17,8 @@ X = np.array([0.4, -0.2, 0.3])
 TIME, DT = 0.7, 0.01
 
 
-@pytest.fixture(scope="module")
-def ocp():
+@functools.cache
+def _problem():
     """Three states, two inputs, the first bounded below (one multiplier pair), the time in the
     dynamics (so that the time argument reaches the kernel)."""
     x, u, k, t = sp.symbols("a b c"), sp.symbols("u v"), sp.Symbol("k"), sp.Symbol("t")
@@ -28,6 +30,11 @@ def ocp():
     ocp.compiled  # noqa: B018  (built once, in the fixture's setup)
     ocp.hu(np.zeros(3), np.zeros(ocp.nw), np.zeros(3))  # and the numpy functions lambdified
     return ocp
+
+
+@pytest.fixture(scope="module")
+def ocp():
+    return _problem()
 
 
 def start(ocp):

@@ -130,15 +130,16 @@ def test_at_the_bounded_optimum_lbfgsb_finds_nothing_lower(lq):
 def test_from_off_the_optimum_it_reports_the_excess_and_the_move(lq, shift):
     """Started at the optimum moved by ``shift`` (inside or outside the box), L-BFGS-B reaches
     the bounded optimum: the excess is ``(J(start) - J*) / |J*|`` of the start as given
-    (``rel=1e-6``: L-BFGS-B's result is within about 1e-7 of the optimum, second order in
-    the cost) and the move the largest ``|u* - start|`` (``abs=1e-5``: the same)."""
+    (``rel=1e-9``: with the check's tolerances L-BFGS-B's cost is within 1e-15 relative of the
+    optimum, measured; scipy's default ones leave 5e-11) and the move the largest ``|u* -
+    start|`` (``abs=1e-6``: measured within 2e-7; the default tolerances leave 2e-5)."""
     u_opt, J_opt = bounded_optimum(X0, T, TIME)
     start = (u_opt + shift * np.sin(np.arange(u_opt.size) + 1.0)).reshape(N, 4)
     out = _bounded_minimum_check(lq, X0, T, start, TIME)
     J0 = closed_form_cost(start, X0, T, TIME)
-    assert out["bounded_cost_excess"] == pytest.approx((J0 - J_opt) / abs(J_opt), rel=1e-6)
+    assert out["bounded_cost_excess"] == pytest.approx((J0 - J_opt) / abs(J_opt), rel=1e-9)
     assert out["bounded_input_diff"] == pytest.approx(
-        np.max(np.abs(u_opt - start.ravel())), abs=1e-5
+        np.max(np.abs(u_opt - start.ravel())), abs=1e-6
     )
 
 
