@@ -1,0 +1,132 @@
+"""The step-wise method's 2x2 moves (gncrepro.lq.poles.moves) checked against their definition:
+``Q~ >= 0``, ``P~`` the stabilizing solution of the 2x2 Riccati equation for ``Q~`` (scipy's
+solve_continuous_are), ``eig(Lam - G~ P~)`` the targets, and the gain increment
+``||BtW P~||_F`` no larger than the least found by an independent dense sweep of the conic."""
+
+import numpy as np
+import pytest
+from scipy.linalg import solve_continuous_are
+
+from gncrepro.lq.poles import moves as ps
+
+
+def _sym(v):
+    return np.stack(
+        [np.stack([v[..., 0], v[..., 1]], -1), np.stack([v[..., 1], v[..., 2]], -1)], -2
+    )
+
+
+def _least_cost_on_conic(Lam, Gt, mu, BtW, n=800):
+    """Least ``||BtW P||_F`` over symmetric P with tr(Gt P) = tr(Lam) - sum(mu), det(Lam - Gt P)
+    = prod(mu) and Q~ = P Gt P - Lam^T P - P Lam >= -1e-12 ||Q~||: n lines through a point of
+    the plane, each meeting the quadric in the roots of a quadratic (own parametrisation)."""
+    tau, delta = np.trace(Lam) - (mu[0] + mu[1]).real, (mu[0] * mu[1]).real
+    a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
+    p0 = tau * a / (a @ a)
+    e1, e2 = np.linalg.svd(a[None, :])[2][1:]
+    phi = np.linspace(0, np.pi, n, endpoint=False)
+    D = _sym(np.cos(phi)[:, None] * e1 + np.sin(phi)[:, None] * e2)
+    M0, Dm = Lam - Gt @ _sym(p0), -Gt @ D
+    c2, c0 = np.linalg.det(Dm), np.linalg.det(M0) - delta
+    c1 = (np.linalg.det(M0 + Dm) - np.linalg.det(M0 - Dm)) / 2
+    disc = c1**2 - 4 * c2 * c0
+    sq = np.sqrt(np.maximum(disc, 0.0))
+    best = np.inf
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for r in ((-c1 + sq) / (2 * c2), (-c1 - sq) / (2 * c2)):
+            P = _sym(p0)[None] + r[:, None, None] * D
+            Q = P @ Gt @ P - Lam.T @ P - P @ Lam
+            qn = np.linalg.eigvalsh(np.nan_to_num(Q))[:, 0] / np.linalg.norm(Q, axis=(1, 2))
+            cost = np.linalg.norm(BtW @ P, axis=(1, 2))
+            good = (disc >= 0) & np.isfinite(cost) & (qn >= -1e-12)
+            if good.any():
+                best = min(best, cost[good].min())
+    return best
+
+
+def _requests(count, seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        # well-damped targets left of a small block: mostly reachable (and some not)
+        Lam = 0.6 * rng.normal(size=(2, 2))
+        Bt = rng.normal(size=(2, int(rng.integers(2, 4))))
+        mu = complex(-rng.uniform(0.8, 3.0), rng.uniform(0.0, 1.5))
+        mu = np.array([mu, np.conj(mu)]) if mu.imag > 0.2 else -rng.uniform(0.8, 3.0, 2) + 0j
+        yield Lam, Bt, mu, rng.normal(size=(2, 2))
+
+
+def _check_move(Lam, Gh, mu, Pt, Qt):
+    """Gh: a factor of G~ = Gh Gh^T."""
+    Gt = Gh @ Gh.T
+    scale = max(1.0, np.abs(Pt).max(), np.abs(Qt).max())
+    w = np.linalg.eigvalsh(Qt)
+    assert w.min() >= -1e-12 * max(abs(w).max(), 1e-300)  # Q~ >= 0 (clipped to rounding)
+    assert np.array_equal(Pt, Pt.T) or np.abs(Pt - Pt.T).max() <= 1e-14 * scale
+    # the stabilizing Riccati solution of (Lam, G~, Q~): scipy's, to its conditioning (1e-7
+    # relative covers the near-uniform requests, where the 2x2 equation is mildly ill-posed)
+    Pref = solve_continuous_are(Lam, Gh, Qt, np.eye(Gh.shape[1]))
+    np.testing.assert_allclose(Pt, Pref, rtol=1e-7, atol=1e-7 * scale)
+    # eig(Lam - G~ P~) = mu: a 2x2 eigenproblem, 1e-7 relative (a close pair splits by
+    # sqrt(eps) at worst)
+    ach = np.sort_complex(np.linalg.eigvals(Lam - Gt @ Pt))
+    np.testing.assert_allclose(ach, np.sort_complex(mu), atol=1e-7 * max(1.0, np.abs(mu).max()))
+
+
+@pytest.mark.parametrize("seed", [21, 22, 23])
+def test_pair_moves_place_the_pair_with_a_nonnegative_weight_and_least_gain(seed):
+    placed = 0
+    for Lam, Bt, mu, BtW in _requests(12, seed=seed):
+        Gt = Bt @ Bt.T
+        try:
+            Pt, Qt = ps.shift_pair(Lam, Gt, mu, BtW)
+        except ps.StepwiseFailure:
+            continue
+        placed += 1
+        _check_move(Lam, Bt, mu, Pt, Qt)
+        # no feasible point of a dense sweep (800 lines) has a smaller gain increment (sampled
+        # points can only over-estimate the least; 1e-9 for the rounding of the two costs)
+        assert np.linalg.norm(BtW @ Pt) <= _least_cost_on_conic(Lam, Gt, mu, BtW) * (1 + 1e-9)
+    assert placed >= 3
+
+
+def test_rank_one_pair_move_is_the_spectral_factor():
+    # one effective input: G~ = g g^T, Q~ = h h^T of rank one (the 2x2 spectral factor)
+    rng = np.random.default_rng(8)
+    done = 0
+    for _ in range(12):
+        Lam, g = rng.normal(size=(2, 2)), rng.normal(size=2)
+        mu = np.array([-4.0 + 1.0j, -4.0 - 1.0j]) * rng.uniform(0.5, 2)
+        try:
+            Pt, Qt = ps.shift_pair(Lam, np.outer(g, g), mu, rng.normal(size=(2, 2)))
+        except ps.StepwiseFailure:
+            continue
+        done += 1
+        _check_move(Lam, g[:, None], mu, Pt, Qt)
+        w = np.linalg.eigvalsh(Qt)
+        assert abs(w[0]) <= 1e-10 * w[1]  # rank one
+    assert done >= 4
+
+
+@pytest.mark.parametrize("lam, mu, g", [(0.5, -0.7, 2.0), (-0.3, -1.2, 0.5), (0.0, -2.0, 1.0)])
+def test_real_move_is_the_scalar_closed_form(lam, mu, g):
+    # lam - g p = mu and 2 lam p + q - g p^2 = 0: p = (lam - mu) / g, q = (mu^2 - lam^2) / g
+    Pt, Qt = ps.shift_real(lam, mu, g)
+    assert Pt.shape == Qt.shape == (1, 1)
+    assert Pt[0, 0] == pytest.approx((lam - mu) / g, rel=1e-15)
+    assert Qt[0, 0] == pytest.approx((mu * mu - lam * lam) / g, rel=1e-15)
+
+
+@pytest.mark.parametrize("lam, mu, g", [(0.5, -0.4, 1.0), (-1.0, -0.5, 1.0), (-1.0, -2.0, 0.0)])
+def test_real_move_refuses_what_no_weight_reaches(lam, mu, g):
+    # mu > -|lam| (a weight cannot slow a mode, nor leave it unstable), or g = 0 (no input)
+    with pytest.raises(ps.StepwiseFailure):
+        ps.shift_real(lam, mu, g)
+
+
+def test_real_move_at_the_mirror_image_is_the_zero_weight():
+    # mu = -|lam| exactly: Q~ = 0 (the LQR of Q = 0 mirrors an unstable pole); within 1e-12
+    # relative of it still accepted, with Q~ clipped at 0
+    Pt, Qt = ps.shift_real(0.8, -0.8, 2.0)
+    assert Qt[0, 0] == 0.0 and Pt[0, 0] == pytest.approx(0.8, rel=1e-15)
+    Pt, Qt = ps.shift_real(0.8, -0.8 + 5e-13, 2.0)
+    assert Qt[0, 0] == 0.0
