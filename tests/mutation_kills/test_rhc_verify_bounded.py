@@ -5,6 +5,7 @@ box-constrained linear least-squares problem in the inputs (solved exactly by
 ``scipy.optimize.lsq_linear``'s bounded-variable method), and a double-well input cost has its
 local minima at the roots of a cubic."""
 
+import functools
 import warnings
 
 import numpy as np
@@ -24,8 +25,8 @@ N, T, TIME = 3, 1.2, 0.45
 X0 = np.array([4.0])
 
 
-@pytest.fixture(scope="module")
-def lq():
+@functools.cache
+def _lq():
     x, t = sp.Symbol("x"), sp.Symbol("t")
     u = sp.symbols("u0:4")
     f = [-x + sum(u) + C * t]
@@ -33,6 +34,11 @@ def lq():
     stage += -A * u[1] + B * t * u[3]
     return OCP.from_sympy([x], list(u), f, stage, S * (x - D * t) ** 2 / 2, u_bounds=BOUNDS,
                           bound="fb", t=t)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def lq():
+    return _lq()
 
 
 def least_squares_form(x0, T_, t):

@@ -5,6 +5,7 @@ sampling, the linear-quadratic horizon as a linear least-squares problem in the 
 auxiliary equations the manifold makes vanish, second differences of the condensed cost.  All
 on the numpy reference solver (nothing compiled)."""
 
+import functools
 import math
 
 import numpy as np
@@ -79,8 +80,8 @@ def test_discrete_lq_inputs_minimise_the_euler_horizon_cost():
 ST4 = CGMRESSettings(N=4, horizon=1.0, alpha=0.0, kmax=5, zeta=10.0)
 
 
-@pytest.fixture(scope="module")
-def dummy():
+@functools.cache
+def _dummy():
     x, u = sp.Symbol("x"), sp.symbols("u0:2")
     ocp = OCP.from_sympy([x], list(u), [-x + u[0] + u[1]], (x**2 + u[0] ** 2 + u[1] ** 2) / 2,
                           x**2, u_bounds=[(-0.5, 0.8), (-2.0, 1.0)], bound="dummy",
@@ -89,20 +90,30 @@ def dummy():
     return ocp
 
 
+@pytest.fixture(scope="module")
+def dummy():
+    return _dummy()
+
+
 def _fb_args():
     x, u = sp.Symbol("x"), sp.symbols("u0:2")
     return [x], list(u), [-x + u[0] + u[1]], (x**2 + u[0] ** 2 + u[1] ** 2) / 2, x**2
 
 
-@pytest.fixture(scope="module")
-def fb_and_free():
+@functools.cache
+def _fb_and_free():
     fb = OCP.from_sympy(*_fb_args(), u_bounds=[(-0.5, 0.8), None], bound="fb")
     free = OCP.from_sympy(*_fb_args())
     return fb, free
 
 
 @pytest.fixture(scope="module")
-def fb_active():
+def fb_and_free():
+    return _fb_and_free()
+
+
+@functools.cache
+def _fb_active():
     """Two inputs, ``u0`` in [-0.3, 0.3], ``u1 <= 0.2``, pushed negative from ``x = 3``: the
     optimum by the dense Newton (a start off it, then the solve, in the setup)."""
     x, u = sp.Symbol("x"), sp.symbols("u0:2")
@@ -114,10 +125,21 @@ def fb_active():
 
 
 @pytest.fixture(scope="module")
-def dummy_inside(dummy):
+def fb_active():
+    return _fb_active()
+
+
+@functools.cache
+def _dummy_inside():
+    dummy = _dummy()
     s = CGMRES(dummy, ST4)
     W0 = np.tile(dummy.step_unknowns(np.array([0.0, 0.0])), 4)
     return s, s.newton_dense(np.array([0.3]), 1.0, W0)
+
+
+@pytest.fixture(scope="module")
+def dummy_inside():
+    return _dummy_inside()
 
 
 def test_on_manifold_makes_the_auxiliary_equations_vanish(dummy, fb_and_free):
@@ -149,15 +171,20 @@ def test_on_manifold_makes_the_auxiliary_equations_vanish(dummy, fb_and_free):
     np.testing.assert_array_equal(verify.on_manifold(free, useq), useq.ravel())
 
 
-@pytest.fixture(scope="module")
-def mode():
+@functools.cache
+def _mode():
     ocp, Mx = mode_ocp(**MODE)
     ocp.condensed_cost(np.zeros(1), [0.0, 0.0], 1.0)  # lambdified in the setup
     return ocp, Mx
 
 
 @pytest.fixture(scope="module")
-def pendulum():
+def mode():
+    return _mode()
+
+
+@functools.cache
+def _pendulum():
     q, v, u, t = sp.symbols("q v u t")
     ocp = OCP.from_sympy([q, v], [u], [v, -sp.sin(q) + u + sp.cos(2 * t) / 2],
                          (q**2 + v**2 + u**2) / 2 + q**4, q**2 + v**2, t=t)  # fmt: skip
@@ -167,12 +194,22 @@ def pendulum():
 
 
 @pytest.fixture(scope="module")
-def tracking():
+def pendulum():
+    return _pendulum()
+
+
+@functools.cache
+def _tracking():
     x, u, t = sp.symbols("x u t")
     ocp = OCP.from_sympy([x], [u], [0], (u - t) ** 2 / 2, x**2 / 2, t=t)
     ocp.condensed_cost(np.zeros(1), [0.0], 1.0)
     ocp.hu(np.zeros(1), np.zeros(1), np.zeros(1))
     return ocp
+
+
+@pytest.fixture(scope="module")
+def tracking():
+    return _tracking()
 
 
 def test_newton_checks_of_a_linear_quadratic_run(mode):
