@@ -130,3 +130,60 @@ def test_real_move_at_the_mirror_image_is_the_zero_weight():
     assert Qt[0, 0] == 0.0 and Pt[0, 0] == pytest.approx(0.8, rel=1e-15)
     Pt, Qt = ps.shift_real(0.8, -0.8 + 5e-13, 2.0)
     assert Qt[0, 0] == 0.0
+
+
+def test_spectral_condition_of_real_target_pairs_and_its_scale():
+    # Delta(s) = s^2 + a1 s + a0 (of Lam), Delta_cl = (s - mu1)(s - mu2) = s^2 + c1 s + c0:
+    # n0sq = c0^2 - a0^2, n1sq = c1^2 - 2 c0 - a1^2 + 2 a0, scale = max(1, |c0|, c1^2), from
+    # numpy's characteristic polynomials
+    rng = np.random.default_rng(9)
+    for _ in range(20):
+        Lam = rng.normal(size=(2, 2)) * rng.uniform(0.1, 3)
+        mu = -rng.uniform(0.05, 4.0, 2) + 0j  # two distinct real targets
+        _, a1, a0 = np.poly(Lam)
+        _, c1, c0 = np.real(np.poly(mu))
+        n0sq, n1sq, scale = ps._spectral_condition(Lam, mu)
+        tol = 1e-12 * (1 + c0 * c0 + a0 * a0 + c1 * c1 + a1 * a1)
+        assert abs(n0sq - (c0 * c0 - a0 * a0)) <= tol
+        assert abs(n1sq - (c1 * c1 - 2 * c0 - a1 * a1 + 2 * a0)) <= tol
+        assert scale == pytest.approx(max(1.0, abs(c0), c1 * c1), rel=1e-14)
+    assert ps._spectral_condition(np.zeros((2, 2)), np.array([-0.1, -0.2]))[2] == 1.0
+
+
+def test_real_move_tolerance_is_relative_to_max_one_lam():
+    # accepted within 1e-12 max(1, |lam|) of -|lam|, refused beyond
+    ps.shift_real(0.5, -0.5 + 0.8e-12, 1.0)
+    with pytest.raises(ps.StepwiseFailure, match="mu <= -|lam|"):
+        ps.shift_real(0.5, -0.5 + 1.5e-12, 1.0)
+    ps.shift_real(40.0, -40.0 + 3e-11, 1.0)
+    with pytest.raises(ps.StepwiseFailure):
+        ps.shift_real(40.0, -40.0 + 5e-11, 1.0)
+
+
+def test_nearly_rank_one_input_uses_the_spectral_factor():
+    # G~ = 100 g g^T + 1e-8 I: the small eigenvalue (1e-8) is below 1e-10 of the large one
+    # (125): one effective input, Q~ = h h^T of rank one
+    Lam = np.array([[-1.0, 1.0], [-1.0, -1.0]])
+    G = 100 * np.outer([1.0, 0.5], [1.0, 0.5]) + 1e-8 * np.eye(2)
+    mu = np.array([-3 + 1j, -3 - 1j])
+    Pt, Qt = ps.shift_pair(Lam, G, mu, np.eye(2))
+    w = np.linalg.eigvalsh(Qt)
+    assert abs(w[0]) <= 1e-12 * w[1]
+    ach = np.sort_complex(np.linalg.eigvals(Lam - G @ Pt))
+    # the rank-one model ignores the 1e-8 part of G~: the poles move by about 1e-8 relative
+    np.testing.assert_allclose(ach, np.sort_complex(mu), atol=1e-7)
+
+
+def test_negligible_or_small_input_weights():
+    Lam = np.array([[-1.0, 1.0], [-1.0, -1.0]])
+    mu = np.array([-3 + 1j, -3 - 1j])
+    # G~ below 1e-14 max(1, |Lam|): the pair cannot move (refused, not a huge weight)
+    with pytest.raises(ps.StepwiseFailure, match="uncontrollable"):
+        ps.shift_pair(10 * Lam, 1e-14 * np.eye(2), 10 * mu, np.eye(2))
+    with pytest.raises(ps.StepwiseFailure, match="uncontrollable"):
+        ps.shift_pair(Lam, np.zeros((2, 2)), mu, np.eye(2))
+    # a small but ordinary G~ (entries 0.3): placed
+    G = 0.3 * np.array([[1.0, 0.2], [0.2, 0.8]])
+    Gh = np.linalg.cholesky(G)
+    Pt, Qt = ps.shift_pair(Lam, G, mu, np.eye(2))
+    _check_move(Lam, Gh, mu, Pt, Qt)
