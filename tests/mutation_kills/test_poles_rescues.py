@@ -238,3 +238,34 @@ def test_newton_or_rescue_reports_the_method():
     acc = Accept(A, B, tg)
     Q, info = newton_or_rescue(A, B, np.eye(2), tg, np.zeros((4, 0)), [], acc, TOL)
     assert info["method"] == "newton" and info["tried"] and _places(A, B, Q, tg)
+
+
+def test_a_failed_newton_runs_least_residual_weight_is_tried_and_polished(monkeypatch):
+    # the Newton method of a plan fails (PoleAssignmentNotFound carrying its least-residual
+    # weight, 1e-5 off): that weight is tried as is (refused by the independent check) and
+    # polished (accepted); the failed run's starts are kept in ``tried``
+    from gncrepro.lq.poles import rescue
+
+    A, B, Q0, tg = _system(9, m=1)
+    near = Q0 * (1 + 1e-5)
+    fake_tried = [{"start": "fake (LM)", "iterations": 7, "residual": 3e-6, "converged": False}]
+    calls = []
+
+    def failing_newton(A_, B_, Rinv_, t_, *, X=None, start_Q=None, **kw):
+        calls.append((X, start_Q))
+        exc = PoleAssignmentNotFound("no weight", list(fake_tried))
+        exc.best_Q = near
+        raise exc
+
+    monkeypatch.setattr(rescue, "newton_weight", failing_newton)
+    acc = Accept(A, B, tg, refuse=1)  # the polish of the first weight is refused
+    Q, label, tried = rescued_weight(
+        A, B, np.eye(1), tg, np.zeros((4, 0)), near, acc, pole_tol=TOL, single_input=True,
+        tried_before=[{"start": "before"}],
+    )  # fmt: skip
+    assert label == "newton" and _places(A, B, Q, tg)
+    assert calls and calls[0][1] is near and calls[0][0].shape == (4, 0)
+    assert tried[0] == {"start": "before"} and fake_tried[0] in tried
+    assert _labels(tried) == ["before", "polish", "newton"]
+    assert not _places(A, B, acc.seen[1], tg)  # the least-residual weight as it is: refused
+    assert acc.seen[1] is near and _places(A, B, acc.seen[2], tg)  # then polished
