@@ -195,3 +195,110 @@ def test_the_loop_stops_at_a_stall_the_cap_or_a_failed_start():
     assert n == 3 and ok
     M, ok, n, res = it._iterate(Toy(), M0.copy(), 3, None, _slow_step(1e-8))
     assert ok and n == 2  # 4.4e-16 after two steps: converged before the cap
+
+
+class Toy2(Toy):
+    """Three residuals in four unknowns (M of shape (2, 2)), scaled by ``c``: J is 3 x 4, so
+    J J^T (3 x 3) and the unknowns differ in size, and for c = 0.01 its mean diagonal is < 1."""
+
+    def __init__(self, c=1.0, fail_at=None):
+        super().__init__(fail_at)
+        self.c = c
+
+    def r(self, M):
+        x = M.ravel()
+        return self.c * np.array([10 * (x[1] - x[0] ** 2), 1 - x[0], x[2] * x[3] - 0.5])
+
+    def J(self, M):
+        x = M.ravel()
+        return self.c * np.array(
+            [[-20 * x[0], 10.0, 0, 0], [-1.0, 0, 0, 0], [0, 0, x[3], x[2]]]
+        )  # fmt: skip
+
+    def complete(self, state):
+        return self.J(state["M"]), np.full(3, 1e-14)
+
+
+def _lm_reference(p, M, mu, geodesic):
+    r, J = p.r(M), p.J(M)
+    f = r @ r
+    JJ = J @ J.T
+    s = max(np.trace(JJ) / JJ.shape[0], 1e-300)
+    while mu <= 1e8:
+        S = np.linalg.inv(JJ + mu * s * np.eye(JJ.shape[0]))
+        v = -(J.T @ (S @ r))
+        if geodesic:
+            rh = p.r(M + geo.FD_STEP * v.reshape(M.shape))
+            a = -(J.T @ (S @ ((2.0 / geo.FD_STEP) * ((rh - r) / geo.FD_STEP - J @ v))))
+            M2 = M + (v + 0.5 * a).reshape(M.shape)
+            ok = np.linalg.norm(a) <= geo.ALPHA * np.linalg.norm(v)
+        else:
+            M2, ok = M + v.reshape(M.shape), True
+        if ok and p.r(M2) @ p.r(M2) < f:
+            return M2, mu
+        mu *= 5
+    return None, mu
+
+
+@pytest.mark.parametrize("c", [1.0, 0.01])
+@pytest.mark.parametrize("geodesic", [False, True])
+def test_damped_steps_with_a_kept_mu_and_a_rectangular_jacobian(c, geodesic):
+    p = Toy2(c)
+    M = np.array([[-1.2, 1.0], [0.3, 0.2]])
+    r, J = p.r(M), p.J(M)
+    step = geo._geodesic_step if geodesic else it._lm_step
+    raised = False
+    for mu0 in (1e-9, 1e-6, 1e-3, 1.0, 1e8):
+        M2, mu = _lm_reference(p, M, mu0, geodesic)
+        out = step(p, M, r, J, r @ r, {"mu": mu0})
+        raised |= mu > mu0
+        np.testing.assert_allclose(out[0], M2, rtol=1e-12, atol=1e-15)
+        assert out[2]["mu"] == pytest.approx(max(mu / 5, 1e-15), rel=1e-15)
+    assert raised  # some start needed more damping
+    # above the cap no trial is made
+    assert step(p, M, r, J, r @ r, {"mu": 1e8 + 0.5}) is None
+
+
+@pytest.mark.parametrize("c", [1.0, 0.01])
+def test_gauss_newton_step_on_a_rectangular_jacobian(c):
+    p = Toy2(c)
+    M = np.array([[-1.2, 1.0], [0.3, 0.2]])
+    r, J = p.r(M), p.J(M)
+    JJ = J @ J.T
+    s = max(np.trace(JJ) / 3, 1e-300)
+    d = (J.T @ np.linalg.solve(JJ + 1e-12 * s * np.eye(3), -r)).reshape(M.shape)
+    alpha, f = 1.0, r @ r
+    while not p.r(M + alpha * d) @ p.r(M + alpha * d) < (1 - 1e-4 * alpha) * f:
+        alpha *= 0.5
+    np.testing.assert_allclose(it._gn_step(p, M, r, J, f, {})[0], M + alpha * d, rtol=1e-14)
+
+
+class Line:
+    """A residual map along the Gauss-Newton direction only: at M + alpha d the residual is
+    r sqrt(g(alpha)), so the Armijo test sees ||r||^2 = g(alpha) f; J = I (d = -r)."""
+
+    def __init__(self, g):
+        self.g = g
+
+    def evaluate(self, M2, jacobian=True):
+        # M = 1, r = 1, d = -1 / (1 + 1e-12): alpha to 9 digits
+        alpha = float(np.round(1.0 - M2.ravel()[0], 9))
+        return np.array([np.sqrt(self.g(alpha))]), None, None, {"L": M2}
+
+
+@pytest.mark.parametrize(
+    "g, alpha",
+    [
+        ({1.0: 0.99995}.get, None),  # f falls by 5e-5 < 1e-4 alpha at every alpha: refused
+        ({1.0: 0.99995, 0.5: 0.9999}.get, 0.5),  # 1e-4 at alpha 1/2: 1e-4 alpha = 5e-5, taken
+        ({1.0: 0.5, 2.0: 0.1}.get, 1.0),  # the full step is the first trial
+    ],
+)
+def test_armijo_rule_of_the_gauss_newton_step(g, alpha):
+    p = Line(lambda a: g(a, 1.0))
+    M, r, J = np.array([[1.0]]), np.array([1.0]), np.array([[1.0]])
+    out = it._gn_step(p, M, r, J, 1.0, {})
+    if alpha is None:
+        assert out is None
+    else:
+        assert out[0][0, 0] == pytest.approx(1.0 - alpha, abs=1e-11)
