@@ -126,3 +126,64 @@ def test_single_input_spectral_factor_refusals():
     # slower than the open loop: D(jw) < 0 at high frequency (sum p^2 < sum lambda^2)
     with pytest.raises(InfeasiblePolesError, match="high frequency"):
         single_input_spectral_factor(A, b, [-1.0, -1.5])
+
+
+def _places_exactly(A, B, tg, tol=1e-10):
+    Q, P, steps = stepwise_weight(A, B, np.eye(B.shape[1]), np.asarray(tg, dtype=complex))
+    Qs = 0.5 * (Q + Q.T)
+    P2 = solve_continuous_are(A, B, Qs, np.eye(B.shape[1]))
+    lam = np.linalg.eigvals(A - B @ B.T @ P2)
+    _closes(lam, np.asarray(tg, dtype=complex), tol * max(1, np.abs(tg).max()))
+    for s in steps:
+        assert set(s) == {"eigenvalues", "targets", "eig_q_step"}
+    return steps
+
+
+@pytest.mark.parametrize(
+    "A, tg",
+    [
+        # a real eigenvalue already at its target, then one to move (the loop goes on)
+        (np.diag([-1.0, -2.0]), [-1.0, -3.0]),
+        # a pair already at its targets, then a real eigenvalue to move
+        (
+            np.array([[-1.0, 1.0, 0.0], [-1.0, -1.0, 0.0], [0.0, 0.0, -2.0]]),
+            [-1 + 1j, -1 - 1j, -3.0],
+        ),
+        # two real eigenvalues to a complex pair (a 2-d left basis from two real vectors)
+        (np.diag([-1.0, -2.0]), [-3 + 1j, -3 - 1j]),
+        # a complex pair to two real targets
+        (np.array([[-1.0, 2.0], [-2.0, -1.0]]), [-3.0, -4.0]),
+    ],
+)
+def test_stepwise_blocks_skip_only_what_is_in_place(A, tg):
+    # B with coupled columns (B = I with a symmetric A keeps A - B B^T P symmetric: real poles)
+    B = np.eye(A.shape[0])
+    B[1, 0], B[1, 1] = 0.7, 0.2
+    _places_exactly(A, B, tg)
+
+
+def test_a_pair_close_to_its_targets_is_still_moved():
+    # 5e-9 (relative) from the targets: beyond 1e-14 scale, so moved to 1e-10
+    A = np.array([[-1.0, 1.0], [-1.0, -1.0]])
+    t = -1.0 * (1 + 5e-9) + 1j
+    _places_exactly(A, np.eye(2), [t, np.conj(t)], tol=1e-11)
+
+
+def test_complex_pairs_are_matched_by_magnitude():
+    # eigenvalues -0.1 +- 1j and -0.2 +- 5j, targets -1 +- 1j and -0.5 +- 5j: by magnitude the
+    # slow pair goes to the slow targets (a real-part order would cross them)
+    A = np.zeros((4, 4))
+    A[:2, :2] = [[-0.1, 1.0], [-1.0, -0.1]]
+    A[2:, 2:] = [[-0.2, 5.0], [-5.0, -0.2]]
+    tg = [-1 + 1j, -1 - 1j, -0.5 + 5j, -0.5 - 5j]
+    steps = _places_exactly(A, np.eye(4), tg)
+    for s in steps:
+        e, t = np.array(s["eigenvalues"]), np.array(s["targets"])
+        assert abs(abs(e[0].imag) - abs(t[0].imag)) < 0.5  # each pair keeps its frequency
+
+
+def test_plan_with_exactly_two_reals_for_a_pair():
+    (block,) = _plan(np.array([-1.0, -2.0]), np.array([-2 + 1j, -2 - 1j]), 1e-9)
+    assert len(block[0]) == 2
+    (block,) = _plan(np.array([3j, -3j]), np.array([-4.0, -5.0]), 1e-9)
+    assert len(block[1]) == 2
