@@ -159,3 +159,23 @@ def test_uncontrollable_eigenvalues_uses_a_relative_rank_tolerance():
         B3 = s * np.array([[1e-8], [1.0]])  # above it: controllable
         assert uncontrollable_eigenvalues(A, B3).size == 0
         assert uncontrollable_eigenvalues(A, B3, tol=1e-7).size == 1
+
+
+def test_one_frequency_log_ratio_is_the_batch_one_including_exact_hits():
+    import warnings
+
+    from gncrepro.lq.poles.feasibility import _log_ratio, _log_ratio_at
+
+    p = np.array([-0.5 + 1j, -0.5 - 1j, -2.0])
+    ev = np.array([1j, -1j, -0.3])  # an undamped mode: the ratio is infinite at w = 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the exact hit is handled, without a warning
+        for x in (0.0, 0.37, 1.0, 2.5):
+            a, b = _log_ratio_at(x, p, ev), _log_ratio(x, p, ev)[0]
+            assert a == b or (np.isinf(a) and a == b)
+        assert _log_ratio_at(1.0, p, ev) == np.inf
+        assert _log_ratio_at(1.0, ev, p) == -np.inf
+        # a direct evaluation: sum log|jw - p| - sum log|jw - lambda|
+        ref = np.sum(np.log(np.abs(0.37j - p))) - np.sum(np.log(np.abs(0.37j - ev)))
+        assert _log_ratio_at(0.37, p, ev) == pytest.approx(ref, rel=1e-14)
+        np.testing.assert_allclose(_log_ratio([0.37, 2.5], p, ev)[0], ref, rtol=1e-14)
