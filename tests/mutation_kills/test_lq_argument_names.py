@@ -8,6 +8,7 @@ import pytest
 
 from gncrepro.lq.feedback_costs import added_damping
 from gncrepro.lq.lyapunov import solve_lyapunov
+from gncrepro.lq.margins import state_feedback_margins
 
 A2 = np.array([[0.0, 1.0], [-4.0, -0.04]])
 B2 = np.array([[0.0], [1.0]])
@@ -25,9 +26,10 @@ K2 = np.array([[0.0, 0.4]])
         ((A2, B2, [[0.0, np.inf]]), r"^K must be finite"),
     ],
 )
-def test_added_damping_names_the_bad_argument(args, message):
-    with pytest.raises(ValueError, match=message):
-        added_damping(*args)
+def test_added_damping_and_margins_name_the_bad_argument(args, message):
+    for f in (added_damping, state_feedback_margins):
+        with pytest.raises(ValueError, match=message):
+            f(*args)
 
 
 @pytest.mark.parametrize(

@@ -106,17 +106,26 @@ def test_a_single_precision_grid_is_read_as_float():
 def test_feedback_margins_to_dict_has_the_fields_by_name():
     A = np.array([[0.0, 1.0], [-4.0, -0.04]])
     B = np.array([[0.0], [1.0]])
-    K = np.array([[0.3, 0.9]])
-    fm = state_feedback_margins(A, B, K, omega=np.geomspace(0.1, 100.0, 200))
+    # not an LQR gain: |1 + L(jw)| = |s^2 + 0.14 s + 7| / |s^2 + 0.04 s + 4| dips to ~0.12
+    # near w = sqrt(7), inside the grid
+    K = np.array([[3.0, 0.1]])
+    grid = np.geomspace(0.1, 100.0, 200)
+    fm = state_feedback_margins(A, B, K, omega=grid)
     assert isinstance(fm, FeedbackMargins)
+    np.testing.assert_array_equal(fm.omega, grid)  # the grid given is the one used
+
+    def direct(x):  # |1 + K (jxI - A)^-1 B|, one input: its only singular value
+        return abs(1 + (K @ np.linalg.solve(1j * x * np.eye(2) - A, B))[0, 0])
+
+    # 2x2 complex solves: rounding level; 1e-10 relative
+    np.testing.assert_allclose(fm.sigma_curve[::20], [direct(x) for x in grid[::20]], rtol=1e-10)
+    # the refined minimum: where it is attained, and its value there (the same solves)
+    assert abs(fm.omega_sigma_min - np.sqrt(7.0)) < 0.01  # the dip is at sqrt(7 - 0.0x)
+    assert fm.sigma_min == pytest.approx(direct(fm.omega_sigma_min), rel=1e-10)
+    assert fm.sigma_min <= fm.sigma_curve.min()
     d = fm.to_dict()
     assert set(d) == {"sigma_min", "omega_sigma_min", "omega", "sigma_curve", "loops"}
     assert d["sigma_min"] == fm.sigma_min and d["omega_sigma_min"] == fm.omega_sigma_min
     assert d["omega"] is fm.omega and d["sigma_curve"] is fm.sigma_curve
     assert len(d["loops"]) == 1 and isinstance(fm.loops[0], LoopMargins)
     assert d["loops"][0] == fm.loops[0].to_dict()
-    # the contract behind it: sigma_min(1 + K (jwI - A)^-1 B) on the grid, evaluated directly
-    w = fm.omega[::20]
-    direct = [abs(1 + (K @ np.linalg.solve(1j * x * np.eye(2) - A, B))[0, 0]) for x in w]
-    # 2x2 complex solves: rounding level; 1e-10 relative
-    np.testing.assert_allclose(fm.sigma_curve[::20], direct, rtol=1e-10)
