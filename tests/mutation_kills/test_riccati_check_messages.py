@@ -1,0 +1,98 @@
+"""Kill tests (docs/mutation.md) for the checks every Riccati solution passes (``failed_check``
+in lq/riccati/verify.py, as ``verified_solve`` in chain.py applies it with the caller's
+tolerances) and for where the extended refinement applies (``EXTENDED_MAX_N`` states).
+
+Each tolerance made impossible (1e-300) on a well-conditioned 3-state problem: the solve is
+refused by exactly that check, and the refusal states the value found and the bound given; the
+values are those ``info`` reports for the same solve with the default tolerances (the same
+computation: the tolerances only judge it).
+"""
+
+import numpy as np
+import pytest
+
+from gncrepro.lq.riccati.core import NEWTON_STEPS
+from gncrepro.lq.riccati.extended import EXTENDED_MAX_N
+from gncrepro.lq.riccati.solve import RiccatiError, care, lqr
+
+RNG = np.random.default_rng(7)
+A3 = RNG.standard_normal((3, 3))
+B3 = RNG.standard_normal((3, 1))
+TIGHT = 1e-300
+
+
+def _messages(info):
+    return {
+        "residual_tol": (
+            f"lqr: Riccati residual {info.residual:.2e} exceeds the bound {TIGHT:.1e} "
+            "(ill-conditioned problem; rescale the states or the weights)"
+        ),
+        "correction_tol": (
+            f"lqr: a Newton step from the solution changes it by {info.correction:.1e} "
+            f"relative (bound {TIGHT:.1e}): it is accurate to no more than that "
+            "(ill-conditioned: closed-loop poles within rounding of the imaginary axis, "
+            f"max Re {info.spectral_abscissa:.1e})"
+        ),
+        "error_tol": (
+            f"lqr: the estimated forward error bound {info.error_bound:.1e} of the solution "
+            f"exceeds error_tol = {TIGHT:.1e} (an ill-conditioned equation: the "
+            "residual, at rounding level, does not certify P)"
+        ),
+    }
+
+
+@pytest.mark.parametrize("method", ["schur", "scipy"])
+def test_a_passing_solve_and_its_record(method):
+    """With the default tolerances the solve passes with both refinement steps kept, a
+    stabilising ``P > 0`` (``Q = I``) and every measure positive (a rounding-level residual,
+    a nonzero last step and bound: the preconditions of the refusals below)."""
+    K, P, info = lqr(A3, B3, np.eye(3), 1.0, method=method)
+    assert info.method == method and info.newton_steps == NEWTON_STEPS
+    assert 0.0 < info.residual < 1e-14  # rounding level of a well-conditioned 3-state solve
+    assert 0.0 < info.correction < 1e-10 and 0.0 < info.error_bound < 1e-8
+    assert info.spectral_abscissa < 0.0 and info.min_eig_p > 0.0
+
+
+@pytest.mark.parametrize("tol", ["residual_tol", "correction_tol", "error_tol"])
+def test_each_tolerance_is_applied_and_named_in_the_refusal(tol):
+    info = lqr(A3, B3, np.eye(3), 1.0, method="scipy")[2]
+    with pytest.raises(RiccatiError) as exc:
+        lqr(A3, B3, np.eye(3), 1.0, method="scipy", **{tol: TIGHT})
+    assert str(exc.value) == _messages(info)[tol]
+
+
+@pytest.mark.parametrize("tol", ["residual_tol", "correction_tol", "error_tol"])
+def test_a_loose_tolerance_is_the_callers_not_the_default(tol):
+    """A tolerance above the default passes a solution the default passes (the caller's
+    value is the one compared, and the others keep their defaults)."""
+    info = lqr(A3, B3, np.eye(3), 1.0, method="scipy", **{tol: 0.5})[2]
+    assert info.method == "scipy"
+
+
+def test_a_solution_on_the_axis_is_refused_as_not_stabilizing():
+    """An undamped oscillator the weight does not see (``Q = 0``): scipy's solution is
+    ``P = 0``, whose closed loop is ``A`` itself, eigenvalues ``+-i`` (real part 0), and the
+    rounding margin is ``10 eps ||A||_1 = 2.2e-15``."""
+    A = np.array([[0.0, 1.0], [-1.0, 0.0]])
+    B = np.array([[0.0], [1.0]])
+    with pytest.raises(RiccatiError) as exc:
+        lqr(A, B, np.zeros((2, 2)), 1.0, method="scipy")
+    assert str(exc.value) == (
+        "lqr: the solution is not stabilizing (max Re eig of the closed loop = 0.000e+00, "
+        "not below -2.2e-15, the rounding level); the problem is not stabilizable/detectable"
+    )
+
+
+@pytest.mark.parametrize("n", [EXTENDED_MAX_N, EXTENDED_MAX_N + 1])
+def test_extended_refinement_up_to_and_including_its_largest_order(n):
+    """``care`` refines in extended precision up to ``EXTENDED_MAX_N`` states inclusive: there
+    it takes at least one step beyond the two double ones (the first extended step is always
+    taken), one state more it does not.  A well-conditioned problem (``A`` diagonally
+    dominant stable, full actuation)."""
+    rng = np.random.default_rng(11)
+    A = rng.standard_normal((n, n)) / np.sqrt(n) - 2.0 * np.eye(n)
+    info = care(A, np.eye(n), np.eye(n), np.eye(n))[3]
+    if n <= EXTENDED_MAX_N:
+        assert info.newton_steps > NEWTON_STEPS
+    else:
+        assert info.newton_steps == NEWTON_STEPS
