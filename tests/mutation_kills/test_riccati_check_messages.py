@@ -96,3 +96,28 @@ def test_extended_refinement_up_to_and_including_its_largest_order(n):
         assert info.newton_steps > NEWTON_STEPS
     else:
         assert info.newton_steps == NEWTON_STEPS
+
+
+def test_a_closed_loop_drifting_to_the_axis_is_refused_with_the_callers_name():
+    """CAREX 2.5 at ``eps = 0`` (no stabilising solution: a double eigenvalue pair of the
+    Hamiltonian on the axis; see tests/test_riccati_extended.py): scipy's solution, refined in
+    extended precision, is refused by the drift check, naming the caller, the closed loop's
+    abscissa and the last step's move of it, which is more than ``DRIFT_TOL`` of it."""
+    import re
+
+    from gncrepro.lq.riccati.extended import DRIFT_TOL
+    from gncrepro.testproblems.carex import example
+
+    p = example("2.5", eps=0.0)
+    with pytest.raises(RiccatiError) as exc:
+        care(p.A, p.B, p.Q, p.R, name="plant", method="scipy")
+    m = re.fullmatch(
+        r"plant: the solution is not certified stabilizing: the last Newton step moved the "
+        r"closed loop's max Re eig \((\S+)\) by (\S+), so the iteration is converging to the "
+        r"imaginary axis \(a Hamiltonian with eigenvalues on the axis: no stabilizing "
+        r"solution\)",
+        str(exc.value),
+    )
+    assert m is not None, str(exc.value)
+    alpha, drift = float(m.group(1)), float(m.group(2))
+    assert alpha < 0.0 and drift > DRIFT_TOL * abs(alpha)
