@@ -121,3 +121,37 @@ def test_a_closed_loop_drifting_to_the_axis_is_refused_with_the_callers_name():
     assert m is not None, str(exc.value)
     alpha, drift = float(m.group(1)), float(m.group(2))
     assert alpha < 0.0 and drift > DRIFT_TOL * abs(alpha)
+
+
+def test_a_tolerance_equal_to_the_value_found_passes():
+    """Each bound is inclusive (``value <= tol`` passes): the same solve with each tolerance
+    set to exactly the value ``info`` reports for it."""
+    info = lqr(A3, B3, np.eye(3), 1.0, method="scipy")[2]
+    for tol, value in (
+        ("residual_tol", info.residual),
+        ("correction_tol", info.correction),
+        ("error_tol", info.error_bound),
+    ):
+        again = lqr(A3, B3, np.eye(3), 1.0, method="scipy", **{tol: value})[2]
+        assert again == info
+
+
+def test_a_singular_semidefinite_solution_is_accepted():
+    """``A = -I``, ``B = I``, ``Q = diag(1, 0)``: ``P = diag(sqrt 2 - 1, 0)`` (closed form:
+    ``p^2 + 2 p - 1 = 0``), semidefinite with a zero eigenvalue, which the ``P >= 0`` check
+    accepts (``rtol = 1e-13``: a well-conditioned 2-state solve)."""
+    K, P, info = lqr(-np.eye(2), np.eye(2), np.diag([1.0, 0.0]), np.eye(2))
+    np.testing.assert_allclose(P, np.diag([np.sqrt(2.0) - 1.0, 0.0]), rtol=1e-13, atol=1e-16)
+    assert abs(info.min_eig_p) <= 1e-16
+
+
+def test_check_solution_requires_p_semidefinite():
+    """``check_solution`` (whose ``Q`` must be ``>= 0``) refuses the exact stabilising solution
+    ``P = diag(p, 0)``, ``p = -5e-13``, of ``Q = diag(-1e-12, 0)`` (``Q`` at the rounding
+    tolerance, so counted as ``>= 0``; closed form ``p = -1e-12 / (1 + sqrt(1 - 1e-12))``):
+    its residual and stability pass, its definiteness does not."""
+    from gncrepro.lq.riccati.verify import check_solution
+
+    p = -1e-12 / (1.0 + np.sqrt(1.0 - 1e-12))
+    with pytest.raises(RiccatiError, match=r"^lqr: solution is not positive semidefinite"):
+        check_solution(-np.eye(2), np.eye(2), np.diag([-1e-12, 0.0]), np.eye(2), np.diag([p, 0]))
