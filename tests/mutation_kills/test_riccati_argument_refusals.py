@@ -145,3 +145,36 @@ def test_kalman_accepts_w_at_the_rounding_tolerance_and_a_zero_w():
         kalman(A2, np.eye(2), C2, np.diag([1e6, -2e-6]), 1.0)
     L, S, _ = kalman(A2, np.eye(2), C2, np.zeros((2, 2)), 1.0)
     np.testing.assert_array_equal(S, np.zeros((2, 2)))
+
+
+_GOOD_LQR = {"A": A2, "B": B2, "Q": np.eye(2), "R": 1.0}
+_GOOD_KALMAN = {"A": A2, "Bw": np.eye(2), "C": C2, "W": np.eye(2), "V": 1.0}
+
+
+def _with_nan(value):
+    bad = np.array(value, dtype=float, ndmin=2).copy()
+    bad[0, 0] = np.nan
+    return bad
+
+
+@pytest.mark.parametrize("name", sorted(_GOOD_LQR))
+def test_lqr_names_a_non_finite_argument(name):
+    args = dict(_GOOD_LQR, **{name: _with_nan(_GOOD_LQR[name])})
+    with pytest.raises(ValueError, match=rf"^{name} must be finite"):
+        lqr(*args.values())
+
+
+@pytest.mark.parametrize("name", sorted(_GOOD_KALMAN))
+def test_kalman_names_a_non_finite_argument(name):
+    args = dict(_GOOD_KALMAN, **{name: _with_nan(_GOOD_KALMAN[name])})
+    with pytest.raises(ValueError, match=rf"^{name} must be finite"):
+        kalman(*args.values())
+
+
+def test_check_solution_names_a_non_finite_or_misshapen_p():
+    from gncrepro.lq.riccati.verify import check_solution
+
+    with pytest.raises(ValueError, match=r"^P must be finite"):
+        check_solution(A2, B2, np.eye(2), 1.0, _with_nan(np.eye(2)))
+    with pytest.raises(ValueError, match=r"^P must have shape \(2, 2\), got \(3, 3\)"):
+        check_solution(A2, B2, np.eye(2), 1.0, np.eye(3))
