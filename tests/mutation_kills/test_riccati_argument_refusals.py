@@ -178,3 +178,14 @@ def test_check_solution_names_a_non_finite_or_misshapen_p():
         check_solution(A2, B2, np.eye(2), 1.0, _with_nan(np.eye(2)))
     with pytest.raises(ValueError, match=r"^P must have shape \(2, 2\), got \(3, 3\)"):
         check_solution(A2, B2, np.eye(2), 1.0, np.eye(3))
+
+
+def test_kalman_with_fewer_noise_inputs_than_states_is_the_closed_form():
+    """The double integrator observed in position, noise on the acceleration (``Bw`` is
+    2 x 1): ``S = [[sqrt 2, 1], [1, sqrt 2]]``, ``L = [sqrt 2, 1]^T`` (the closed form of the
+    dual LQR; ``rtol = 1e-12``: a well-conditioned 2-state solve, refined)."""
+    A = np.array([[0.0, 1.0], [0.0, 0.0]])
+    L, S, _ = kalman(A, np.array([[0.0], [1.0]]), C2, 1.0, 1.0)
+    r2 = np.sqrt(2.0)
+    np.testing.assert_allclose(S, [[r2, 1.0], [1.0, r2]], rtol=1e-12)
+    np.testing.assert_allclose(L, [[r2], [1.0]], rtol=1e-12)
