@@ -155,3 +155,51 @@ def test_check_solution_requires_p_semidefinite():
     p = -1e-12 / (1.0 + np.sqrt(1.0 - 1e-12))
     with pytest.raises(RiccatiError, match=r"^lqr: solution is not positive semidefinite"):
         check_solution(-np.eye(2), np.eye(2), np.diag([-1e-12, 0.0]), np.eye(2), np.diag([p, 0]))
+
+
+def _info(**kw):
+    from gncrepro.lq.riccati.verify import RiccatiInfo
+
+    base = {
+        "residual": 1e-16,
+        "residual_over_p": 1e-16,
+        "residual_schur": 1e-16,
+        "newton_steps": 2,
+        "spectral_abscissa": -1.0,
+        "min_eig_p": 1.0,
+        "method": "schur",
+        "correction": 1e-16,
+        "error_bound": 1e-12,
+    }
+    return RiccatiInfo(**dict(base, **kw))
+
+
+def test_failed_check_boundaries_on_a_hand_made_record():
+    """Each check at its exact boundary (``failed_check`` on a record written here, ``P = [[1]]``
+    so ``||P||_F = 1``): the residual, correction and error bounds are inclusive, stability
+    needs the abscissa strictly below ``-margin``, ``P >= 0`` allows ``min eig`` down to
+    ``-1e-10 ||P||`` inclusive; the default ``error_tol`` is ``DEFAULT_ERROR_TOL``; ``psd``
+    defaults to required."""
+    from gncrepro.lq.riccati.verify import DEFAULT_ERROR_TOL, failed_check
+
+    P = np.array([[1.0]])
+
+    def fc(info, *rest, **kw):
+        return failed_check("lqr", info, P, 1e-10, 1e-15, 1e-6, *rest, **kw)
+
+    assert fc(_info(), 1e-4) is None
+    assert fc(_info(residual=1e-10), 1e-4) is None
+    assert fc(_info(residual=1.01e-10), 1e-4).startswith("lqr: Riccati residual")
+    assert fc(_info(correction=1e-6), 1e-4) is None
+    assert fc(_info(correction=1.01e-6), 1e-4).startswith("lqr: a Newton step")
+    assert fc(_info(error_bound=1e-4), 1e-4) is None
+    assert fc(_info(spectral_abscissa=-1.01e-15), 1e-4) is None
+    assert fc(_info(spectral_abscissa=-1e-15), 1e-4).startswith("lqr: the solution is not stab")
+    assert fc(_info(spectral_abscissa=1e-3), 1e-4).startswith("lqr: the solution is not stab")
+    assert fc(_info(min_eig_p=-1e-10), 1e-4) is None
+    assert fc(_info(min_eig_p=-1.01e-10), 1e-4).startswith("lqr: solution is not positive")
+    assert fc(_info(min_eig_p=-1.0), 1e-4, psd=False) is None
+    assert fc(_info(error_bound=DEFAULT_ERROR_TOL)) is None
+    said = fc(_info(error_bound=1.01 * DEFAULT_ERROR_TOL))
+    assert said.startswith("lqr: the estimated forward error bound 1.0e-04 of the solution ")
+    assert f"exceeds error_tol = {DEFAULT_ERROR_TOL:.1e}" in said
