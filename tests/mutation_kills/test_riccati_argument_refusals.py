@@ -189,3 +189,19 @@ def test_kalman_with_fewer_noise_inputs_than_states_is_the_closed_form():
     r2 = np.sqrt(2.0)
     np.testing.assert_allclose(S, [[r2, 1.0], [1.0, r2]], rtol=1e-12)
     np.testing.assert_allclose(L, [[r2], [1.0]], rtol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("args", "msg"),
+    [
+        ((np.ones((2, 3)), B2, np.eye(2), np.eye(1)), r"^A must have shape \(2, 2\), got \(2, 3\)"),
+        ((A2, np.ones((3, 1)), np.eye(2), np.eye(1)), r"^B must have 2 rows"),
+        ((A2, B2, np.eye(3), np.eye(1)), r"^Q must have shape \(2, 2\), got \(3, 3\)"),
+        ((A2, B2, np.eye(2), np.eye(2)), r"^R must have shape \(1, 1\), got \(2, 2\)"),
+    ],
+)
+def test_checked_refuses_shapes_by_name_on_its_own(args, msg):
+    """``checked`` is an entry of its own (for a caller that converted its arguments): it
+    checks the shapes itself."""
+    with pytest.raises(ValueError, match=msg):
+        checked(*args)
