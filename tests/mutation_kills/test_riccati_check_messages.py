@@ -87,10 +87,9 @@ def test_a_solution_on_the_axis_is_refused_as_not_stabilizing():
 def test_extended_refinement_up_to_and_including_its_largest_order(n):
     """``care`` refines in extended precision up to ``EXTENDED_MAX_N`` states inclusive: there
     it takes at least one step beyond the two double ones (the first extended step is always
-    taken), one state more it does not.  A well-conditioned problem (``A`` diagonally
-    dominant stable, full actuation)."""
-    rng = np.random.default_rng(11)
-    A = rng.standard_normal((n, n)) / np.sqrt(n) - 2.0 * np.eye(n)
+    taken), one state more it does not.  A well-conditioned problem (``A`` diagonal stable,
+    full actuation: cheap, the extended products of 64 states dominate)."""
+    A = -np.diag(1.0 + np.arange(n) / n)
     info = care(A, np.eye(n), np.eye(n), np.eye(n))[3]
     if n <= EXTENDED_MAX_N:
         assert info.newton_steps > NEWTON_STEPS
