@@ -15,7 +15,7 @@ from gncrepro.lq.riccati import sweep
 from gncrepro.lq.riccati.solve import kalman, lqr
 
 # (n, m, fortran, seed): well-conditioned random systems, weights over eight decades
-CASES = [(3, 2, False, 1), (4, 3, True, 2), (5, 2, False, 3), (2, 2, True, 4)]
+CASES = [(3, 2, False, 1), (4, 3, True, 2), (5, 2, False, 3), (2, 2, True, 4), (3, 1, False, 5)]
 WEIGHTS = np.array([1e-4, 1e-2, 1.0, 1e2, 1e4])
 
 
@@ -79,3 +79,31 @@ def test_a_bad_weight_inside_the_sweep_is_solved_by_the_reference_and_raises_its
         sweep.lqr_sweep(A, B, Q, [1.0, 2.0, -1.0, 3.0])
     with pytest.raises(ValueError, match=r"^V must be positive definite"):
         sweep.kalman_sweep(A, B, C, np.eye(2), [1.0, 0.0])
+
+
+@pytest.mark.parametrize(("n", "k"), [(sweep.SWEEP_MAX, 3), (3, 2)])
+def test_the_stacked_path_from_two_weights_and_up_to_sweep_max_states(monkeypatch, n, k):
+    """Two weights are enough for the stacked path, and ``SWEEP_MAX`` states are still on it
+    (the reference is called once, for the first weight); the result is the loop's."""
+    rng = np.random.default_rng(9)
+    A = rng.standard_normal((n, n)) / np.sqrt(n) - 2.0 * np.eye(n)
+    B = rng.standard_normal((n, 2))
+    Q = np.eye(n)
+    w = WEIGHTS[:k]
+    ref = [lqr(A, B, Q, x * np.eye(2)) for x in w]
+    calls = _counting(monkeypatch, "lqr", lqr)
+    _assert_bits(sweep.lqr_sweep(A, B, Q, w), ref)
+    assert len(calls) == 1
+
+
+def test_a_non_finite_weight_raises_the_references_error_and_no_warning():
+    """The stacked arithmetic on a weight that leaves the path (``inf``, ``nan``: ``inf * 0``
+    in ``w I``) is silenced; what the caller sees is the reference's ``ValueError``."""
+    import warnings
+
+    A, B, C = _system(3, 1, False, 5)
+    for bad in (np.inf, np.nan):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with pytest.raises(ValueError, match=r"^R must be finite"):
+                sweep.lqr_sweep(A, B, C.T @ C, [1.0, 2.0, bad])
