@@ -87,6 +87,7 @@ def test_check_symmetric_tolerance():
     """``|M - M^T| <= 1e-14 max(1, max|M|) + rtol |M^T|``: an absolute floor 1e-14 (scaled by
     the largest entry above 1) and a relative ``rtol`` (default 1e-12)."""
     check_symmetric("M", np.array([[0.0, 5e-15], [0.0, 0.0]]))  # below the floor
+    check_symmetric("M", np.array([[0.0, 1e-14], [0.0, 0.0]]))  # at the floor: inclusive
     with pytest.raises(ValueError, match=r"^M must be symmetric"):
         check_symmetric("M", np.array([[0.0, 2e-14], [0.0, 0.0]]))
     check_symmetric("M", np.array([[1e3, 5e-12], [0.0, 0.0]]))  # floor 1e-11 at max 1e3
