@@ -206,3 +206,11 @@ def test_checked_refuses_shapes_by_name_on_its_own(args, msg):
     checks the shapes itself."""
     with pytest.raises(ValueError, match=msg):
         checked(*args)
+
+
+def test_check_solution_requires_q_semidefinite():
+    """``check_solution`` checks its arguments as ``lqr`` does (``validated``'s default)."""
+    from gncrepro.lq.riccati.verify import check_solution
+
+    with pytest.raises(ValueError, match=r"^Q must be positive semidefinite"):
+        check_solution(A2, B2, np.diag([1.0, -1.0]), 1.0, np.eye(2))
