@@ -12,8 +12,14 @@ import pytest
 import sympy as sp
 
 from gncrepro.rhc import OCP
-from gncrepro.rhc.closed_loop import InputPlant, _euler, _rk4, closed_loop_cost
-from gncrepro.rhc.closed_loop import received_limits, receiver
+from gncrepro.rhc.closed_loop import (
+    InputPlant,
+    _euler,
+    _rk4,
+    closed_loop_cost,
+    received_limits,
+    receiver,
+)
 
 INF = np.inf
 
