@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.linalg import matrix_balance, solve_continuous_are
 
+from gncrepro.lq.poles import PoleAssignmentNotFound
 from gncrepro.lq.poles.newton import newton_weight
 from gncrepro.lq.poles.problem import Problem, scaled_problem, unknowns_from, weight_from
 
@@ -143,3 +144,56 @@ def test_newton_weight_places_the_targets(m):
     assert last["converged"] and last["iterations"] == res.iterations
     assert all(not t["converged"] for t in res.tried[:-1])
     assert res.trace and res.trace[-1]["residual"] <= 1e-8
+
+
+def _start_residual(prob, D, M, A, B, R):
+    """max |r| of the weight Q = D^-1 N M M^T N^T D^-1, from scipy's CARE (independent)."""
+    Q = weight_from(prob, D, M)
+    P = solve_continuous_are(A, B, Q, R)
+    lam = np.linalg.eigvals(A - B @ np.linalg.solve(R, B.T @ P))
+    return np.abs(_weierstrass(prob.t, lam)).max()
+
+
+@pytest.mark.parametrize("tiny", [False, True])
+def test_newton_starts_are_the_documented_sequence(tiny):
+    # max_iter = 0: each start is only evaluated, so ``tried`` lists every start in order with
+    # the residual of the start itself, recomputed here from the documented start weights
+    A, B, R, Q0, tg, rng = _system(9)
+    if tiny:  # the LQR poles of a tiny weight: c_inf-sized starts come first
+        P0 = solve_continuous_are(A, B, 1e-9 * Q0, R)
+        tg = np.linalg.eigvals(A - B @ np.linalg.solve(R, B.T @ P0))
+        tg = np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
+    Rinv = np.linalg.inv(R)
+    with pytest.raises(PoleAssignmentNotFound) as exc:
+        newton_weight(A, B, Rinv, tg, start_Q=1.5 * Q0, max_iter=0, n_random=2)
+    e = exc.value
+    assert type(e).__name__ == "PoleAssignmentNotFound"
+    prob, D, _ = scaled_problem(A, B, Rinv, tg)
+    n = 4
+    base = prob.scale.max() / np.sqrt(np.linalg.norm(prob.G, 2))
+    starts = [("given weight", unknowns_from(prob, D, 1.5 * Q0))]
+    c_inf = np.sum((prob.t**2).real) - np.sum((np.linalg.eigvals(prob.A) ** 2).real)
+    c0 = c_inf / np.sum(prob.B**2)
+    assert (not 1e-5 <= c0 / base**2 <= 1e3) == tiny
+    if tiny:
+        starts.append(("c_inf-sized I", np.sqrt(c0) * np.eye(n)))
+        for j in range(2):
+            M = np.sqrt(c0) * np.random.default_rng(100 + j).normal(size=(n, n))
+            starts.append((f"c_inf-sized random {j}", M))
+    for c in (1.0, 1e-2, 1e2, 1e-4):
+        starts.append((f"{c:g} x (scale^2/||G||) I", np.sqrt(c) * base * np.eye(n)))
+    g = np.random.default_rng(0)
+    for j in range(2):
+        amp = base * 10 ** g.uniform(-1, 1) / np.sqrt(n)
+        starts.append((f"random {j}", amp * g.normal(size=(n, n))))
+    labels = [f"{s} ({k})" for s, _ in starts for k in ("LM", "GN")]
+    assert [t["start"] for t in e.tried] == labels
+    assert all(t["iterations"] == 0 and not t["converged"] for t in e.tried)
+    for t, (_label, M) in zip(e.tried[::2], starts, strict=True):
+        # the start's own residual (scipy's CARE vs the Schur solve: 1e-7 relative)
+        assert t["residual"] == pytest.approx(_start_residual(prob, D, M, A, B, R), rel=1e-7)
+    best = min(range(len(starts)), key=lambda i: e.tried[2 * i]["residual"])
+    np.testing.assert_allclose(e.best_Q, weight_from(prob, D, starts[best][1]), rtol=1e-12)
+    assert f"from {len(labels)} starts (" in str(e)
+    assert f"{labels[0]}: 0 its, max|r| {e.tried[0]['residual']:.2e}; " in str(e)
+    assert str(e).endswith("no certificate of infeasibility is known for these poles")
