@@ -302,3 +302,46 @@ def test_armijo_rule_of_the_gauss_newton_step(g, alpha):
         assert out is None
     else:
         assert out[0][0, 0] == pytest.approx(1.0 - alpha, abs=1e-11)
+
+
+class FloorToy(Toy):
+    def __init__(self, floor):
+        super().__init__()
+        self.floor = floor
+
+    def complete(self, state):
+        return self.J(state["M"]), np.full(2, self.floor)
+
+
+def test_every_exit_hands_back_the_jacobian_and_state_of_the_returned_point():
+    def check(result, last, p):
+        M = result[0]
+        assert set(last) == {"J", "state"}
+        np.testing.assert_array_equal(last["J"], p.J(M))
+        np.testing.assert_array_equal(last["state"]["M"], M)
+
+    p = Toy()
+    for step, max_iter, window in (
+        (_slow_step(0.995), 200, 10),  # the stall exit
+        (lambda *a: None, 5, 40),  # no step lowers the residual
+        (_slow_step(0.9), 3, 40),  # the iteration cap
+        (_slow_step(1e-8), 5, 40),  # converged
+    ):
+        last = {}
+        check(it._iterate(p, M0.copy(), max_iter, None, step, last, window), last, p)
+
+
+def test_stall_rule_compares_with_the_value_a_full_window_back():
+    # ||r||^2 falls by 0.962^2 an iteration: halving takes 8.9 iterations, within a window of 10
+    # (no stall: the cap is reached), though not within 8
+    M, ok, n, res = it._iterate(Toy(), M0.copy(), 30, None, _slow_step(0.962), window=10)
+    assert (ok, n) == (False, 30)
+
+
+def test_no_step_exit_accepts_ten_times_the_floor():
+    none = lambda *a: None  # noqa: E731
+    # floor 1e-12: |r| = 5e-12 is within 10 floors (converged), 1.05e-11 is not
+    M, ok, n, res = it._iterate(FloorToy(1e-12), np.array([[1.0, 1.0 + 5e-13]]), 5, None, none)
+    assert ok and n == 0
+    M, ok, n, res = it._iterate(FloorToy(1e-12), np.array([[1.0, 1.0 + 1.05e-12]]), 5, None, none)
+    assert not ok
