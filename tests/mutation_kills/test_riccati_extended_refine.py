@@ -9,6 +9,7 @@ The double integrator with ``Q = I``, ``R = 4``: ``P = [[sqrt 5, 2], [2, 2 sqrt 
 """
 
 import numpy as np
+import pytest
 
 from gncrepro.lq.lyapunov import SchurLyapunov
 from gncrepro.lq.riccati.extended import EXTENDED_STEPS, extended_refine, polish
@@ -62,3 +63,46 @@ def test_polish_forms_the_schur_form_when_not_given_and_counts_the_steps():
     assert steps == 2 + want[3] and corr == want[4] != 0.125
     again = polish(AB, BSB, QB, Pb0, lyap, D, (B, R), 2, 0.125)
     assert again[0].tobytes() == want[0].tobytes()
+
+
+def test_one_step_reports_how_far_it_moved_the_closed_loop_abscissa(monkeypatch):
+    """With one extended step allowed, from a start 1e-3 off: ``drift`` is ``|alpha(P1) -
+    alpha(P0)|``, the spectral abscissae of ``A - G P`` before and after the step (numpy's
+    eigenvalues of the balanced closed loop, the same spectrum as the caller's; ``rtol =
+    1e-12``: the same eigenvalue problems), and the correction is that step's relative size."""
+    from gncrepro.lq.riccati import extended
+
+    monkeypatch.setattr(extended, "EXTENDED_STEPS", 1)
+    Pb0 = P_STAR / DD + 1e-3 * np.array([[1.0, -2.0], [-2.0, 3.0]])
+    lyap = SchurLyapunov((AB - BSB @ (BSB.T @ Pb0)).T)
+    Pb, res, bound, steps, corr, drift = extended_refine(AB, BB, BSB, QB, R, Pb0, lyap, DD)
+
+    def alpha(P):
+        return np.linalg.eigvals(AB - BSB @ (BSB.T @ P)).real.max()
+
+    assert steps == 1
+    assert drift == pytest.approx(abs(alpha(Pb) - alpha(Pb0)), rel=1e-12)
+    assert drift > 1e-6  # a 1e-3 start moves it
+    dP = Pb - Pb0
+    assert corr == pytest.approx(np.linalg.norm(dP) / np.linalg.norm(Pb), rel=1e-12)
+
+
+def test_drift_at_exactly_the_tolerance_is_accepted():
+    """``drift <= DRIFT_TOL |alpha|`` passes (inclusive)."""
+    from gncrepro.lq.riccati.extended import DRIFT_TOL, drifting
+    from gncrepro.lq.riccati.verify import RiccatiInfo
+
+    info = RiccatiInfo(1e-16, 1e-16, 1e-16, 3, -1.0, 1.0, "schur", 1e-16, 1e-12)
+    assert drifting("care", info, DRIFT_TOL * 1.0) is None
+    assert drifting("care", info, np.nextafter(DRIFT_TOL, 1.0)).startswith("care: the solution")
+
+
+def test_extended_precision_is_used_only_where_longdouble_is_wider(monkeypatch):
+    """Where ``longdouble`` is ``double`` (its epsilon that of double) it is not used; with
+    x86's 64-bit mantissa (epsilon 2^-63) it is."""
+    from gncrepro.lq.riccati import extended
+
+    monkeypatch.setattr(extended, "_EPS_LD", extended._EPS)
+    assert extended.extended_available() is False
+    monkeypatch.setattr(extended, "_EPS_LD", 2.0**-63)
+    assert extended.extended_available() is True
