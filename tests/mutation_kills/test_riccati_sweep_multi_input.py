@@ -107,3 +107,25 @@ def test_a_non_finite_weight_raises_the_references_error_and_no_warning():
             warnings.simplefilter("error")
             with pytest.raises(ValueError, match=r"^R must be finite"):
                 sweep.lqr_sweep(A, B, C.T @ C, [1.0, 2.0, bad])
+
+
+def test_one_weight_is_the_one_solve_and_no_weight_is_empty():
+    """``k = 1``: the reference's result itself; ``k = 0``: empty results (``K`` with the
+    documented ``m`` rows per gain, no solution, no record)."""
+    A, B, C = _system(3, 2, False, 1)
+    Q = C.T @ C + 1e-3 * np.eye(3)
+    _assert_bits(sweep.lqr_sweep(A, B, Q, [2.0]), [lqr(A, B, Q, 2.0 * np.eye(2))])
+    K, P, infos = sweep.lqr_sweep(A, B, Q, [])
+    assert K.shape[:2] == (0, 2) and K.ndim == 3 and K.size == 0
+    assert P.shape[0] == 0 and P.ndim == 3 and P.size == 0 and infos == []
+
+
+def test_with_one_input_a_refused_weight_leaves_the_others_on_the_stacked_path(monkeypatch):
+    """One input (``R = w``): the weights before a non-positive one stay on the stacked path;
+    the reference is called for the first weight and the refused one, whose error it raises."""
+    A, B, C = _system(3, 1, False, 5)
+    Q = C.T @ C + 1e-3 * np.eye(3)
+    calls = _counting(monkeypatch, "lqr", lqr)
+    with pytest.raises(ValueError, match=r"^R must be positive definite"):
+        sweep.lqr_sweep(A, B, Q, [1.0, 2.0, -1.0])
+    assert len(calls) == 2
