@@ -128,6 +128,9 @@ def test_single_input_spectral_factor_refusals():
         single_input_spectral_factor(A, b, [-1.0, -1.5])
 
 
+_T3 = np.array([[1.0, 0.3, 0.2], [0.0, 1.0, 0.4], [0.1, 0.0, 1.0]])  # non-orthogonal eigenvectors
+
+
 def _places_exactly(A, B, tg, tol=1e-10):
     Q, P, steps = stepwise_weight(A, B, np.eye(B.shape[1]), np.asarray(tg, dtype=complex))
     Qs = 0.5 * (Q + Q.T)
@@ -151,6 +154,8 @@ def _places_exactly(A, B, tg, tol=1e-10):
         ),
         # two real eigenvalues to a complex pair (a 2-d left basis from two real vectors)
         (np.diag([-1.0, -2.0]), [-3 + 1j, -3 - 1j]),
+        # two of three real eigenvalues to a complex pair (the basis must not repeat a vector)
+        (_T3 @ np.diag([-1.0, -2.0, -4.0]) @ np.linalg.inv(_T3), [-5 + 1j, -5 - 1j, -6.0]),
         # a complex pair to two real targets
         (np.array([[-1.0, 2.0], [-2.0, -1.0]]), [-3.0, -4.0]),
     ],
@@ -159,6 +164,8 @@ def test_stepwise_blocks_skip_only_what_is_in_place(A, tg):
     # B with coupled columns (B = I with a symmetric A keeps A - B B^T P symmetric: real poles)
     B = np.eye(A.shape[0])
     B[1, 0], B[1, 1] = 0.7, 0.2
+    if A.shape == (3, 3):  # the 3x3 cases: a general two-input B
+        B = np.random.default_rng(0).normal(size=(3, 2))
     _places_exactly(A, B, tg)
 
 
