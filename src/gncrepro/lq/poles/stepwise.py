@@ -208,5 +208,11 @@ def single_input_spectral_factor(A, b, poles):
     s = 1.0 + np.abs(ev).max() * (1.0 + np.arange(n))
     rows = np.array([np.linalg.solve(sj * np.eye(n) - A, b) for sj in s])
     rhs = np.polyval(N, s) / np.polyval(d_ol, s)
-    h = np.linalg.solve(rows, rhs)
+    try:
+        h = np.linalg.solve(rows, rhs)
+    except np.linalg.LinAlgError:
+        # (A, b) not controllable: the rows (s I - A)^-1 b span only the controllable subspace,
+        # and N carries each uncontrollable eigenvalue as a root, so the equations are
+        # consistent; the least-squares h (its uncontrollable part zero) matches N
+        h = np.linalg.lstsq(rows, rhs, rcond=None)[0]
     return np.outer(h, h), h
