@@ -60,12 +60,15 @@ class InputPlant:
             if v is None:
                 continue
             try:
+                kind = np.asarray(v).dtype.kind
                 a = np.asarray(v, dtype=float)
             except (TypeError, ValueError):
                 raise ValueError(f"InputPlant: {name} must be a number, a list of numbers "
                                  f"(one per input) or None, got {v!r}") from None  # fmt: skip
             wrong_inf = np.inf if name == "low" else -np.inf  # low = +inf, high = -inf
-            if a.ndim > 1 or np.isnan(a).any() or np.any(a == wrong_inf):
+            # booleans, strings, bytes convert to floats ("1" -> 1.0): not numbers, refused
+            # as the gain's are
+            if kind in "bUS" or a.ndim > 1 or np.isnan(a).any() or np.any(a == wrong_inf):
                 raise ValueError(f"InputPlant: {name} must be a number, a list of numbers "
                                  f"(one per input) or None, got {v!r}")  # fmt: skip
         if self.low is not None and self.high is not None:
