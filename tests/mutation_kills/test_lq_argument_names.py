@@ -8,7 +8,7 @@ import pytest
 
 from gncrepro.lq.feedback_costs import added_damping
 from gncrepro.lq.lyapunov import solve_lyapunov
-from gncrepro.lq.margins import state_feedback_margins
+from gncrepro.lq.margins import return_difference_minimum, state_feedback_margins
 
 A2 = np.array([[0.0, 1.0], [-4.0, -0.04]])
 B2 = np.array([[0.0], [1.0]])
@@ -27,7 +27,7 @@ K2 = np.array([[0.0, 0.4]])
     ],
 )
 def test_added_damping_and_margins_name_the_bad_argument(args, message):
-    for f in (added_damping, state_feedback_margins):
+    for f in (added_damping, state_feedback_margins, return_difference_minimum):
         with pytest.raises(ValueError, match=message):
             f(*args)
 
