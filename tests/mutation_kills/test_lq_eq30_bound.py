@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from gncrepro.lq.lqg_closed_loop import closed_loop_response, eq30_rounding_bound
+from gncrepro.lq.lqg_responses import plant_responses
 from gncrepro.models.modal import modal_model
 
 W = np.array([0.4, 1.3, 2.6, 5.0])
@@ -68,3 +69,12 @@ def test_closed_loop_response_uses_the_first_disturbance_and_output():
     ref = [_tf(Ccl, Acl, Bcl, x) for x in W]
     # 8x8 dense solves away from the closed-loop poles: rounding level; 1e-10
     np.testing.assert_allclose(closed_loop_response(m, F, H, W), ref, rtol=1e-10)
+
+
+def test_plant_responses_are_the_first_columns_and_rows():
+    m = _model()
+    g = plant_responses(m, W)
+    pairs = {"g_zw": (m.Cz, m.Bw), "g_zu": (m.Cz, m.Bu), "g_yw": (m.Cy, m.Bw), "g_yu": (m.Cy, m.Bu)}
+    for key, (C, Bm) in pairs.items():
+        # 4x4 dense solves away from the poles: rounding level; 1e-10
+        np.testing.assert_allclose(g[key], [_tf(C, m.A, Bm, x) for x in W], rtol=1e-10)
