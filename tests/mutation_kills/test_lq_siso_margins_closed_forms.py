@@ -1,0 +1,43 @@
+"""``siso_margins`` on ``L(s) = k / (s (s + 1) (s + 2))``, whose margins are closed forms
+(mutation kills): the phase crossover is at ``w = sqrt(2)`` with ``L = -k / 6`` (gain margin
+``6 / k``), the gain crossover solves ``w^2 (1 + w^2) (4 + w^2) = k^2`` (found here by
+``scipy.optimize.brentq``), and the closed loop ``s^3 + 3 s^2 + 2 s + k`` is stable for
+``k < 6`` (Routh).  The phase margin is also compared with python-control's."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.optimize
+
+from gncrepro.lq.loop_margins import siso_margins
+
+A = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, -2.0, -3.0]])  # s^3 + 3 s^2 + 2 s
+B = np.array([[0.0], [0.0], [1.0]])
+
+
+@pytest.mark.parametrize("k", [2.0, 0.75])
+def test_margins_of_a_type_one_third_order_loop(k):
+    C = np.array([[k, 0.0, 0.0]])
+    m = siso_margins(A, B, C)
+    assert m.stable is True
+    # closed forms, located by the code's root refinement: 1e-9 relative covers it
+    assert m.gain_margin_up == pytest.approx(6.0 / k, rel=1e-9)
+    assert m.omega_gain_margin_up == pytest.approx(np.sqrt(2.0), rel=1e-9)
+    assert m.gain_margin_down == 0.0 and m.omega_gain_margin_down is None
+    np.testing.assert_allclose(m.phase_crossover_w, [np.sqrt(2.0)], rtol=1e-9)
+    wc = scipy.optimize.brentq(lambda w: w**2 * (1 + w**2) * (4 + w**2) - k**2, 1e-3, 10.0)
+    np.testing.assert_allclose(m.gain_crossover_w, [wc], rtol=1e-9)
+    Lc = k / (1j * wc * (1j * wc + 1) * (1j * wc + 2))
+    assert m.phase_margin_deg == pytest.approx(180.0 - abs(np.degrees(np.angle(Lc))), rel=1e-9)
+    import control  # here, not at collection: python-control takes seconds to import
+
+    gm, pm, _, wpc, wgc, _ = control.stability_margins(control.ss(A, B, C, 0))
+    # python-control's margins from its own frequency response: 1e-6 relative
+    assert (m.gain_margin_up, m.phase_margin_deg) == pytest.approx((gm, pm), rel=1e-6)
+
+
+def test_an_unstable_closed_loop_has_no_margins():
+    m = siso_margins(A, B, np.array([[10.0, 0.0, 0.0]]))  # k = 10 > 6: unstable
+    assert m.stable is False
+    assert np.isnan([m.gain_margin_up, m.gain_margin_down, m.phase_margin_deg]).all()
