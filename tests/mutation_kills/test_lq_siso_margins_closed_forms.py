@@ -30,9 +30,17 @@ def test_margins_of_a_type_one_third_order_loop(k):
     np.testing.assert_allclose(m.gain_crossover_w, [wc], rtol=1e-9)
     Lc = k / (1j * wc * (1j * wc + 1) * (1j * wc + 2))
     assert m.phase_margin_deg == pytest.approx(180.0 - abs(np.degrees(np.angle(Lc))), rel=1e-9)
-    import control  # here, not at collection: python-control takes seconds to import
 
-    gm, pm, _, wpc, wgc, _ = control.stability_margins(control.ss(A, B, C, 0))
+
+def test_against_python_control():
+    """(Slow: python-control's import, seconds, is paid here; the mutation run leaves this test
+    out, the closed-form one above is the kill test.)"""
+    import control
+
+    k = 2.0
+    C = np.array([[k, 0.0, 0.0]])
+    m = siso_margins(A, B, C)
+    gm, pm, _, _, _, _ = control.stability_margins(control.ss(A, B, C, 0))
     # python-control's margins from its own frequency response: 1e-6 relative
     assert (m.gain_margin_up, m.phase_margin_deg) == pytest.approx((gm, pm), rel=1e-6)
 
