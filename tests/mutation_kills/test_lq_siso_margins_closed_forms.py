@@ -49,3 +49,29 @@ def test_an_unstable_closed_loop_has_no_margins():
     m = siso_margins(A, B, np.array([[10.0, 0.0, 0.0]]))  # k = 10 > 6: unstable
     assert m.stable is False
     assert np.isnan([m.gain_margin_up, m.gain_margin_down, m.phase_margin_deg]).all()
+
+
+def test_one_dimensional_b_and_c_are_the_column_and_the_row():
+    C = np.array([[2.0, 0.0, 0.0]])
+    # documented shapes (n, 1) or (n,) for B, (1, n) or (n,) for C: the same loop
+    assert siso_margins(A, B.ravel(), C.ravel()).to_dict() == siso_margins(A, B, C).to_dict()
+
+
+def test_unstable_loop_lists_no_crossings():
+    m = siso_margins(A, B, np.array([[10.0, 0.0, 0.0]]))
+    assert m.gain_crossover_w == [] and m.phase_crossover_w == []
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ((np.ones((3, 2)), B, [[1.0, 0.0, 0.0]]), r"^A must be square"),
+        ((A, np.ones((4, 1)), [[1.0, 0.0, 0.0]]), r"^B must have 3 rows"),
+        ((A, np.ones(4), [[1.0, 0.0, 0.0]]), r"^B must have 3 rows"),
+        ((A, B, [[1.0, 0.0, 0.0, 0.0]]), r"^C must have 3 columns"),
+        ((A, B, [1.0, 0.0, 0.0, 0.0]), r"^C must have 3 columns"),
+    ],
+)
+def test_siso_margins_names_the_bad_argument(args, message):
+    with pytest.raises(ValueError, match=message):
+        siso_margins(*args)
