@@ -76,12 +76,38 @@ def cap_seconds() -> float | None:
     return cap if cap > 0 else None
 
 
+def clear_test_caches() -> int:
+    """Empty the ``functools.cache``/``lru_cache`` caches that test modules define; the number
+    emptied.
+
+    mutmut's recorded run executes every selected test in its own process and forks each
+    mutant's run from it, so a test helper's cache filled there (a problem built once per
+    process) would hand every mutant the object the unmutated code built, and a mutant of the
+    builder would never run.  The library's own caches are keyed by the problem's content and
+    are left alone."""
+    import functools
+    import sys
+
+    here = str(Path(__file__).resolve().parent)
+    emptied = 0
+    for mod in list(sys.modules.values()):
+        if not (getattr(mod, "__file__", None) or "").startswith(here):
+            continue
+        for value in list(vars(mod).values()):
+            if isinstance(value, functools._lru_cache_wrapper) and value.cache_info().currsize:
+                value.cache_clear()
+                emptied += 1
+    return emptied
+
+
 def order_for_mutant(config, items: list) -> None:
-    """Under a mutant: sort ``items`` fastest first, keep the mutated module's own tests and drop
-    those over the cap (in place)."""
+    """Under a mutant: empty the test modules' caches (:func:`clear_test_caches`), sort
+    ``items`` fastest first, keep the mutated module's own tests and drop those over the cap
+    (in place)."""
     mutant = os.environ.get("MUTANT_UNDER_TEST", "")
     if "__mutmut_" not in mutant:
         return
+    clear_test_caches()
     durations = _recorded_durations()
     if not durations or not items:
         return

@@ -66,3 +66,34 @@ def test_a_mutant_of_a_targeted_module_runs_only_that_modules_tests(tmp_path, mo
     config, items, hook = _setup(tmp_path, monkeypatch, durations, mutant=mutant)
     mutation_order.order_for_mutant(config, items)
     assert [i.nodeid for i in items] == ["tests/test_lqg.py::t"]
+
+
+def test_under_a_mutant_the_test_modules_caches_are_emptied(tmp_path, monkeypatch):
+    """A test helper's cache filled in mutmut's recorded run (the process every mutant's run is
+    forked from) would hand the mutant what the unmutated code built: it is emptied under a
+    mutant; a cache of a module outside tests/ is not."""
+    import functools
+    import sys
+    import types
+
+    calls = []
+
+    @functools.cache
+    def built():
+        calls.append(1)
+        return len(calls)
+
+    inside = types.ModuleType("_cache_inside")
+    inside.__file__ = mutation_order.__file__  # a module of tests/
+    inside.built = built
+    outside = types.ModuleType("_cache_outside")
+    outside.__file__ = str(tmp_path / "elsewhere.py")
+    outside.kept = functools.cache(lambda: 1)
+    outside.kept()
+    monkeypatch.setitem(sys.modules, "_cache_inside", inside)
+    monkeypatch.setitem(sys.modules, "_cache_outside", outside)
+    assert built() == 1 and built() == 1  # cached
+    config, items, _ = _setup(tmp_path, monkeypatch, {"t::a": 0.1})
+    mutation_order.order_for_mutant(config, items)
+    assert built() == 2  # emptied: built again
+    assert outside.kept.cache_info().currsize == 1
