@@ -4,30 +4,14 @@ no states before the first update (they are made consistent with ``U`` then, so 
 update is the numpy reference's), a state given as integers read as floats, and a short state
 refused by its name."""
 
-import functools
-
 import numpy as np
 import pytest
-import sympy as sp
+from test_rhc_clib_entries import _problem  # the shared problem, built once per process
 
-from gncrepro.rhc import OCP, CGMRESSettings, make_solver
+from gncrepro.rhc import CGMRESSettings, make_solver
 
 ST = CGMRESSettings(N=8, horizon=1.0, alpha=1.0, kmax=5, zeta=50.0, shooting="multiple")
 X = np.array([1.0, -2.0, 0.0])
-
-
-@functools.cache
-def _problem():
-    """The problem of ``test_rhc_clib_entries.py`` (the time in the dynamics)."""
-    x, u, k, t = sp.symbols("a b c"), sp.symbols("u v"), sp.Symbol("k"), sp.Symbol("t")
-    f = [x[1], -k * sp.sin(x[0]) + u[0], -x[2] + u[1] * x[0] + sp.sin(3 * t)]
-    l = (x[0] ** 2 + x[1] ** 2 + x[2] ** 2 + u[0] ** 2 + 2 * u[1] ** 2) / 2  # noqa: E741
-    phi = 5 * (x[0] ** 2 + x[1] ** 2 + x[2] ** 2)
-    ocp = OCP.from_sympy(list(x), list(u), f, l, phi, u_bounds=[(-0.5, None), None],
-                         params={k: 2.0}, t=t)  # fmt: skip
-    ocp.compiled  # noqa: B018  (built once, in the fixture's setup)
-    ocp.hu(np.zeros(3), np.zeros(ocp.nw), np.zeros(3))
-    return ocp
 
 
 @pytest.fixture(scope="module")
