@@ -56,6 +56,13 @@ def tether_cfg() -> dict:
 OPT_IN = ("slow", "cluster")
 
 
+def pytest_configure(config):
+    """Under a mutant of a mutation run only (docs/mutation.md): collect only the tests it runs."""
+    from mutation_order import narrow_args
+
+    narrow_args(config)
+
+
 def pytest_collection_modifyitems(config, items):
     """Leave out the opt-in tests (:data:`OPT_IN`) unless the ``-m`` expression mentions them."""
     expr = config.getoption("markexpr") or ""

@@ -100,28 +100,59 @@ def clear_test_caches() -> int:
     return emptied
 
 
+def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
+    """The node ids a mutant's run keeps, fastest first (``node_ids`` unchanged when nothing
+    was recorded): those of the mutated module's own test files (:data:`TARGETS`) whose
+    recorded duration is within the cap, or else the fastest of ``node_ids``."""
+    durations = _recorded_durations()
+    if not durations or not node_ids:
+        return list(node_ids)
+    ordered = sorted(node_ids, key=lambda nodeid: durations.get(nodeid, 0.0))
+    cap = cap_seconds()
+    files = _targets(mutant)
+    return [
+        nodeid
+        for nodeid in ordered
+        if (cap is None or durations.get(nodeid, 0.0) <= cap)
+        and (files is None or nodeid.startswith(files))
+    ] or ordered[:1]
+
+
+def _mutant() -> str:
+    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
+    return mutant if "__mutmut_" in mutant else ""
+
+
+def narrow_args(config) -> None:
+    """Under a mutant, before collection: keep only the node ids :func:`kept_node_ids` keeps
+    among the command line's (mutmut names each test), so the test files the run would drop
+    are not collected at all (a mutant of the Riccati layer is handed about 550 ids, of which
+    it runs about 310: collecting the rest cost 0.3 s a mutant).  Arguments that are not all
+    node ids (a folder, a file) are left alone."""
+    mutant = _mutant()
+    args = config.args
+    if not mutant or not args or not all("::" in arg for arg in args):
+        return
+    args[:] = kept_node_ids(mutant, list(args))
+
+
 def order_for_mutant(config, items: list) -> None:
     """Under a mutant: empty the test modules' caches (:func:`clear_test_caches`), sort
     ``items`` fastest first, keep the mutated module's own tests and drop those over the cap
-    (in place)."""
-    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
-    if "__mutmut_" not in mutant:
+    (in place; :func:`kept_node_ids`)."""
+    mutant = _mutant()
+    if not mutant:
         return
     clear_test_caches()
-    durations = _recorded_durations()
-    if not durations or not items:
+    if not items:
         return
-    items.sort(key=lambda item: durations.get(item.nodeid, 0.0))
-    cap = cap_seconds()
-    files = _targets(mutant)
-    keep = [
-        item
-        for item in items
-        if (cap is None or durations.get(item.nodeid, 0.0) <= cap)
-        and (files is None or item.nodeid.startswith(files))
-    ] or items[:1]
+    by_id = {}
+    for item in items:
+        by_id.setdefault(item.nodeid, []).append(item)
+    kept_ids = kept_node_ids(mutant, list(by_id))
+    keep = [item for nodeid in kept_ids for item in by_id[nodeid]]
     kept = {id(item) for item in keep}
     drop = [item for item in items if id(item) not in kept]
     if drop:
         config.hook.pytest_deselected(items=drop)
-        items[:] = keep
+    items[:] = keep

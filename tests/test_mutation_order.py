@@ -97,3 +97,26 @@ def test_under_a_mutant_the_test_modules_caches_are_emptied(tmp_path, monkeypatc
     mutation_order.order_for_mutant(config, items)
     assert built() == 2  # emptied: built again
     assert outside.kept.cache_info().currsize == 1
+
+
+def test_under_a_mutant_only_the_kept_node_ids_are_collected(tmp_path, monkeypatch):
+    durations = {
+        "tests/test_rhc.py::t": 0.1,
+        "tests/test_riccati.py::slow": 0.9,
+        "tests/test_riccati.py::b": 0.3,
+        "tests/test_riccati.py::a": 0.2,
+    }
+    _setup(tmp_path, monkeypatch, durations, mutant="gncrepro.lq.riccati.core.x_refine__mutmut_3")
+    config = SimpleNamespace(args=list(durations))
+    mutation_order.narrow_args(config)
+    # another module's test and the one over the 0.5 s cap are not even collected
+    assert config.args == ["tests/test_riccati.py::a", "tests/test_riccati.py::b"]
+    # a folder or a file on the command line (not mutmut's node ids) is left alone
+    config = SimpleNamespace(args=["tests/test_riccati.py::a", "tests"])
+    mutation_order.narrow_args(config)
+    assert config.args == ["tests/test_riccati.py::a", "tests"]
+    # outside a mutant nothing changes
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
+    config = SimpleNamespace(args=list(durations))
+    mutation_order.narrow_args(config)
+    assert config.args == list(durations)
