@@ -63,6 +63,14 @@ def pytest_configure(config):
     narrow_args(config)
 
 
+def pytest_runtest_logreport(report):
+    """Under a mutant of a mutation run only: note the test that killed it (docs/mutation.md)."""
+    if report.failed:
+        from mutation_order import note_kill
+
+        note_kill(report.nodeid)
+
+
 def pytest_collection_modifyitems(config, items):
     """Leave out the opt-in tests (:data:`OPT_IN`) unless the ``-m`` expression mentions them."""
     expr = config.getoption("markexpr") or ""

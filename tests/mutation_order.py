@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import json
 import os
+import re
+from collections import Counter
 from pathlib import Path
 
 #: tests that took longer than this in mutmut's recorded run are left out of each mutant's run
@@ -100,22 +102,61 @@ def clear_test_caches() -> int:
     return emptied
 
 
+#: the tests that killed a mutant, noted per mutated function (one node id a line, in the mutants
+#: folder mutmut runs in); the next mutants of that function run them first
+KILLS_DIR = "mutation-kills"
+
+
+def _kills_file(mutant: str) -> Path:
+    return Path(KILLS_DIR) / (re.sub(r"__mutmut_\d+$", "", mutant) + ".txt")
+
+
+def killers(mutant: str) -> list[str]:
+    """The tests that killed earlier mutants of ``mutant``'s function, most kills first."""
+    try:
+        lines = _kills_file(mutant).read_text(encoding="utf-8").splitlines()
+    except OSError:
+        return []
+    counts = Counter(line for line in lines if line)
+    return sorted(counts, key=lambda nodeid: -counts[nodeid])
+
+
+def note_kill(nodeid: str) -> None:
+    """Under a mutant, in mutmut's mutants folder only (where ``mutmut-stats.json`` is): note
+    that test ``nodeid`` failed, i.e. killed the mutant (appended; the workers write whole
+    short lines, which appends keep apart)."""
+    mutant = _mutant()
+    if not mutant or not Path("mutmut-stats.json").is_file():
+        return
+    path = _kills_file(mutant)
+    path.parent.mkdir(exist_ok=True)
+    with path.open("a", encoding="utf-8") as fh:
+        fh.write(nodeid + "\n")
+
+
 def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
-    """The node ids a mutant's run keeps, fastest first (``node_ids`` unchanged when nothing
-    was recorded): those of the mutated module's own test files (:data:`TARGETS`) whose
-    recorded duration is within the cap, or else the fastest of ``node_ids``."""
+    """The node ids a mutant's run keeps (``node_ids`` unchanged when nothing was recorded):
+    those of the mutated module's own test files (:data:`TARGETS`) whose recorded duration is
+    within the cap, or else the fastest of ``node_ids``; in the order the tests that killed
+    earlier mutants of the same function (:func:`killers`) first, then fastest first.  The
+    order changes no verdict (with ``-x`` any failing test kills, a survivor runs them all),
+    only how soon a killed mutant stops."""
     durations = _recorded_durations()
     if not durations or not node_ids:
         return list(node_ids)
     ordered = sorted(node_ids, key=lambda nodeid: durations.get(nodeid, 0.0))
     cap = cap_seconds()
     files = _targets(mutant)
-    return [
+    kept = [
         nodeid
         for nodeid in ordered
         if (cap is None or durations.get(nodeid, 0.0) <= cap)
         and (files is None or nodeid.startswith(files))
     ] or ordered[:1]
+    first = {nodeid: rank for rank, nodeid in enumerate(killers(mutant))}
+    if first:
+        kept.sort(key=lambda nodeid: first.get(nodeid, len(first)))
+    return kept
 
 
 def _mutant() -> str:

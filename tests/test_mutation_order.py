@@ -120,3 +120,40 @@ def test_under_a_mutant_only_the_kept_node_ids_are_collected(tmp_path, monkeypat
     config = SimpleNamespace(args=list(durations))
     mutation_order.narrow_args(config)
     assert config.args == list(durations)
+
+
+def test_the_tests_that_killed_a_functions_mutants_run_first_for_its_next_mutants(
+    tmp_path, monkeypatch
+):
+    durations = {"tests/t.py::a": 0.1, "tests/t.py::b": 0.2, "tests/t.py::c": 0.3}
+    _setup(tmp_path, monkeypatch, durations, mutant="gncrepro.lq.x_f__mutmut_3")
+    assert mutation_order.kept_node_ids("gncrepro.lq.x_f__mutmut_3", list(durations)) == [
+        "tests/t.py::a",
+        "tests/t.py::b",
+        "tests/t.py::c",
+    ]
+    mutation_order.note_kill("tests/t.py::c")  # mutant 3 killed by c, then mutant 4 by b twice
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_4")
+    mutation_order.note_kill("tests/t.py::b")
+    mutation_order.note_kill("tests/t.py::b")
+    assert mutation_order.killers("gncrepro.lq.x_f__mutmut_9") == ["tests/t.py::b", "tests/t.py::c"]
+    assert mutation_order.kept_node_ids("gncrepro.lq.x_f__mutmut_9", list(durations)) == [
+        "tests/t.py::b",
+        "tests/t.py::c",
+        "tests/t.py::a",
+    ]
+    # another function's mutants keep the duration order
+    assert mutation_order.kept_node_ids("gncrepro.lq.x_g__mutmut_1", list(durations))[0] == (
+        "tests/t.py::a"
+    )
+
+
+def test_kills_are_noted_only_under_a_mutant_and_only_in_mutmuts_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_3")
+    mutation_order.note_kill("tests/t.py::a")  # no mutmut-stats.json here: a worktree, not mutants/
+    assert not (tmp_path / mutation_order.KILLS_DIR).exists()
+    (tmp_path / "mutmut-stats.json").write_text("{}")
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
+    mutation_order.note_kill("tests/t.py::a")
+    assert not (tmp_path / mutation_order.KILLS_DIR).exists()
