@@ -5,7 +5,10 @@ Reads the per-file records mutmut leaves in ``mutants/`` (``<file>.py.meta``: ea
 code) after ``mutmut run``, groups them by module and writes
 ``benchmarks/results/mutation.json``: per module the mutants, killed, survived, timeouts, those
 no selected test reaches, those not yet checked, the score ``(killed + timeouts) / checked`` and
-the survivors' names (``mutmut show NAME`` prints each one's diff).  Not part of .ci/run (slow);
+the survivors' names (``mutmut show NAME`` prints each one's diff); and, with the survivors that
+``tests/equivalent_mutants.md`` argues to be equivalent left out of the checked mutants, the usual
+mutation score ``score_without_equivalents`` and the survivors still unargued.
+Not part of .ci/run (slow);
 docs/mutation.md explains the set-up.
 
 A module group with no mutant checked in ``mutants/`` keeps its entry of the previous record
@@ -134,7 +137,14 @@ def collect(mutants_dir: Path) -> dict:
             "score": (killed + c["timeout"]) / checked if checked else None,
             "survivors": sorted(modules[name]["survivors"]),
             "survivors_listed_equivalent": len(set(modules[name]["survivors"]) & equivalent),
+            "survivors_unargued": sorted(set(modules[name]["survivors"]) - equivalent),
         }
+        argued = out[name]["survivors_listed_equivalent"]
+        # the usual mutation score: equivalent mutants (argued in tests/equivalent_mutants.md)
+        # are no bug a test could catch, so they leave the denominator
+        out[name]["score_without_equivalents"] = (
+            (killed + c["timeout"]) / (checked - argued) if checked > argued else None
+        )
     return out
 
 
@@ -218,10 +228,14 @@ def main(argv=None) -> int:
     OUT.write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
     for name, m in modules.items():
         score = "-" if m["score"] is None else f"{100 * m['score']:.1f} %"
+        net = m.get("score_without_equivalents")
+        net = "-" if net is None else f"{100 * net:.1f} %"
         print(
             f"{name:<20} {m['mutants']:>5} mutants, {m['killed']:>5} killed, "
             f"{m['survived']:>4} survived, {m['timeouts']:>3} timeouts, "
-            f"{m['no_tests']:>3} no tests, {m['not_checked']:>5} not checked: {score}"
+            f"{m['no_tests']:>3} no tests, {m['not_checked']:>5} not checked: {score} "
+            f"({net} without the {m.get('survivors_listed_equivalent', 0)} argued equivalent; "
+            f"{len(m.get('survivors_unargued', []))} unargued)"
         )
     return 0
 

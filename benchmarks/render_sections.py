@@ -183,10 +183,13 @@ def mutation(d: dict, table) -> list[str]:
         score = "-" if m["score"] is None else f"{100 * m['score']:.1f} %"
         listed = m.get("survivors_listed_equivalent")
         if listed and m["score"] is not None:
-            checked = m["mutants"] - m["not_checked"]
-            caught = m["killed"] + m["timeouts"]
-            rest = 100 * caught / (checked - listed)
-            score += f" ({rest:.1f} % without the {listed} listed equivalent)"
+            rest = m.get("score_without_equivalents")
+            if rest is None:  # a record from before the field
+                rest = (m["killed"] + m["timeouts"]) / (m["mutants"] - m["not_checked"] - listed)
+            unargued = m.get("survivors_unargued")
+            score += f" ({100 * rest:.1f} % without the {listed} listed equivalent" + (
+                f"; {len(unargued)} unargued)" if unargued is not None else ")"
+            )
         counts = [m[k] for k in ("mutants", "killed", "timeouts", "survived", "no_tests")]
         wall = m.get("wall_s")
         wall = "-" if wall is None else f"{wall / 60:.0f} min"
