@@ -24,10 +24,28 @@ __all__ = [
 _NOT_NUMBERS = {"b": "booleans", "U": "strings", "S": "bytes", "O": "objects", "V": "records"}
 
 
+def _first_non_number_kind(value) -> str | None:
+    """The dtype kind of the first boolean, string or bytes entry of a (nested) list or tuple
+    (numpy would coerce ``[True, 2.0]`` to floats without a word), else ``None``."""
+    for entry in value:
+        if isinstance(entry, bool | np.bool_):
+            return "b"
+        if isinstance(entry, str | bytes):
+            return "U" if isinstance(entry, str) else "S"
+        if isinstance(entry, list | tuple):
+            kind = _first_non_number_kind(entry)
+            if kind is not None:
+                return kind
+    return None
+
+
 def refuse_non_numbers(name: str, value) -> None:
-    """A ``ValueError`` naming ``name`` when ``value`` holds booleans, strings or objects."""
-    if isinstance(value, bool | str | bytes):
-        kind = {bool: "b", str: "U", bytes: "S"}[type(value)]
+    """A ``ValueError`` naming ``name`` when ``value`` holds booleans, strings or objects
+    (also one boolean among numbers in a list: ``[True, 2.0]``)."""
+    if isinstance(value, bool | np.bool_ | str | bytes):
+        kind = "b" if isinstance(value, bool | np.bool_) else "U" if isinstance(value, str) else "S"
+    elif isinstance(value, list | tuple) and _first_non_number_kind(value) is not None:
+        kind = _first_non_number_kind(value)
     else:
         try:
             kind = np.asarray(value).dtype.kind
@@ -53,9 +71,13 @@ def real_array(name: str, value, *, ndim: int | None = None, allow_empty: bool =
     allow_empty : bool
         Accept a zero-size array.
     """
-    if type(value) is not float and np.iscomplexobj(value):
-        raise ValueError(f"{name} must be real, got a complex array")
     refuse_non_numbers(name, value)
+    try:
+        complex_value = type(value) is not float and np.iscomplexobj(value)
+    except (TypeError, ValueError):  # ragged: the conversion below names it
+        complex_value = False
+    if complex_value:
+        raise ValueError(f"{name} must be real, got a complex array")
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError) as exc:
