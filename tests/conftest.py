@@ -63,6 +63,24 @@ def pytest_configure(config):
     narrow_args(config)
 
 
+@pytest.hookimpl(hookwrapper=True)
+def pytest_fixture_setup(fixturedef, request):
+    """In a mutation run's recorded pass only: note what each fixture's set-up calls."""
+    from mutation_order import begin_fixture_setup, end_fixture_setup
+
+    saved = begin_fixture_setup()
+    yield
+    end_fixture_setup(fixturedef, saved)
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_call(item):
+    """In a mutation run's recorded pass only: credit a test with what its fixtures called."""
+    from mutation_order import credit_fixtures
+
+    credit_fixtures(item)
+
+
 def pytest_runtest_logreport(report):
     """Under a mutant of a mutation run only: note the test that killed it (docs/mutation.md)."""
     if report.failed:

@@ -159,6 +159,56 @@ def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
     return kept
 
 
+#: functions hit while each fixture was set up in mutmut's recorded (stats) run, by fixture
+_fixture_hits: dict[int, set[str]] = {}
+
+
+def _stats_hits() -> set[str] | None:
+    """mutmut's set of the functions the current test has hit, during its recorded run only."""
+    if os.environ.get("MUTANT_UNDER_TEST") != "stats":
+        return None
+    try:
+        from mutmut.state import state
+    except ImportError:
+        return None
+    return state()._stats
+
+
+def begin_fixture_setup() -> set[str] | None:
+    """In the recorded run: set aside the current test's hits so far (returned)."""
+    hits = _stats_hits()
+    if hits is None:
+        return None
+    saved = set(hits)
+    hits.clear()
+    return saved
+
+
+def end_fixture_setup(fixturedef, saved: set[str] | None) -> None:
+    """In the recorded run: note the functions hit while ``fixturedef`` was set up, and give
+    the current test back its earlier hits."""
+    hits = _stats_hits()
+    if hits is None or saved is None:
+        return
+    _fixture_hits.setdefault(id(fixturedef), set()).update(hits)
+    hits.update(saved)
+
+
+def credit_fixtures(item) -> None:
+    """In the recorded run: credit test ``item`` with the functions its fixtures' set-up hit.
+
+    mutmut credits a function to the tests that call it while it records, so a module- or
+    session-scoped fixture (a problem built once for a file's tests) credits its builder to
+    the first test alone, and a mutant of the builder runs only that test (the four C/GMRES
+    examples' builders: 523 survivors of one run, each caught by its own example's test)."""
+    hits = _stats_hits()
+    if hits is None:
+        return
+    for fixturedefs in item._fixtureinfo.name2fixturedefs.values():
+        for fixturedef in fixturedefs:
+            hits.update(_fixture_hits.get(id(fixturedef), ()))
+
+
 def _mutant() -> str:
     mutant = os.environ.get("MUTANT_UNDER_TEST", "")
     return mutant if "__mutmut_" in mutant else ""

@@ -157,3 +157,30 @@ def test_kills_are_noted_only_under_a_mutant_and_only_in_mutmuts_folder(tmp_path
     monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
     mutation_order.note_kill("tests/t.py::a")
     assert not (tmp_path / mutation_order.KILLS_DIR).exists()
+
+
+def test_in_the_recorded_run_each_test_is_credited_with_what_its_fixtures_set_up_called(
+    monkeypatch,
+):
+    hits: set[str] = {"f_before"}  # mutmut's set of the current test's hits
+    monkeypatch.setattr(mutation_order, "_stats_hits", lambda: hits)
+    monkeypatch.setattr(mutation_order, "_fixture_hits", {})
+    fixture = object()
+    saved = mutation_order.begin_fixture_setup()
+    hits.add("x_build")  # the module-scoped fixture builds a problem for the first test
+    mutation_order.end_fixture_setup(fixture, saved)
+    assert hits == {"f_before", "x_build"}  # the first test keeps both
+    hits.clear()  # mutmut credits them and starts the next test, which reuses the fixture
+    item = SimpleNamespace(
+        _fixtureinfo=SimpleNamespace(name2fixturedefs={"problem": (fixture,), "tmp_path": ()})
+    )
+    mutation_order.credit_fixtures(item)
+    assert hits == {"x_build"}
+
+
+def test_outside_the_recorded_run_fixtures_credit_nothing(monkeypatch):
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_3")
+    assert mutation_order.begin_fixture_setup() is None
+    mutation_order.end_fixture_setup(object(), None)  # no error, nothing noted
+    item = SimpleNamespace(_fixtureinfo=SimpleNamespace(name2fixturedefs={}))
+    mutation_order.credit_fixtures(item)
