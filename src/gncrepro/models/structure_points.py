@@ -1,8 +1,10 @@
 """Points, outputs and their checks, shared by the structure families of
 :mod:`gncrepro.models.structures` (beam) and :mod:`gncrepro.models.plates` (plate).
 
-A point must lie strictly inside the structure and off the nodal lines of every included mode
-(``|phi| <= NODAL_TOL * max |phi|``); the model is assembled in the modal form of seed Eq. 1
+A value must be a real number (a boolean, a string or an object is refused by name, as
+:func:`gncrepro.models.modal.modal_model` refuses it).  A point must lie strictly inside the
+structure and off the nodal lines of every included mode (``|phi| <= NODAL_TOL * max |phi|``);
+the model is assembled in the modal form of seed Eq. 1
 by :func:`gncrepro.models.modal.modal_model`.  The helpers are internal to the two families
 (their public callers check and document the arguments).
 """
@@ -12,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from gncrepro.models.modal import ModalModel, modal_model
+from gncrepro.validation import refuse_non_numbers
 
 __all__ = ["NODAL_TOL", "KINDS"]
 
@@ -22,6 +25,7 @@ KINDS = ("position", "rate")
 
 
 def _check_points(name: str, points, dim: int, extent) -> np.ndarray:
+    refuse_non_numbers(name, points)  # numpy would read True as 1.0 and "0.3" as 0.3
     arr = np.asarray(points, dtype=float)
     if dim == 1:
         arr = np.atleast_1d(arr)
@@ -86,6 +90,7 @@ def _assemble(
     name,
 ) -> ModalModel:
     n = omega.size
+    refuse_non_numbers("zeta", zeta)
     zeta_arr = np.asarray(zeta, dtype=float)
     if zeta_arr.ndim == 0:
         zeta_arr = np.full(n, float(zeta_arr))
@@ -114,6 +119,7 @@ def _check_count(n_modes) -> int:
 
 
 def _check_positive(name: str, value) -> float:
+    refuse_non_numbers(name, value)
     v = float(value)
     if not np.isfinite(v) or v <= 0:
         raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
