@@ -68,8 +68,8 @@ def test_plate_shapes_are_orthonormal_under_the_plates_mass():
 def test_beam_frequencies_are_omega_1_times_i_squared():
     # the default fundamental is 1 rad/s (docstring); an integer fundamental is a frequency too
     assert beam_frequencies(3).tolist() == [1.0, 4.0, 9.0]
-    big = 10**18  # omega_1 i^2 must not wrap around as a 64-bit integer would (9e18 > 2**63)
-    np.testing.assert_allclose(beam_frequencies(3, big), [1e18, 4e18, 9e18], rtol=1e-15)
+    big = 2 * 10**18  # omega_1 i^2 must not wrap around as a 64-bit integer would (> 2**63)
+    np.testing.assert_allclose(beam_frequencies(3, big), [2e18, 8e18, 18e18], rtol=1e-15)
 
 
 def test_documented_defaults_of_the_builders():
