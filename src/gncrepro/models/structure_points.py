@@ -1,11 +1,11 @@
 """Points, outputs and their checks, shared by the structure families of
 :mod:`gncrepro.models.structures` (beam) and :mod:`gncrepro.models.plates` (plate).
 
-A value must be a real number (a boolean, a string or an object is refused by name, as
-:func:`gncrepro.models.modal.modal_model` refuses it).  A point must lie strictly inside the
-structure and off the nodal lines of every included mode (``|phi| <= NODAL_TOL * max |phi|``);
-the model is assembled in the modal form of seed Eq. 1
-by :func:`gncrepro.models.modal.modal_model`.  The helpers are internal to the two families
+A value must be a real number (a boolean, a string, an object or a complex value is refused
+by name, as :func:`gncrepro.models.modal.modal_model` refuses it).  A point must lie strictly
+inside the structure and off the nodal lines of every included mode
+(``|phi| <= NODAL_TOL * max |phi|``); the model is assembled in the modal form of seed Eq. 1 by
+:func:`gncrepro.models.modal.modal_model`.  The helpers are internal to the two families
 (their public callers check and document the arguments).
 """
 
@@ -24,8 +24,16 @@ NODAL_TOL = 1e-6
 KINDS = ("position", "rate")
 
 
+def _real_numbers(name: str, value) -> None:
+    """Refuse booleans, strings, objects and complex values by name (numpy would read ``True``
+    as 1.0 and ``"0.3"`` as 0.3, and drop an imaginary part with only a warning)."""
+    refuse_non_numbers(name, value)
+    if np.iscomplexobj(value):
+        raise ValueError(f"{name} must be real, got {value!r}")
+
+
 def _check_points(name: str, points, dim: int, extent) -> np.ndarray:
-    refuse_non_numbers(name, points)  # numpy would read True as 1.0 and "0.3" as 0.3
+    _real_numbers(name, points)
     arr = np.asarray(points, dtype=float)
     if dim == 1:
         arr = np.atleast_1d(arr)
@@ -90,7 +98,7 @@ def _assemble(
     name,
 ) -> ModalModel:
     n = omega.size
-    refuse_non_numbers("zeta", zeta)
+    _real_numbers("zeta", zeta)
     zeta_arr = np.asarray(zeta, dtype=float)
     if zeta_arr.ndim == 0:
         zeta_arr = np.full(n, float(zeta_arr))
@@ -119,7 +127,7 @@ def _check_count(n_modes) -> int:
 
 
 def _check_positive(name: str, value) -> float:
-    refuse_non_numbers(name, value)
+    _real_numbers(name, value)
     v = float(value)
     if not np.isfinite(v) or v <= 0:
         raise ValueError(f"{name} must be a finite number > 0, got {value!r}")

@@ -172,7 +172,8 @@ def pinned_beam(
     ValueError
         Naming the argument: a position outside (0, 1) or on a nodal point of an included mode,
         a bad count, damping or output kind, a value that is not a real number (a boolean, a
-        string: numpy would read ``True`` as 1.0 and ``"0.3"`` as 0.3).
+        string, a complex value: numpy would read ``True`` as 1.0 and ``"0.3"`` as 0.3, and drop
+        an imaginary part).
 
     See Also
     --------
