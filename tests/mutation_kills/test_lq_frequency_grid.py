@@ -64,3 +64,19 @@ def test_zero_eigenvalues_are_ignored_for_the_range():
     w0 = frequency_grid([0.0, 0.0], points=20)  # every eigenvalue 0: 1e-3 .. 1e3
     assert w0[0] == 0.0 and w0.size == 21
     assert w0[1] == pytest.approx(1e-3, rel=1e-14) and w0[-1] == pytest.approx(1e3, rel=1e-14)
+
+
+def test_real_eigenvalues_add_no_zero_frequency_when_zero_is_false():
+    w = frequency_grid([-0.4, -2.0 + 1.0j, -2.0 - 1.0j], points=10, zero=False)
+    # the real eigenvalue's imaginary part (0) is below the range: not a feature
+    assert w[0] > 0 and 0.0 not in w
+    assert w[0] == pytest.approx(0.004, rel=1e-14)  # 0.4 / 100
+
+
+def test_single_precision_eigenvalues_give_the_double_grid():
+    ev32 = np.array([-0.3 + 1.7j, -0.3 - 1.7j, -0.07], dtype=np.complex64)
+    r32 = np.array([-0.3, -0.07], dtype=np.float32)
+    # documented complex conversion (dtype=complex): the grid of the same numbers in double
+    np.testing.assert_array_equal(frequency_grid(ev32), frequency_grid(ev32.astype(complex)))
+    np.testing.assert_array_equal(frequency_grid(r32), frequency_grid(r32.astype(complex)))
+    assert frequency_grid(r32).dtype == np.float64
