@@ -94,3 +94,33 @@ def test_a_tangency_is_kept_only_on_the_curve():
     # a candidate within the smallest window of a tangency: f(w0) <= 1e-9 keeps w0 itself
     w0 = 2.0 + 1e-5
     assert _refine_roots(f, [w0], grid) == [w0]
+
+
+def test_a_small_positive_candidate_is_refined_not_taken_for_zero():
+    f = _poly(0.5)
+    got = _refine_roots(f, [0.5 * (1 + 1e-7)], np.array([2.0, 3.0]))
+    assert len(got) == 1 and got[0] == pytest.approx(0.5, abs=XTOL)
+
+
+def test_the_root_at_zero_tolerance_is_one_e_minus_nine():
+    grid = np.array([2.0, 3.0])
+    # |f(0)| = 1e-9 exactly (the documented bound, inclusive): a root at 0; f > 0 on (0, 1]
+    assert _refine_roots(lambda w: np.asarray(w) ** 2 + 1e-9, [0.0], grid) == [0.0]
+    assert _refine_roots(lambda w: np.asarray(w) ** 2 + 5e-10, [0.0], grid) == [0.0]
+    # |f(0)| = 0.5: none (and the other root, 0.5, is not bracketed from w = 0)
+    assert _refine_roots(_poly(0.5), [0.0], grid) == []
+
+
+def test_candidates_after_a_zero_candidate_are_still_refined():
+    f = _poly(0.0, 1.2345)  # f > 0 on the grid: no sign change there
+    got = _refine_roots(f, [0.0, 1.2345 * (1 + 1e-7)], np.array([2.0, 3.0]))
+    assert got[0] == 0.0 and len(got) == 2
+    assert got[1] == pytest.approx(1.2345, abs=XTOL)
+
+
+def test_the_window_is_symmetric_about_the_candidate():
+    """Roots 1 and 1.5; a candidate 1e-10 above 1: the smallest window ``w0 (1 -+ 1e-9)``
+    brackets 1 alone and Brent's method returns it to ``xtol``, not the candidate itself."""
+    f = _poly(1.0, 1.5)
+    got = _refine_roots(f, [1.0 + 1e-10], np.array([5.0, 6.0]))
+    assert len(got) == 1 and abs(got[0] - 1.0) <= XTOL
