@@ -251,7 +251,7 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     B = real_matrix("B", np.reshape(B, (-1, 1)) if np.ndim(B) == 1 else B, rows=A.shape[0])
     C = real_matrix("C", np.reshape(C, (1, -1)) if np.ndim(C) == 1 else C, cols=A.shape[0])
     n = A.shape[0]
-    if B.shape[0] != n or C.shape[1] != n:
+    if B.shape != (n, 1) or C.shape != (1, n):  # one input, one output
         raise ValueError(f"B must be ({n}, 1) and C (1, {n}); got {B.shape} and {C.shape}")
     cl = np.linalg.eigvals(A - B @ C)
     stable = bool(np.max(cl.real) < 0)
