@@ -90,3 +90,40 @@ def test_rank_tolerance_is_relative_to_the_system_scale():
         C = units * np.array([[0.0, 1.0]])  # only state 1 is measured
         assert unobservable_basis(A, C).shape == (2, 1)
         assert unobservable_basis(A, C, rtol=1e-14).shape == (2, 0)
+
+
+def test_one_state():
+    assert unobservable_basis(np.array([[-1.0]]), np.array([[0.0]])).shape == (1, 1)
+    assert unobservable_basis(np.array([[-1.0]]), np.array([[2.0]])).shape == (1, 0)
+
+
+def test_single_precision_is_computed_in_double():
+    A, C = _system(3, 2, 1, seed=4)
+    V32 = unobservable_basis(A.astype(np.float32), C.astype(np.float32))
+    V = unobservable_basis(A.astype(np.float32).astype(float), C.astype(np.float32).astype(float))
+    assert V32.dtype == np.float64
+    # the same numbers in double: equal to rounding (float32 arithmetic would be ~1e-7 off)
+    np.testing.assert_allclose(V32 @ V32.T, V @ V.T, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("A", "C", "rtol", "k"),
+    [
+        # the scale is ||A||_2 = 2 (not the Frobenius norm sqrt(5)): a coupling of 1e-12 is
+        # seen for rtol = 1e-12 / 2.1 (tol = 0.95e-12) and would not be for sqrt(5) rtol
+        (np.array([[-1.0, 0.0], [1e-12, -2.0]]), np.array([[0.0, 1e-3]]), 1e-12 / 2.1, 0),
+        # the scale is ||C||_2 = 1 when it exceeds ||A||_2 = 2e-3: a coupling of 1e-11 is below
+        # tol = 1e-10 (unseen), above rtol ||A||_2 = 2e-13
+        (np.array([[-1e-3, 0.0], [1e-11, -2e-3]]), np.array([[0.0, 1.0]]), 1e-10, 1),
+        # ||C||_2 = 1 (not its Frobenius norm sqrt(2)): a coupling of 1.2e-10 is above
+        # tol = 1e-10 (seen), below sqrt(2) 1e-10
+        (
+            np.array([[-1e-3, 0.0, 1.2e-10], [0.0, -2e-3, 0.0], [0.0, 0.0, -3e-3]]),
+            np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
+            1e-10,
+            0,
+        ),
+    ],
+)
+def test_the_scale_is_the_larger_two_norm(A, C, rtol, k):
+    assert unobservable_basis(A, C, rtol=rtol).shape == (A.shape[0], k)
