@@ -1,9 +1,11 @@
 """Points, outputs and their checks, shared by the structure families of
 :mod:`gncrepro.models.structures` (beam) and :mod:`gncrepro.models.plates` (plate).
 
-A point must lie strictly inside the structure and off the nodal lines of every included mode
-(``|phi| <= NODAL_TOL * max |phi|``); the model is assembled in the modal form of seed Eq. 1
-by :func:`gncrepro.models.modal.modal_model`.  The helpers are internal to the two families
+A value must be a real number (a boolean, a string, an object or a complex value is refused
+by name, as :func:`gncrepro.models.modal.modal_model` refuses it).  A point must lie strictly
+inside the structure and off the nodal lines of every included mode
+(``|phi| <= NODAL_TOL * max |phi|``); the model is assembled in the modal form of seed Eq. 1 by
+:func:`gncrepro.models.modal.modal_model`.  The helpers are internal to the two families
 (their public callers check and document the arguments).
 """
 
@@ -12,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from gncrepro.models.modal import ModalModel, modal_model
+from gncrepro.validation import refuse_non_numbers
 
 __all__ = ["NODAL_TOL", "KINDS"]
 
@@ -21,7 +24,16 @@ NODAL_TOL = 1e-6
 KINDS = ("position", "rate")
 
 
+def _real_numbers(name: str, value) -> None:
+    """Refuse booleans, strings, objects and complex values by name (numpy would read ``True``
+    as 1.0 and ``"0.3"`` as 0.3, and drop an imaginary part with only a warning)."""
+    refuse_non_numbers(name, value)
+    if np.iscomplexobj(value):
+        raise ValueError(f"{name} must be real, got {value!r}")
+
+
 def _check_points(name: str, points, dim: int, extent) -> np.ndarray:
+    _real_numbers(name, points)
     arr = np.asarray(points, dtype=float)
     if dim == 1:
         arr = np.atleast_1d(arr)
@@ -86,6 +98,7 @@ def _assemble(
     name,
 ) -> ModalModel:
     n = omega.size
+    _real_numbers("zeta", zeta)
     zeta_arr = np.asarray(zeta, dtype=float)
     if zeta_arr.ndim == 0:
         zeta_arr = np.full(n, float(zeta_arr))
@@ -114,6 +127,7 @@ def _check_count(n_modes) -> int:
 
 
 def _check_positive(name: str, value) -> float:
+    _real_numbers(name, value)
     v = float(value)
     if not np.isfinite(v) or v <= 0:
         raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
