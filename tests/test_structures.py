@@ -74,3 +74,20 @@ def test_plate_nodal_line_names_the_mode_pair():
 def test_structure_from_dict_rejects_an_unknown_kind():
     with pytest.raises(ValueError, match="kind must be 'beam' or 'plate'"):
         structure_from_dict({"kind": "shell", "zeta": 0.01}, 5)
+
+
+@pytest.mark.parametrize(
+    "build, name",
+    [
+        (lambda pts: pinned_beam(3, zeta=0.01, actuators=pts, sensors=[0.3]), "actuators"),
+        (
+            lambda pts: plate(3, aspect=1.3, zeta=0.01, actuators=[[0.3, 0.4]], sensors=pts),
+            "sensors",
+        ),
+    ],
+)
+@pytest.mark.parametrize("points", [[[0.1], [0.2, 0.3]], [0.1, [0.2]]])
+def test_ragged_points_are_refused_by_name(build, name, points):
+    # numpy's own message ("inhomogeneous shape") names no argument
+    with pytest.raises(ValueError, match=rf"^{name} must be a non-empty list of"):
+        build(points)

@@ -28,13 +28,21 @@ def _real_numbers(name: str, value) -> None:
     """Refuse booleans, strings, objects and complex values by name (numpy would read ``True``
     as 1.0 and ``"0.3"`` as 0.3, and drop an imaginary part with only a warning)."""
     refuse_non_numbers(name, value)
-    if np.iscomplexobj(value):
+    try:
+        complex_value = np.iscomplexobj(value)
+    except (TypeError, ValueError):  # ragged: the caller's conversion names it
+        complex_value = False
+    if complex_value:
         raise ValueError(f"{name} must be real, got {value!r}")
 
 
 def _check_points(name: str, points, dim: int, extent) -> np.ndarray:
     _real_numbers(name, points)
-    arr = np.asarray(points, dtype=float)
+    form = "positions x" if dim == 1 else "points [x, y]"
+    try:
+        arr = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):  # ragged (numpy's message names no argument)
+        raise ValueError(f"{name} must be a non-empty list of {form}, got {points!r}") from None
     if dim == 1:
         arr = np.atleast_1d(arr)
         ok_shape = arr.ndim == 1
@@ -42,7 +50,6 @@ def _check_points(name: str, points, dim: int, extent) -> np.ndarray:
         arr = np.atleast_2d(arr)
         ok_shape = arr.ndim == 2 and arr.shape[1] == 2
     if not ok_shape or arr.shape[0] == 0:
-        form = "positions x" if dim == 1 else "points [x, y]"
         raise ValueError(f"{name} must be a non-empty list of {form}, got {points!r}")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {points!r}")
