@@ -35,7 +35,8 @@ def test_a_failed_riccati_solve_is_a_floating_point_error():
 @pytest.mark.parametrize(
     "t",
     [
-        np.array([-1.0 + 1e-12j, -1.0 - 1e-12j, -3.0]),  # |Im| equal to the tolerance 1e-12
+        # |Im| equal to the tolerance 1e-12 max(1, |t|) = 1e-12 (|t| rounds to 1)
+        np.array([-1.0 + 1e-12j, -1.0 - 1e-12j, -0.5]),
         np.array([-1e3 + 1e-10j, -1e3 - 1e-10j, -3.0]),  # 1e-10 <= 1e-12 * 1e3
     ],
 )
