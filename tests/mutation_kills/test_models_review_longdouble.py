@@ -37,7 +37,7 @@ def _closed_form(a):
 
 
 @pytest.mark.skipif(np.finfo(LD).nmant <= np.finfo(float).nmant, reason="longdouble is float64")
-@pytest.mark.parametrize("name", ["omega_n", "zeta", "c_q", "c_qd", "omega"])
+@pytest.mark.parametrize("name", ["omega_n", "zeta", "b", "c_q", "c_qd", "omega"])
 def test_one_extended_precision_argument(name):
     a = dict(ARGS)
     a[name] = ARGS[name].astype(LD)

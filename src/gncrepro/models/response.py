@@ -60,6 +60,7 @@ def modal_responses(omega_n, zeta, b, c_q, c_qd, omega) -> np.ndarray:
     wn = np.asarray(omega_n, dtype=float)[..., None, :]  # (..., 1, modes)
     zn = np.asarray(zeta, dtype=float)[..., None, :]
     h = 1.0 / (s**2 + 2 * zn * wn * s + wn**2)  # (..., nw, modes)
+    b = np.asarray(b, dtype=float)  # double precision whatever its dtype (longdouble: complex256)
     num_q = np.einsum("...wi,oi,ij->...woj", h, np.asarray(c_q, dtype=float), b)
     num_d = np.einsum("...wi,oi,ij->...woj", h, np.asarray(c_qd, dtype=float), b)
     return num_q + s[..., None] * num_d
