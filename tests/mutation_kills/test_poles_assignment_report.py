@@ -43,7 +43,7 @@ def test_rounding_level_is_the_documented_bound(ev, targets):
     level = assign.ROUNDING_FACTOR * np.finfo(float).eps * kappa * sla.svdvals(Acl)[0]
     level = (level / np.maximum(1.0, abs(t[near]))).max()
     # the condition numbers from two eigenvector computations agree to eps kappa^2 (1e-9 here)
-    assert info.rounding_level == pytest.approx(level, rel=1e-9)
+    assert info.rounding_level == pytest.approx(level, rel=1e-9, abs=0.0)  # level ~ 1e-13
     # one input: no family of weights, so no refinement and no criterion
     assert info.refinement == {} and info.criterion is None
 

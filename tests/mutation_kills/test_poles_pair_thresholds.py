@@ -27,7 +27,8 @@ def test_pair_beyond_the_return_difference_margin_is_refused_before_the_search(d
     n0sq, n1sq, scale = ps._spectral_condition(L13, mu)
     # the request's violation, from the integer polynomials (1e-6 relative: the rounding of
     # 9 (1 - d)^2 - 9, 1e-15 absolute, against |n0sq| >= 1.8e-6)
-    assert n0sq / scale == pytest.approx((9 * (1 - d) ** 2 - 9) / (6.5 - 6 * d) ** 2, rel=1e-6)
+    expected = (9 * (1 - d) ** 2 - 9) / (6.5 - 6 * d) ** 2
+    assert n0sq / scale == pytest.approx(expected, rel=1e-6, abs=0.0)
     Gt = np.array([[1.0, 0.2], [0.2, 0.7]])  # full rank: the conic search's branch
     with pytest.raises(ps.StepwiseFailure) as exc:
         ps.shift_pair(L13, Gt, mu, np.eye(2))
@@ -55,3 +56,13 @@ def test_real_move_tolerance_is_inclusive():
     assert Pt[0, 0] == -0.5e-12 and Qt[0, 0] == 0.5e-24
     with pytest.raises(ps.StepwiseFailure):
         ps.shift_real(0.0, 1.0000001e-12, 2.0)
+
+
+def test_spectral_condition_scale_of_a_lightly_damped_target_pair():
+    # targets -0.1 +- 3j: Delta_cl = s^2 + 0.2 s + 9.01, so max(1, |c0|, c1^2) = |c0| = 9.01
+    # (real target pairs always have c1^2 >= 4 |c0|); Lam = 0: a1 = a0 = 0,
+    # n0sq = c0^2, n1sq = c1^2 - 2 c0 (1e-12: the rounding of 0.2^2 and 0.1^2 + 9)
+    n0sq, n1sq, scale = ps._spectral_condition(np.zeros((2, 2)), np.array([-0.1 + 3j, -0.1 - 3j]))
+    assert scale == pytest.approx(9.01, rel=1e-12)
+    assert n0sq == pytest.approx(9.01**2, rel=1e-12)
+    assert n1sq == pytest.approx(0.04 - 18.02, rel=1e-12)
