@@ -65,3 +65,12 @@ def test_at_a_local_minimum_no_step_lowers_the_gain():
     Q, info2 = least_gain_on_fibre(A, B, Rinv, tg, Qm, max_steps=5, rtol=0.0)
     assert info2["steps"] == 0 and info2["stopped"] == "no decrease"
     np.testing.assert_allclose(Q, Qm, rtol=1e-9, atol=1e-9 * abs(Qm).max())  # the start, again
+
+
+def test_default_step_budget_is_ten():
+    # this descent needs 11 accepted steps to reach its local minimum (rtol = 0): the default
+    # budget, max_steps=10 in the signature, stops it one short
+    A, B, R, Q0, tg = _request()
+    Q, info = least_gain_on_fibre(A, B, np.linalg.inv(R), tg, Q0, rtol=0.0)
+    assert info["steps"] == 10 and info["stopped"] == "max_steps"
+    _check(A, B, R, Q, tg, info)
