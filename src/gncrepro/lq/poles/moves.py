@@ -197,7 +197,8 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         ok &= np.isfinite(np.stack([r1, r2], axis=1))
         r = np.stack([r1, r2], axis=1)
         Dsym = c * E1 + s_ * E2
-        Pt = P0[None, None] + r[:, :, None, None] * Dsym[:, None]
+        with np.errstate(invalid="ignore"):  # an infinite r (masked by ok) times a zero of Dsym
+            Pt = P0[None, None] + r[:, :, None, None] * Dsym[:, None]
         return np.nan_to_num(Pt), ok & np.isfinite(r)
 
     # The same operations for one angle and one branch in float arithmetic (the local
@@ -259,7 +260,8 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     feas_tol = 1e-12
     phis = np.linspace(0.0, np.pi, n_angles, endpoint=False)
     Pt, ok = points(phis)
-    _, qn, cost = evaluate(Pt)
+    with np.errstate(over="ignore", invalid="ignore"):  # the points ok masks may be huge
+        _, qn, cost = evaluate(Pt)
     qn = np.where(ok, qn, -np.inf)
     step = np.pi / n_angles
 
