@@ -76,6 +76,20 @@ def test_law_on_an_input_plant_matches_the_closed_form(ocp, method):
     assert 0.0 < run.seconds_per_update <= wall / N
 
 
+def test_seconds_per_update_is_the_loops_time_over_the_updates(ocp):
+    """A law that sleeps 2 ms per call: the loop's time per update is at least that, and at
+    most the call's wall time over the ``N`` updates (the loop dominates the call)."""
+
+    def slow_law(k, x):
+        time.sleep(0.002)
+        return 0.0
+
+    wall = time.perf_counter()
+    run = simulate_law(slow_law, ocp, X0, T_FINAL, DT)
+    wall = time.perf_counter() - wall
+    assert 0.002 <= run.seconds_per_update <= wall / N
+
+
 def test_law_on_a_callable_plant_gets_the_received_input(ocp):
     seen = []
 
