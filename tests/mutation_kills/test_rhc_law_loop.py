@@ -151,7 +151,8 @@ def test_default_u0_is_a_finite_point_of_huge_bounds(b):
 
 class _Plant:  # a callable object: no __qualname__ of its own
     def __call__(self, x, u, dt):
-        x += dt * u[0]  # updates its argument in place (python_plant hands it a float copy)
+        u += 0.5  # updates its arguments in place (python_plant hands it float copies)
+        x += dt * u[0]
         return None if u[0] > 10 else x
 
 
@@ -161,7 +162,7 @@ def test_python_plant_copies_as_floats_and_names_a_callable_object():
     step = python_plant(p, 2, 0.5)
     x, u = [1, 2], [3]  # integers: the plant gets float copies, the caller's lists unchanged
     out = step(0, x, u)
-    np.testing.assert_array_equal(out, [2.5, 3.5])  # exact: halves of small integers
+    np.testing.assert_array_equal(out, [2.75, 3.75])  # exact: quarters of small integers
     assert out.dtype == float and x == [1, 2] and u == [3]
     with pytest.raises(ValueError, match=r"^plant _Plant returned None"):
         step(0, x, [11])
