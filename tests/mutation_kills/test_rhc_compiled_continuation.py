@@ -5,6 +5,8 @@ algorithm: Newton at ``T = 0``, then the stabilised march in ``T``), in C when t
 dimension fits the compiled memory (``inner <= kcap``) and in numpy above; the entry point's
 arrays refused by name when too short.  The problem is ``test_rhc_clib_entries.py``'s."""
 
+import inspect
+
 import numpy as np
 import pytest
 from test_rhc_clib_entries import ST, X, _problem  # the shared problem, built once per process
@@ -82,6 +84,24 @@ def test_compiled_continuation_runs_in_c_up_to_kcap(ocp, w0, monkeypatch):
     # the same arithmetic in C and in numpy: rounding, amplified as in the test above
     np.testing.assert_allclose(out[1][0], out[0][0], rtol=0, atol=1e-6 * np.abs(out[0][0]).max())
     assert out[1][1] == pytest.approx(out[0][1], rel=1e-6)
+
+
+def test_compiled_continuation_defaults_are_the_references(ocp, w0, monkeypatch):
+    """Called without ``steps`` and ``inner``: the C kernel with the reference's defaults
+    (``CGMRES.continuation_in_horizon``'s signature; the compiled method shares its
+    docstring)."""
+    base = inspect.signature(CGMRES.continuation_in_horizon).parameters
+    calls = []
+    real = type(ocp.compiled).continuation
+
+    def spy(self, *args):
+        calls.append(args[4:])  # T_target, steps, inner
+        return real(self, *args)
+
+    monkeypatch.setattr(type(ocp.compiled), "continuation", spy)
+    b = make_solver(ocp, ST, "compiled")
+    b.continuation_in_horizon(X, T_TARGET, w0)
+    assert calls == [(T_TARGET, base["steps"].default, base["inner"].default)]
 
 
 def test_continuation_entry_refuses_short_arrays_by_name(ocp):
