@@ -60,6 +60,7 @@ def test_costs_take_integers_as_floats(ocp):
     assert ocp.stage_cost(x, u) == pytest.approx(l_ref(xf, uf[0], 0.0), rel=RT)
     assert ocp.stage_cost(xf, u) == pytest.approx(l_ref(xf, uf[0], 0.0), rel=RT)
     assert ocp.terminal_cost(x, 0.5) == pytest.approx(phi_ref(xf, 0.5), rel=RT)
+    assert ocp.terminal_cost([0.5, 0.25]) == 0.5 + 0.0625  # the time 0 by default; exact
     # condensed: the first stage sees x0 and u as given
     useq = np.array([[BIG], [0]])
     ref = ocp.condensed_cost(useq.astype(float), xf, 1.0)
