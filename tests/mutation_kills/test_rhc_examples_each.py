@@ -59,11 +59,13 @@ def check_settings_and_plant(ex):
 def test_cartpole_built_whole(cartpole):
     P.test_cartpole({"cartpole": cartpole})
     check_settings_and_plant(cartpole)
+    check_swing_up(cartpole, 1)
 
 
 def test_pendubot_built_whole(pendubot):
     P.test_pendubot({"pendubot": pendubot})
     check_settings_and_plant(pendubot)
+    check_swing_up(pendubot, 0)
 
 
 def test_hexacopter_built_whole(hexacopter):
@@ -78,10 +80,9 @@ def test_mobilerobot_built_whole(mobilerobot):
     P.test_mobilerobot_check({"mobilerobot": mobilerobot})
 
 
-@pytest.mark.parametrize(("name", "angle"), [("cartpole", 1), ("pendubot", 0)])
-def test_swing_up_check(request, name, angle):
-    """``test_rhc_examples_problems.test_swing_up_checks`` for one example."""
-    ex = request.getfixturevalue(name)
+def check_swing_up(ex, angle):
+    """``test_rhc_examples_problems.test_swing_up_checks`` for one example: upright over the
+    last second within 0.05 in every state (the angle is state ``angle``, the others 0)."""
     t = np.arange(0, 3.01, 0.5)
     x = np.zeros((t.size, 4))
     x[:, angle] = np.pi
