@@ -6,42 +6,16 @@ solve_continuous_are), ``eig(Lam - G~ P~)`` the targets, and the gain increment
 import numpy as np
 import pytest
 from scipy.linalg import solve_continuous_are
+from test_poles_pair_requests import _sweep  # the same independent conic sweep
 
 from gncrepro.lq.poles import moves as ps
 
 
-def _sym(v):
-    return np.stack(
-        [np.stack([v[..., 0], v[..., 1]], -1), np.stack([v[..., 1], v[..., 2]], -1)], -2
-    )
-
-
 def _least_cost_on_conic(Lam, Gt, mu, BtW, n=800):
     """Least ``||BtW P||_F`` over symmetric P with tr(Gt P) = tr(Lam) - sum(mu), det(Lam - Gt P)
-    = prod(mu) and Q~ = P Gt P - Lam^T P - P Lam >= -1e-12 ||Q~||: n lines through a point of
-    the plane, each meeting the quadric in the roots of a quadratic (own parametrisation)."""
-    tau, delta = np.trace(Lam) - (mu[0] + mu[1]).real, (mu[0] * mu[1]).real
-    a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
-    p0 = tau * a / (a @ a)
-    e1, e2 = np.linalg.svd(a[None, :])[2][1:]
-    phi = np.linspace(0, np.pi, n, endpoint=False)
-    D = _sym(np.cos(phi)[:, None] * e1 + np.sin(phi)[:, None] * e2)
-    M0, Dm = Lam - Gt @ _sym(p0), -Gt @ D
-    c2, c0 = np.linalg.det(Dm), np.linalg.det(M0) - delta
-    c1 = (np.linalg.det(M0 + Dm) - np.linalg.det(M0 - Dm)) / 2
-    disc = c1**2 - 4 * c2 * c0
-    sq = np.sqrt(np.maximum(disc, 0.0))
-    best = np.inf
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for r in ((-c1 + sq) / (2 * c2), (-c1 - sq) / (2 * c2)):
-            P = _sym(p0)[None] + r[:, None, None] * D
-            Q = P @ Gt @ P - Lam.T @ P - P @ Lam
-            qn = np.linalg.eigvalsh(np.nan_to_num(Q))[:, 0] / np.linalg.norm(Q, axis=(1, 2))
-            cost = np.linalg.norm(BtW @ P, axis=(1, 2))
-            good = (disc >= 0) & np.isfinite(cost) & (qn >= -1e-12)
-            if good.any():
-                best = min(best, cost[good].min())
-    return best
+    = prod(mu) and Q~ = P Gt P - Lam^T P - P Lam >= -1e-12 ||Q~||: the independent dense sweep
+    of the conic of ``test_poles_pair_requests`` (its first value)."""
+    return _sweep(Lam, Gt, mu, BtW, n)[0]
 
 
 def _requests(count, seed):
