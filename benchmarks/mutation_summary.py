@@ -148,6 +148,15 @@ def collect(mutants_dir: Path) -> dict:
     return out
 
 
+def _timeout_multiplier() -> float:
+    """mutmut's ``timeout_multiplier`` in ``[tool.mutmut]`` (its default 15 when not set): a
+    mutant's CPU limit is ``2 x multiplier x (recorded time of its tests + 1 s)``."""
+    import tomllib
+
+    cfg = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    return float(cfg.get("tool", {}).get("mutmut", {}).get("timeout_multiplier", 15.0))
+
+
 def _cap():
     """The cap on a test's recorded duration under a mutant (tests/mutation_order.py), seconds;
     ``None`` for no cap."""
@@ -216,6 +225,7 @@ def main(argv=None) -> int:
         "command": args.command,
         "wall_s": args.wall_s,
         "max_test_s": _cap(),
+        "timeout_multiplier": _timeout_multiplier(),
         "machine": machine(),
         "modules": modules,
         "total": {

@@ -57,9 +57,11 @@ OPT_IN = ("slow", "cluster")
 
 
 def pytest_configure(config):
-    """Under a mutant of a mutation run only (docs/mutation.md): collect only the tests it runs."""
-    from mutation_order import narrow_args
+    """Under a mutant of a mutation run only (docs/mutation.md): leave the inherited objects to
+    the parent (no garbage collection walks them) and collect only the tests it runs."""
+    from mutation_order import freeze_inherited_objects, narrow_args
 
+    freeze_inherited_objects()
     narrow_args(config)
 
 

@@ -214,6 +214,24 @@ def _mutant() -> str:
     return mutant if "__mutmut_" in mutant else ""
 
 
+def freeze_inherited_objects() -> bool:
+    """Under a mutant: move every object the process holds to the garbage collector's permanent
+    generation (:func:`gc.freeze`); whether it did.
+
+    mutmut forks each mutant's run from its main process, which holds every module and the
+    recorded pass's state; each full collection in the child (pytest's own at the end of a
+    session, the automatic ones during the tests) would walk all of it, touching, and so
+    copying, the pages the fork shares: 0.09 s of a cheap mutant's 0.43 s (measured on a
+    2-core VM, docs/mutation.md).  Frozen objects are never collected; they are those of the
+    parent, which outlives the child anyway, so no test sees a difference."""
+    if not _mutant():
+        return False
+    import gc
+
+    gc.freeze()
+    return True
+
+
 def narrow_args(config) -> None:
     """Under a mutant, before collection: keep only the node ids :func:`kept_node_ids` keeps
     among the command line's (mutmut names each test), so the test files the run would drop

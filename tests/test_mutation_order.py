@@ -184,3 +184,17 @@ def test_outside_the_recorded_run_fixtures_credit_nothing(monkeypatch):
     mutation_order.end_fixture_setup(object(), None)  # no error, nothing noted
     item = SimpleNamespace(_fixtureinfo=SimpleNamespace(name2fixturedefs={}))
     mutation_order.credit_fixtures(item)
+
+
+def test_only_under_a_mutant_the_inherited_objects_are_frozen(monkeypatch):
+    import gc
+
+    calls = []
+    monkeypatch.setattr(gc, "freeze", lambda: calls.append(1))
+    for outside in ("", "stats", "list_all_tests"):
+        monkeypatch.setenv("MUTANT_UNDER_TEST", outside)
+        assert mutation_order.freeze_inherited_objects() is False
+    assert calls == []  # the recorded pass and an ordinary pytest run collect as usual
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.lyapunov.x_real_schur__mutmut_3")
+    assert mutation_order.freeze_inherited_objects() is True
+    assert calls == [1]
