@@ -77,6 +77,10 @@ def listed_equivalents(path: Path = EQUIVALENT) -> set[str]:
     return names
 
 
+#: mutmut's statuses of a mutant some test told apart from the code
+CAUGHT = ("killed", "caught by type check", "segfault", "timeout")
+
+
 def _group(rel: str) -> str | None:
     for name, prefix in GROUPS:
         if rel.startswith(prefix):
@@ -90,8 +94,9 @@ def _status(code) -> str:
     return status_by_exit_code[code]
 
 
-def collect(mutants_dir: Path) -> dict:
-    """Per module group: counts of each status and the survivors' names (sorted)."""
+def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
+    """Per module group: counts of each status, the survivors' names (sorted), and those of the
+    mutants ``equivalents`` argues equivalent, split into survivors and caught."""
     base = mutants_dir / "src" / "gncrepro"
     modules: dict = {}
     for meta in sorted(base.rglob("*.py.meta")):
@@ -100,7 +105,9 @@ def collect(mutants_dir: Path) -> dict:
         if group is None:
             continue
         codes = json.loads(meta.read_text())["exit_code_by_key"]
-        m = modules.setdefault(group, {"files": {}, "counts": defaultdict(int), "survivors": []})
+        m = modules.setdefault(
+            group, {"files": {}, "counts": defaultdict(int), "survivors": [], "caught": []}
+        )
         per_file = defaultdict(int)
         for name, code in codes.items():
             status = _status(code)
@@ -108,15 +115,15 @@ def collect(mutants_dir: Path) -> dict:
             per_file[status] += 1
             if status in ("survived", "no tests", "suspicious"):
                 m["survivors"].append(name)
+            elif status in CAUGHT:
+                m["caught"].append(name)
         if codes:  # per file: mutants, checked, killed or timed out
             m["files"][rel] = {
                 "mutants": len(codes),
                 "checked": len(codes) - per_file["not checked"] - per_file["skipped"],
-                "killed_or_timeout": sum(
-                    per_file[k] for k in ("killed", "caught by type check", "segfault", "timeout")
-                ),
+                "killed_or_timeout": sum(per_file[k] for k in CAUGHT),
             }
-    equivalent = listed_equivalents()
+    equivalent = listed_equivalents(equivalents)
     out = {}
     for name, _ in GROUPS:
         if name not in modules:
@@ -138,6 +145,8 @@ def collect(mutants_dir: Path) -> dict:
             "survivors": sorted(modules[name]["survivors"]),
             "survivors_listed_equivalent": len(set(modules[name]["survivors"]) & equivalent),
             "survivors_unargued": sorted(set(modules[name]["survivors"]) - equivalent),
+            # argued equivalent, yet a test told it apart: a wrong argument or a stale name
+            "listed_but_caught": sorted(set(modules[name]["caught"]) & equivalent),
         }
         argued = out[name]["survivors_listed_equivalent"]
         # the usual mutation score: equivalent mutants (argued in tests/equivalent_mutants.md)
@@ -247,6 +256,9 @@ def main(argv=None) -> int:
             f"({net} without the {m.get('survivors_listed_equivalent', 0)} argued equivalent; "
             f"{len(m.get('survivors_unargued', []))} unargued)"
         )
+        if m.get("listed_but_caught"):
+            print(f"  argued equivalent but caught (fix tests/equivalent_mutants.md): "
+                  f"{', '.join(m['listed_but_caught'])}")  # fmt: skip
     return 0
 
 

@@ -1,0 +1,42 @@
+"""The mutation record's bookkeeping (benchmarks/mutation_summary.py) on a made-up mutants folder:
+which survivors an equivalence argument covers, and which argued mutants a test caught anyway."""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+import mutation_summary  # noqa: E402
+
+# mutmut's exit codes for the two statuses used here (mutmut.stats.status_by_exit_code)
+STATUS = {0: "survived", 1: "killed"}
+
+
+@pytest.fixture
+def mutants(tmp_path, monkeypatch):
+    monkeypatch.setattr(mutation_summary, "_status", STATUS.__getitem__)
+    meta = tmp_path / "src" / "gncrepro" / "lq" / "riccati" / "core.py.meta"
+    meta.parent.mkdir(parents=True)
+    codes = {f"gncrepro.lq.riccati.core.x_refine__mutmut_{k}": k % 2 for k in range(1, 7)}
+    meta.write_text(json.dumps({"exit_code_by_key": codes}))
+    listed = tmp_path / "equivalent_mutants.md"
+    # _2 and _4 survived (even: exit 0), _3 was killed, _5 to _6 mixes both
+    listed.write_text(
+        "# Equivalent\n\n## gncrepro.lq.riccati.core\n\n"
+        "- `x_refine__mutmut_2`, `_3`: an argument.\n- `x_refine__mutmut_5` to `_6`: another.\n"
+    )
+    return mutation_summary.collect(tmp_path, listed)["lq/riccati"]
+
+
+def test_argued_survivors_leave_the_denominator_and_caught_ones_are_flagged(mutants):
+    name = "gncrepro.lq.riccati.core.x_refine__mutmut_{}".format
+    assert mutants["survivors"] == [name(k) for k in (2, 4, 6)]
+    assert mutants["survivors_listed_equivalent"] == 2  # _2 and _6
+    assert mutants["survivors_unargued"] == [name(4)]
+    # argued equivalent, but a test told them apart: the list is wrong there
+    assert mutants["listed_but_caught"] == [name(3), name(5)]
+    # 3 caught of 6 checked; without the 2 argued survivors 3 of 4 (exact fractions)
+    assert mutants["score"] == 0.5
+    assert mutants["score_without_equivalents"] == 0.75
