@@ -30,13 +30,17 @@ pytestmark = pytest.mark.skipif(
 def test_max_command_diff_is_correctly_rounded_for_longdouble_commands():
     ocp, r = _problem(), _run()
     U = np.array(r.u, dtype=float)
+    # entries whose 53-bit significand is odd (ties to even then round away from them)
     odd = [(k, j) for k in range(U.shape[0]) for j in range(U.shape[1])
-           if U[k, j] != 0 and np.frexp(U[k, j])[0].hex()[-1] in "13579bdf"]  # fmt: skip
+           if int(abs(np.frexp(U[k, j])[0]) * 2.0**53) % 2 == 1]  # fmt: skip
     k, j = max(odd, key=lambda kj: abs(U[kj]))  # the largest: it is the maximum difference
     u = U[k, j]
     h = np.spacing(abs(u)) / 2
     U[k, j] = np.copysign(h - h * 2.0**-30, u)
     exact = float(abs(Fraction(u) - Fraction(U[k, j])))  # one rounding of the exact value
     assert exact == abs(u)  # just beyond the midpoint: rounds back to u
+    # rounded to 64 bits first: the midpoint, which rounds to the even neighbour (the check
+    # that this case is one where double rounding differs)
+    assert float(abs(LD(u) - LD(U[k, j]))) != exact
     out = time_updates(ocp, ST, X0, r.x, U.astype(LD), DT, start="continuation", passes=1)
     assert out["max_command_diff"] == exact
