@@ -109,7 +109,8 @@ def _assemble(
     zeta_arr = np.asarray(zeta, dtype=float)
     if zeta_arr.ndim == 0:
         zeta_arr = np.full(n, float(zeta_arr))
-    if zeta_arr.shape != (n,) or not np.all(np.isfinite(zeta_arr)) or np.any(zeta_arr < 0):
+    # the sign of the values given (an extended-precision -1e-400 rounds to -0.0 in float64)
+    if zeta_arr.shape != (n,) or not np.all(np.isfinite(zeta_arr)) or np.any(np.asarray(zeta) < 0):
         raise ValueError(f"zeta must be a damping ratio >= 0 (one, or one per mode), got {zeta!r}")
     loc_u = shape_at("actuators", actuators)
     _check_nodal("actuators", loc_u, labels, "the actuator cannot move that mode", peak)
