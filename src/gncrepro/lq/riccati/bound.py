@@ -189,7 +189,9 @@ def norm1_estimate(apply, apply_t, n: int, max_iter: int = 5) -> float:
     X = ((-1.0) ** k * (1.0 + k / (n * n - 1))).reshape(n, n)
     X = 0.5 * (X + X.T)
     Y = apply(X)
-    alt = 2.0 * float(np.abs(Y).sum()) / (3.0 * np.abs(X).sum())
+    # ||C X||_1 / ||X||_1, a lower bound as every estimate here: dlacn2's 2 ||C x||_1 / (3 N)
+    # is this ratio for its unsymmetrised x, whose 1-norm is 3 N / 2 (N = n^2)
+    alt = float(np.abs(Y).sum()) / float(np.abs(X).sum())
     return max(est, alt)
 
 
