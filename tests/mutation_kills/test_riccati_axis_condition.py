@@ -52,3 +52,22 @@ def test_the_level_is_kappa_times_the_rounding(c):
     assert d <= AXIS_CHECK  # the other test ("near", relative to the mode's size) passes
     assert _problem(0.8 * d, c) is not None
     assert _problem(1.25 * d, c) is None
+
+
+def test_the_condition_number_is_each_modes_own_in_any_basis():
+    """The same pair beside a mode at -1, in a rotated basis ``U (.) U^T`` (``U`` orthogonal:
+    the condition numbers are unchanged, the eigenvectors dense): ``d = 1e-9``, ``c = 1e-2``,
+    ``kappa = 5e6``, level about ``1e-8 > d`` (plus the rotation's rounding of the pair,
+    ``kappa eps`` = 6e-10): both reported, and not the mode at -1; with ``c = 0`` (normal,
+    ``kappa = 1``) none."""
+    U, _ = np.linalg.qr(np.random.default_rng(3).standard_normal((3, 3)))
+
+    def rotated(d, c):
+        M = np.zeros((3, 3))
+        M[0, 0] = -1.0
+        M[1:, 1:] = [[d, c], [0.0, -d]]
+        return U @ M @ U.T
+
+    msg = axis_mode_problem("lqr", rotated(1e-9, 1e-2), np.zeros((3, 3)), 0.0, 1e-15)
+    assert msg is not None and msg.count("e-09+0j") == 2 and "-1+0j" not in msg
+    assert axis_mode_problem("lqr", rotated(1e-9, 0.0), np.zeros((3, 3)), 0.0, 1e-15) is None

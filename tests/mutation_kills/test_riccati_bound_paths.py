@@ -67,6 +67,13 @@ def test_a_non_finite_weight_above_kronecker_max_gives_inf_silently(bad):
         assert error_bound(T, Z, W, dd, 1.0) == np.inf
 
 
+def test_an_error_bound_that_cannot_be_formed_is_inf():
+    """Ten states, a ``dd`` of another size: the estimator's operator cannot be applied
+    (numpy refuses the broadcast), and the bound is ``inf``, not an exception."""
+    M, T, Z, W, dd = _problem(4, KRONECKER_MAX + 2)
+    assert error_bound(T, Z, W, np.ones((3, 3)), 1.0) == np.inf
+
+
 def test_a_solution_bound_that_cannot_be_formed_is_inf():
     """Arguments whose shapes do not conform (a 3 x 3 residual for a 2-state problem): the
     residual weight cannot be formed, and the bound is ``inf``, not an exception."""
