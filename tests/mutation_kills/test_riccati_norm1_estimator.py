@@ -201,3 +201,16 @@ def test_each_iteration_moves_one_column_along_the_chain(iters):
 def test_the_default_is_five_iterations():
     """``max_iter = 5`` (LAPACK dlacn2's ``ITMAX``): ``n r^5`` on the chain, not its norm."""
     assert _estimate(_chain_apply, _chain_apply_t, _N) == pytest.approx(_N * _R**5, rel=1e-14)
+
+
+def test_the_iteration_stops_where_no_entry_of_z_beats_the_current_one():
+    """Hager's (and dlacn2's) stop: ``||z||_inf <= z^T x``.  ``X -> diag(M diag(X))`` with
+    ``M = [[1, -2, 0], [-2, 1, 0], [-1, 0, 2]]``: from the start the signs ``(-1, -1, 1)``
+    give ``z = (0, 1, 2)``, so ``x = e_22`` and the estimate 2 (column 2); its signs are all
+    ``+1``, ``z = M^T 1 = (-2, -1, 2)``, whose largest magnitude 2 equals ``z^T x = z_22``:
+    the iteration stops there, a local maximum below the norm 4 (column 0), which dlacn2
+    (``X(JLAST) = |X(J)|``) does not look for either.  The alternative vector gives
+    ``5.5 / 13.5`` (by hand), so the estimate is 2 (exact in floating point)."""
+    M = np.array([[1.0, -2.0, 0.0], [-2.0, 1.0, 0.0], [-1.0, 0.0, 2.0]])
+    est = _estimate(lambda X: np.diag(M @ np.diag(X)), lambda S: np.diag(M.T @ np.diag(S)), 3)
+    assert est == 2.0
