@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
+from gncrepro.lq.lyapunov import SchurLyapunov
 from gncrepro.lq.riccati.bound import KRONECKER_MAX, error_bound, norm1_estimate, solution_bound
 
 
@@ -82,3 +83,18 @@ def test_a_solution_bound_that_cannot_be_formed_is_inf():
     P = sla.solve_continuous_are(A, Bs, np.eye(2), np.eye(1))
     got = solution_bound(A, Bs, np.eye(2), P, np.zeros((3, 3)), None, np.ones((2, 2)), 1.0)
     assert got == np.inf
+
+
+def test_without_a_schur_form_the_closed_loop_at_p_is_used():
+    """``lyap = None``: the bound is the one with the Schur form of ``(A - Bs Bs^T P)^T``
+    passed in (the same computation, the same bits), which differs from that of the
+    open loop's or ``A + Bs Bs^T P``'s (the premise)."""
+    A = np.array([[0.0, 1.0], [-2.0, -0.5]])
+    Bs = np.array([[0.0], [1.0]])
+    P = sla.solve_continuous_are(A, Bs, np.eye(2), np.eye(1))
+    res = A.T @ P + P @ A + np.eye(2) - P @ Bs @ Bs.T @ P
+    args = (A, Bs, np.eye(2), P, res)
+    tail = (np.ones((2, 2)), float(np.abs(P).max()))
+    want = solution_bound(*args, SchurLyapunov((A - Bs @ (Bs.T @ P)).T), *tail)
+    assert solution_bound(*args, None, *tail) == want
+    assert solution_bound(*args, SchurLyapunov((A + Bs @ (Bs.T @ P)).T), *tail) != want
