@@ -18,7 +18,8 @@ from gncrepro.lq.feedback_costs import _schur_eigenvalues, feedback_performance,
 
 def _mixed(seed):
     # real eigenvalues -3, -0.5 and pairs -0.2 +- 4.5i, -1 +- 0.3i, mixed by an orthogonal basis
-    blocks = sla.block_diag([[-3.0]], [[-0.2, 4.5], [-4.5, -0.2]], [[-0.5]], [[-1, 0.3], [-0.3, -1]])
+    pair1, pair2 = [[-0.2, 4.5], [-4.5, -0.2]], [[-1, 0.3], [-0.3, -1]]
+    blocks = sla.block_diag([[-3.0]], pair1, [[-0.5]], pair2)
     Q, _ = np.linalg.qr(np.random.default_rng(seed).standard_normal((6, 6)))
     return Q @ blocks @ Q.T
 
@@ -44,7 +45,8 @@ def test_damping_of_a_closed_loop_with_real_eigenvalues():
     # K = 0: the closed loop is M itself (stable); X0 = I, Q = I: cost trace(P) of A^T P + P A = -I
     M = _mixed(4)
     n = M.shape[0]
-    cost, zeta = feedback_performance(M, np.ones((n, 1)), np.eye(n), 1.0, np.zeros((1, n)), np.eye(n))
+    eye, B, K = np.eye(n), np.ones((n, 1)), np.zeros((1, n))
+    cost, zeta = feedback_performance(M, B, eye, 1.0, K, eye)
     # two oscillatory modes, in ascending damped frequency: -1 +- 0.3i then -0.2 +- 4.5i
     expected = [1 / np.hypot(1, 0.3), 0.2 / np.hypot(0.2, 4.5)]
     np.testing.assert_allclose(zeta, expected, rtol=1e-12)  # eigenvalues to rounding, cond ~ 1
