@@ -77,13 +77,19 @@ def test_gain_error_columns_rows_and_states():
         modal_gain_error(K, K_ref, "pos")
 
 
-def test_gain_error_of_single_precision_gains_is_computed_in_double():
-    # float32 values are exact float64 values; the function converts to float64, so the
-    # result is the float64 computation, bit for bit (float32 arithmetic rounds at 6e-8)
+@pytest.mark.parametrize("dtype", [np.float32, np.longdouble])
+@pytest.mark.parametrize("which", ["K", "K_ref", "both"])
+def test_gain_error_of_other_precisions_is_computed_in_double(dtype, which):
+    # float32 values, and longdouble ones holding doubles, are exact float64 values; the
+    # function converts to float64, so the result is the float64 computation, bit for bit
+    # (float32 arithmetic rounds at 6e-8, longdouble's differently again)
     rng = np.random.default_rng(3)
-    K = rng.standard_normal((2, 6)).astype(np.float32)
-    K_ref = rng.standard_normal((2, 6)).astype(np.float32)
-    got = modal_gain_error(K, K_ref)
-    ref = modal_gain_error(K.astype(np.float64), K_ref.astype(np.float64))
+    K = rng.standard_normal((2, 6)).astype(np.float32).astype(np.float64)
+    K_ref = rng.standard_normal((2, 6)).astype(np.float32).astype(np.float64)
+    args = (
+        K.astype(dtype) if which in ("K", "both") else K,
+        K_ref.astype(dtype) if which in ("K_ref", "both") else K_ref,
+    )
+    got = modal_gain_error(*args)
     assert got.dtype == np.float64
-    np.testing.assert_array_equal(got, ref)
+    np.testing.assert_array_equal(got, modal_gain_error(K, K_ref))
