@@ -55,6 +55,10 @@ COARSE = np.array([0.0, 0.3, 0.8, 1.6, 2.5, 3.1, 3.4, 3.9, 4.3, 6.0, 9.0])
         (COARSE, 2),
         (np.array([0.0, 1.2, 2.0, 9.0]), 1),  # the minimum next to w = 0, and below 1.2
         (np.array([0.3, 1.2, 2.0]), 1),  # the middle of three points
+        # a repeated grid point (a tie) on either side of the minimum: the refinement must
+        # start from the copy whose neighbours bracket it
+        (np.array([0.3, 1.05, 1.05, 1.3]), 3),
+        (np.array([0.3, 1.2, 1.2, 2.0]), 3),
     ],
 )
 def test_refined_minimum_is_the_true_one(grid, n_refine):
