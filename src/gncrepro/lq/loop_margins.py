@@ -157,11 +157,14 @@ def _refine_roots(f, candidates, grid):
     """Roots of the real function ``f(w)`` near ``candidates`` and at sign changes on ``grid``.
 
     Each candidate is bracketed within a relative 1e-3 window (or the neighbouring grid
-    cells) and refined by Brent's method; duplicates (relative 1e-9) are merged.
+    cells) and refined by Brent's method; duplicates (relative 1e-9) are merged.  A grid cell
+    or window with ``f`` exactly 0 at an end counts as a bracket (that end is a root): near a
+    multiple root ``f`` rounds to 0 at grid points, and a sign change through such zeros must
+    not be lost.
     """
     brackets = []
     vals = f(grid)
-    for j in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)[0]:
+    for j in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)[0]:
         brackets.append((grid[j], grid[j + 1]))
     for w0 in candidates:
         if w0 <= 0:
@@ -174,7 +177,7 @@ def _refine_roots(f, candidates, grid):
         for h in (1e-9, 1e-6, 1e-3):
             a, b = w0 * (1 - h), w0 * (1 + h)
             fa, fb = f(np.array([a, b]))
-            if np.sign(fa) * np.sign(fb) < 0:
+            if np.sign(fa) * np.sign(fb) <= 0:
                 brackets.append((a, b))
                 break
         else:
