@@ -187,7 +187,9 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         c2 = D[:, 0, 0] * D[:, 1, 1] - D[:, 0, 1] * D[:, 1, 0]
         c1 = np.einsum("ij,kji->k", adj, D)
         disc = c1 * c1 - 4 * c2 * c0
-        lin = np.abs(c2) <= 1e-14 * (np.abs(c1) + abs(c0) + 1e-300)
+        # c2 = det(D) zero to rounding (relative to ||D||_F^2, which it scales with): the
+        # line meets the conic once; the test is invariant under scaling Gt, Lam and mu
+        lin = np.abs(c2) <= 1e-14 * np.einsum("kij,kij->k", D, D)
         sq = np.sqrt(np.maximum(disc, 0.0))
         q = -0.5 * (c1 + np.copysign(sq, c1))
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -215,7 +217,7 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
         c2 = D[0] * D[3] - D[1] * D[2]
         c1 = float(np.einsum("ij,kji->k", adj, np.array(D).reshape(1, 2, 2))[0])
         disc = c1 * c1 - 4 * c2 * c0f
-        lin = abs(c2) <= 1e-14 * (abs(c1) + abs(c0f) + 1e-300)
+        lin = abs(c2) <= 1e-14 * (D[0] * D[0] + D[1] * D[1] + D[2] * D[2] + D[3] * D[3])
         if k == 0:
             if not (disc >= 0 or lin):
                 return None
