@@ -153,3 +153,13 @@ def test_pbh_threshold_uses_the_spectral_norm():
     # tol 10 % either side of sigma_min / ||[A, B]||_2 (far beyond the rounding of either)
     assert uncontrollable_eigenvalues(A, B, tol=0.9 * smin / n2).size == 0
     assert uncontrollable_eigenvalues(A, B, tol=1.1 * smin / n2).tolist() == [-1.0]
+
+
+def test_all_zero_request_is_refused_without_an_error():
+    # A = 0 and targets 0: no nonzero magnitude spans a grid (the default one is used); the
+    # ratio 0/0 at w = 0 is undefined (numpy warns of the -inf - -inf) and the request is not
+    # ok (its targets are not stable)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        rd = return_difference_check(np.zeros((2, 2)), None, [0.0, 0.0])
+    assert rd.ok is False and rd.c_inf == 0.0 and rd.omega == 0.0
