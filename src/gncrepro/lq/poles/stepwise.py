@@ -204,8 +204,10 @@ def single_input_spectral_factor(A, b, poles):
     roots = np.roots(D)
     half = sorted(roots, key=lambda z: (z.real, z.imag))[:k]  # the left half of each +-z pair
     N = np.sqrt(lead) * np.real(np.poly(half)) if k else np.array([np.sqrt(lead)])
-    ev = np.linalg.eigvals(A)
-    s = 1.0 + np.abs(ev).max() * (1.0 + np.arange(n))
+    # n distinct real points beyond the spectrum (spacing at least 1: a nilpotent A, spectral
+    # radius 0, would otherwise put all n at s = 1 and leave one equation for n unknowns)
+    rho = max(float(np.abs(np.linalg.eigvals(A)).max()), 1.0)
+    s = 1.0 + rho * (1.0 + np.arange(n))
     rows = np.array([np.linalg.solve(sj * np.eye(n) - A, b) for sj in s])
     rhs = np.polyval(N, s) / np.polyval(d_ol, s)
     try:
