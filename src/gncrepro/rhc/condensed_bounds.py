@@ -122,7 +122,8 @@ class CondensedBoundsCGMRES(CGMRES):
         self._bk = np.array([b[1] for b in blocks], dtype=int)
         self._g = np.array(free_indices(spec), dtype=int)
         exprs = [e for b in blocks for e in b[2]]
-        self._jac = sp.lambdify((spec.w, spec.p), exprs, "numpy") if blocks else None
+        # without bounds an empty list: (N, 0, 6) blocks, and the update is plain C/GMRES's
+        self._jac = sp.lambdify((spec.w, spec.p), exprs, "numpy")
 
     def local_jacobians(self, U) -> np.ndarray:
         """``(N, nb, 6)``: :func:`bound_blocks`'s derivatives at each step of ``U``."""
