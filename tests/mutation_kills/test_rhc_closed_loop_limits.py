@@ -34,6 +34,7 @@ LIMS = [
     [2.0, -1.0, INF, -0.5, INF],  # a gain and lower limits
     [2.0, -INF, 1.0, -INF, 0.5],  # a gain and upper limits
     [0.5, -1.0, 1.0, -INF, 0.25],
+    [1.0, INF, INF, INF, INF],  # lower limits at +inf: every input received as +inf
 ]
 U = np.array([[-5.0, 3.0], [0.25, -0.75], [5.0, -5.0]])
 
