@@ -21,6 +21,7 @@ test; the tests then only read it).  Built without the cache: ``compile_problem`
 hand back the library of the unmutated text.
 """
 
+import dataclasses
 import math
 import re
 
@@ -164,10 +165,11 @@ x1, x2, u1, u2, tt, a, b = sp.symbols("x1 x2 u1 u2 t a b")
 
 
 def rich_problem():
-    """Time (table values sin t, exp(-t), sqrt(1 + t), 1 / (2 + t)), values both passes share
+    """Time (table values sin t, exp(-t), sqrt(1 + t), 1 / (2 + t); sin(t)^2 a product of the
+    table's sin t), values both passes share
     (sin x1, 1 / (1 + x2^2)), reciprocal powers, a parameter, a dummy-bounded second input
     (projected, condensable)."""
-    f = [x2 + sp.sin(tt) * sp.sqrt(1 + tt),
+    f = [x2 + sp.sin(tt) * sp.sqrt(1 + tt) + sp.sin(tt) ** 2 * x1,
          -a * sp.sin(x1) / (1 + x2**2) ** 2 + u1 + u2 * sp.exp(-tt) + x1 / (2 + tt)]  # fmt: skip
     l = (x1**2 + x2**2 + u1**2 + b * u2**2) / 2 + sp.cos(2 * tt) * x1  # noqa: E741
     phi = x2**2 / (2 + x1**2) + sp.sin(tt) * x1
@@ -176,8 +178,9 @@ def rich_problem():
 
 
 def plain_problem():
-    """No time, no bounds, nothing shared: the stubs."""
-    return OCP.from_sympy([x1, x2], [u1], [x2, -x1 - x2 / 4 + u1],
+    """No time, no bounds, nothing shared: the stubs; x1 in no row of f (its Euler step still
+    reads it)."""
+    return OCP.from_sympy([x1, x2], [u1], [x2, -x2 / 4 + u1],
                           (x1**2 + x2**2 + u1**2) / 2, x1**2 + x2**2)  # fmt: skip
 
 
@@ -232,6 +235,23 @@ def rich():
 def plain():
     ocp = plain_problem()
     return ocp, codegen.module_source(ocp.spec), references(ocp)
+
+
+def uncondensable_problem():
+    """A bound whose rows involve the state (built by hand: ``OCP.from_sympy``'s bound rows are
+    of the step's unknowns and parameters only), so ``bound_blocks`` refuses it."""
+    ocp = OCP.from_sympy([x1], [u1], [-x1 + u1], (x1**2 + u1**2) / 2, x1**2,
+                         u_bounds=[(-1, 1)], bound="fb")  # fmt: skip
+    s = ocp.spec
+    hw = list(s.hw)
+    hw[1] = hw[1] + s.x[0] * s.w[1]  # the first bound row now reads x_0
+    return dataclasses.replace(s, hw=tuple(hw))
+
+
+@pytest.fixture(scope="module")
+def uncondensable():
+    spec = uncondensable_problem()
+    return spec, codegen.module_source(spec)
 
 
 @pytest.fixture(scope="module", params=["rich", "plain"])
@@ -293,12 +313,24 @@ def test_rich_problem_functions_equal_the_expressions(rich):
     assert (d["NQ"], d["NT"]) == (nq, nt) == (len(shared), len(timed))
     # the comments name the values (in the order of the tables: compared below)
     timed_e, shared_e = parsed(ocp, timed), parsed(ocp, shared)
-    assert sorted(timed_e, key=sp.default_sort_key) == ref["TIMED"]
-    assert sorted(shared_e, key=sp.default_sort_key) == ref["SHARED"]
+    assert sorted(map(str, timed_e)) == sorted(map(str, ref["TIMED"]))
+    assert sorted(map(str, shared_e)) == sorted(map(str, ref["SHARED"]))
     it = {str(e): i for i, e in enumerate(ref["TIMED"])}
     iq = {str(e): i for i, e in enumerate(ref["SHARED"])}
     assert (d["NB"], d["NG"]) == (1, 2)
     assert arrays(text) == {"BJ": [1, 0], "BK": [2, 0], "GIDX": [0, 1, 0]}  # 0: the pad
+    # one division per reciprocal, hoisted (``const double rK = 1.0/...``), none inline and no
+    # pow of a negative power; the costate steps read the forward step's values (cq: no sin
+    # of x_0, no division) and every step reads the time's values from the table (no t)
+    for name, (_, params, lines) in fns.items():
+        for line in lines if name != "prob_project" else ():
+            assert "/" not in line or re.fullmatch(r"    const double r\d+ = 1\.0/.*;", line), line
+            assert not re.search(r"pow\([^;]*, -\d", line), line
+        body = "\n".join(lines)
+        if name in ("prob_costate", "prob_costate_g"):
+            assert "sin(" not in body and "/" not in body, name
+        if name in ("prob_euler", "prob_costate", "prob_costate_g", "prob_phix"):
+            assert not re.search(r"\bt\b", body), name
     dtau = 0.037
     p = ocp.p.tolist()
     for seed in SEEDS:
@@ -372,3 +404,58 @@ def test_plain_problem_functions_and_stubs(plain):
         lt2 = [0.0] * ocp.nx
         call("prob_phix", xt=list(x), p=p, t=0.0, lt=lt2, ct=[])
         close(lt2, at("phix"), "phix")
+
+
+def test_bounds_that_cannot_be_condensed_give_no_blocks_and_stubs(uncondensable):
+    spec, text = uncondensable
+    fns, _ = runner(text)
+    d = defines(text)
+    # nothing condensed: GMRES runs on every unknown of a step (3: the input and the two
+    # multipliers of its bound)
+    assert (d["NW"], d["NB"], d["NG"]) == (3, 0, 3)
+    assert arrays(text) == {"BJ": [0], "BK": [0], "GIDX": [0, 1, 2, 0]}
+    for name in ("prob_local", "prob_costate_g", "prob_brows"):
+        _, params, lines = fns[name]
+        assert lines == [f"    (void){p};" for _, p in params], name
+
+
+# --------------------------------------------------------------------------------------------
+# the pieces, on small expressions (``gncrepro.rhc.cfunctions``)
+
+X, Y, T = sp.symbols("X Y T", real=True)
+
+
+def test_shared_values_are_those_of_every_row_of_both_passes():
+    from gncrepro.rhc.cfunctions import _shared_atoms
+
+    # sin X in the first forward row only, 1/(1 + Y^2) in the last backward row only
+    forward = [sp.sin(X) + Y, Y / (1 + Y**2), X]
+    backward = [sp.sin(X) * sp.cos(Y) / (1 + Y**2) ** 3, Y]
+    got = _shared_atoms(forward, backward, {X, Y})
+    assert sorted(map(str, got)) == sorted(map(str, [sp.sin(X), 1 / (1 + Y**2)]))
+    # an atom of all the allowed symbols is shared; one of another symbol (the costate) is not
+    assert _shared_atoms([sp.exp(X * Y)], [sp.exp(X * Y)], {X, Y}) == [sp.exp(X * Y)]
+    assert _shared_atoms([sp.exp(X * T)], [sp.exp(X * T)], {X, Y}) == []
+
+
+def test_time_values_are_the_time_alone_and_not_integer_powers():
+    from gncrepro.rhc.cfunctions import _time_atoms
+
+    # a value of the time and every parameter is the time's (the set equal to the allowed one)
+    assert _time_atoms([sp.sin(T * Y)], T, {Y}) == [sp.sin(T * Y)]
+    assert _time_atoms([X * sp.sin(T)], T, set()) == [sp.sin(T)]
+    # sin(T)^2 is a product of the table's sin T (no 1/sin T); (1 + T)^2 is a product of T's
+    got = _time_atoms([X * sp.sin(T) ** 2 + X * (1 + T) ** 2], T, set())
+    assert got == [sp.sin(T)]
+    assert _time_atoms([sp.sin(X * T)], T, set()) == []  # the state too: not the time alone
+
+
+def test_an_euler_update_reads_its_base_that_no_row_reads():
+    from gncrepro.rhc.cfunctions import _function
+
+    text = _function("void prob_euler(double *xt, double dtau)", {X: "xt[0]", Y: "xt[1]"},
+                     updates=("xt", [Y, sp.Integer(2)], [X, Y]))  # fmt: skip
+    _, call = runner(text)
+    xt = [0.25, -1.5]
+    call("prob_euler", xt=xt, dtau=0.5)
+    assert xt == [0.25 + 0.5 * -1.5, -1.5 + 0.5 * 2]  # exact: one product and one sum each
