@@ -166,11 +166,12 @@ x1, x2, u1, u2, tt, a, b = sp.symbols("x1 x2 u1 u2 t a b")
 
 def rich_problem():
     """Time (table values sin t, exp(-t), sqrt(1 + t), 1 / (2 + t); sin(t)^2 a product of the
-    table's sin t), values both passes share
-    (sin x1, 1 / (1 + x2^2)), reciprocal powers, a parameter, a dummy-bounded second input
-    (projected, condensable)."""
+    table's sin t), values both passes share (sin x1, 1 / (1 + x2^2), cos(a x1 + t): a
+    parameter and the time with the state), reciprocal powers, a parameter, a dummy-bounded
+    second input (projected, condensable)."""
     f = [x2 + sp.sin(tt) * sp.sqrt(1 + tt) + sp.sin(tt) ** 2 * x1,
-         -a * sp.sin(x1) / (1 + x2**2) ** 2 + u1 + u2 * sp.exp(-tt) + x1 / (2 + tt)]  # fmt: skip
+         -a * sp.sin(x1) / (1 + x2**2) ** 2 + u1 + u2 * sp.exp(-tt) + x1 / (2 + tt)
+         + x2 * sp.cos(a * x1 + tt)]  # fmt: skip
     l = (x1**2 + x2**2 + u1**2 + b * u2**2) / 2 + sp.cos(2 * tt) * x1  # noqa: E741
     phi = x2**2 / (2 + x1**2) + sp.sin(tt) * x1
     return OCP.from_sympy([x1, x2], [u1, u2], f, l, phi, u_bounds=[None, (-1, 2)],
@@ -221,7 +222,9 @@ def TIMED(s):  # noqa: N802
 
 
 def SHARED(s):  # noqa: N802
-    return sorted([sp.sin(s.x[0]), 1 / (s.x[1] ** 2 + 1)], key=sp.default_sort_key)
+    x, p0 = s.x, s.p[0]
+    return sorted([sp.sin(x[0]), 1 / (x[1] ** 2 + 1), sp.cos(p0 * x[0] + s.t)],
+                  key=sp.default_sort_key)  # fmt: skip
 
 
 @pytest.fixture(scope="module")
@@ -304,33 +307,48 @@ def parsed(ocp, texts):
     return [sp.sympify(e, locals=syms) for e in texts]
 
 
-def test_rich_problem_functions_equal_the_expressions(rich):
+@pytest.fixture(scope="module")
+def rich_run(rich):
+    """The rich problem's functions read back (:func:`runner`: a name C would not know fails
+    here) and the sizes of its tables."""
     ocp, text, ref = rich
     fns, call = runner(text)
+    return ocp, text, ref, fns, call
+
+
+def test_rich_problem_tables_and_text(rich_run):
+    ocp, text, ref, fns, _ = rich_run
     d = defines(text)
     nq, shared = listed(text, "NQ")
     nt, timed = listed(text, "NT")
     assert (d["NQ"], d["NT"]) == (nq, nt) == (len(shared), len(timed))
-    # the comments name the values (in the order of the tables: compared below)
+    # the comments name the values (in the order of the tables: compared in the next test)
     timed_e, shared_e = parsed(ocp, timed), parsed(ocp, shared)
     assert sorted(map(str, timed_e)) == sorted(map(str, ref["TIMED"]))
     assert sorted(map(str, shared_e)) == sorted(map(str, ref["SHARED"]))
-    it = {str(e): i for i, e in enumerate(ref["TIMED"])}
-    iq = {str(e): i for i, e in enumerate(ref["SHARED"])}
     assert (d["NB"], d["NG"]) == (1, 2)
     assert arrays(text) == {"BJ": [1, 0], "BK": [2, 0], "GIDX": [0, 1, 0]}  # 0: the pad
     # one division per reciprocal, hoisted (``const double rK = 1.0/...``), none inline and no
-    # pow of a negative power; the costate steps read the forward step's values (cq: no sin
-    # of x_0, no division) and every step reads the time's values from the table (no t)
-    for name, (_, params, lines) in fns.items():
+    # pow of a negative power; the costate steps read the forward step's values (cq: no sin of
+    # x_0, no cos(a x1 + t), no division) and the steps read the time's own values from the table
+    for name, (_, _params, lines) in fns.items():
         for line in lines if name != "prob_project" else ():
             assert "/" not in line or re.fullmatch(r"    const double r\d+ = 1\.0/.*;", line), line
             assert not re.search(r"pow\([^;]*, -\d", line), line
         body = "\n".join(lines)
-        if name in ("prob_costate", "prob_costate_g"):
-            assert "sin(" not in body and "/" not in body, name
+        if name in ("prob_costate", "prob_costate_g"):  # sin(a x1 + t): the costate's own
+            assert "sin(x_0)" not in body and "cos(p_0" not in body and "/" not in body, name
         if name in ("prob_euler", "prob_costate", "prob_costate_g", "prob_phix"):
-            assert not re.search(r"\bt\b", body), name
+            assert not re.search(r"sqrt|exp|sin\(t\)|cos\(2\*t\)", body), name
+
+
+def test_rich_problem_functions_equal_the_expressions(rich_run):
+    ocp, text, ref, fns, call = rich_run
+    nq, shared = listed(text, "NQ")
+    nt, timed = listed(text, "NT")
+    timed_e, shared_e = parsed(ocp, timed), parsed(ocp, shared)
+    it = {str(e): i for i, e in enumerate(ref["TIMED"])}
+    iq = {str(e): i for i, e in enumerate(ref["SHARED"])}
     dtau = 0.037
     p = ocp.p.tolist()
     for seed in SEEDS:
