@@ -46,8 +46,9 @@ def test_cache_dir_order(monkeypatch, tmp_path):
 @pytest.fixture(scope="module")
 def specs():
     def dummy(project):
-        return OCP.from_sympy([x1, x2], [u1], [x2, -x1 + u1], (x1**2 + u1**2) / 2, x1**2,
-                              u_bounds=[(-1, 1)], bound="dummy", project_dummy=project).spec  # fmt: skip
+        ocp = OCP.from_sympy([x1, x2], [u1], [x2, -x1 + u1], (x1**2 + u1**2) / 2, x1**2,
+                             u_bounds=[(-1, 1)], bound="dummy", project_dummy=project)  # fmt: skip
+        return ocp.spec
 
     plain = OCP.from_sympy([x1, x2], [u1], [x2, -x1 + u1], (x1**2 + u1**2) / 2, x1**2).spec
     other = OCP.from_sympy([x1, x2], [u1], [x2, -2 * x1 + u1], (x1**2 + u1**2) / 2, x1**2).spec
@@ -126,10 +127,10 @@ def test_a_compiler_error_is_raised_with_the_compilers_message(tmp_path):
 def fake_compiler(tmp_path, payload: bytes | None):
     """A "compiler" that writes ``payload`` to its ``-o`` file (or nothing) and exits 0."""
     script = tmp_path / "fakecc"
-    octal = "".join("\\%03o" % b for b in payload or b"")  # printf's escapes
+    octal = "".join(f"\\{b:03o}" for b in payload or b"")  # printf's escapes
     write = "" if payload is None else f"printf '{octal}' > \"$out\""
-    script.write_text("#!/bin/sh\nout=\nwhile [ $# -gt 0 ]; do\n"
-                      "  if [ \"$1\" = -o ]; then out=\"$2\"; fi; shift\ndone\n" + write + "\n")  # fmt: skip
+    loop = 'while [ $# -gt 0 ]; do\n  if [ "$1" = -o ]; then out="$2"; fi; shift\ndone\n'
+    script.write_text("#!/bin/sh\nout=\n" + loop + write + "\n")
     script.chmod(0o755)
     return str(script)
 
