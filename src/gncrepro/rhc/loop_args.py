@@ -198,14 +198,16 @@ def python_plant(plant: Callable, nx: int, dt: float) -> Callable:
 
 def _default_u0(ocp) -> np.ndarray:
     """Zero, or for a bounded input the point of its bounds nearest zero (the midpoint when
-    zero is not strictly inside and the dummy input needs an interior point)."""
+    zero is not strictly inside and the dummy input needs an interior point; halves added, as
+    ``lo + hi`` overflows for bounds near the largest float)."""
     u = np.zeros(ocp.nu)
     for j, b in enumerate(ocp.u_bounds):
         if b is None:
             continue
         lo, hi = (-np.inf if b[0] is None else b[0]), (np.inf if b[1] is None else b[1])
         if not lo < 0.0 < hi:
-            u[j] = 0.5 * (lo + hi) if np.isfinite(lo + hi) else (lo if np.isfinite(lo) else hi)
+            both = np.isfinite(lo) and np.isfinite(hi)
+            u[j] = 0.5 * lo + 0.5 * hi if both else (lo if np.isfinite(lo) else hi)
     return u
 
 
