@@ -85,6 +85,12 @@ def test_rows_of_two_fb_bounds_with_their_own_smoothing(bounded_fb):
     # H_x: d/dq of |a q| is a sign(a q), for real symbols (no re/im derivatives)
     hx = [x[0] + a_ * np.sign(a_ * x[0]) - lam[1], x[1] + lam[0]]
     np.testing.assert_allclose(ocp.hx(x, w, lam), hx, **TOL)
+    # the rows print in C: the derivative of |a q| for real a is a sign(a q) (for a symbol
+    # of unknown sign, sympy writes it with re(a) and im(a), which C has not)
+    check_printable(ocp.spec)
+    # every canonical symbol is real (the solver computes in doubles): the costates' too
+    spec = ocp.spec
+    assert all(s.is_real for s in (*spec.x, *spec.w, *spec.lam, *spec.p, spec.t))
     # no dummy input with "fb": v is zero for each bounded input (its cost is zero)
     vs = numeric_functions(ocp.spec, sp.lambdify)["v"]([uu, rr], ocp.p)
     assert [float(s) for s in vs] == [0.0, 0.0]
