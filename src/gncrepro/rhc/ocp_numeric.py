@@ -36,7 +36,7 @@ def numeric_functions(spec, lambdify) -> dict:
     dict
         ``f(x, w, p, t)``, ``hx(x, w, lam, p, t)``, ``hw(...)``, ``phix(x, p, t)`` (lists,
         ``math`` then ``numpy`` functions), ``l(x, u, p, t)``, ``phi(x, p, t)``, ``v(u, p)``
-        (``numpy``).
+        (``scipy`` then ``numpy``: vectorised, where ``math``'s functions take scalars only).
 
     See Also
     --------
@@ -62,13 +62,14 @@ def numeric_functions(spec, lambdify) -> dict:
 
 def _lambdified(s, lambdify) -> dict:
     args = (s.x, s.w, s.lam, s.p, s.t)
-    mods = ["math", "numpy"]
+    mods = ["math", "numpy"]  # the rows: one point at a time
+    vec = ["scipy", "numpy"]  # the costs, vectorised: scipy.special's erf, gamma take arrays
     return {
         "f": lambdify((s.x, s.w, s.p, s.t), list(s.f), mods),
         "hx": lambdify(args, list(s.hx), mods),
         "hw": lambdify(args, list(s.hw), mods),
         "phix": lambdify((s.x, s.p, s.t), list(s.phix), mods),
-        "l": lambdify((s.x, s.w[: s.nu], s.p, s.t), s.stage, "numpy"),
-        "phi": lambdify((s.x, s.p, s.t), s.phi, "numpy"),
-        "v": lambdify((s.w[: s.nu], s.p), list(s.v_exprs), "numpy"),
+        "l": lambdify((s.x, s.w[: s.nu], s.p, s.t), s.stage, vec),
+        "phi": lambdify((s.x, s.p, s.t), s.phi, vec),
+        "v": lambdify((s.w[: s.nu], s.p), list(s.v_exprs), vec),
     }
