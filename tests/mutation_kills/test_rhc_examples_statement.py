@@ -95,3 +95,10 @@ def test_mobilerobot_final_error_of_exactly_5_cm_is_no_success(exs):
     assert out["success"] is False
     x[-1, 1] = 0.04
     assert check(run_of(t, x))["success"] is True
+
+
+def test_quadratic_needs_a_weight_per_error():
+    x, y = sp.symbols("x y", real=True)
+    assert examples._quadratic([x, y], [2, 4]) == x**2 + 2 * y**2  # sum w e^2 / 2
+    with pytest.raises(ValueError):  # zip(..., strict=True): a weight missing
+        examples._quadratic([x, y], [2])
