@@ -2,8 +2,8 @@
 
 Runs ``mutmut run`` over the configuration in ``pyproject.toml`` (``[tool.mutmut]``: the
 modules, the test selection), timed, then writes ``benchmarks/results/mutation.json`` from
-mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes most of an
-hour on two cores.
+mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 45 minutes
+on two cores.
 
 From the project root, with ``pip install -e .[mutation]`` done (every mutant from scratch; then
 the record rendered into docs/benchmarks.md):
@@ -70,6 +70,9 @@ def main(argv=None) -> int:
         print(f"mutation_run: mutmut run exited with {rc} after {wall:.0f} s", file=sys.stderr)
         return rc
     import mutation_summary
+
+    # the record's machine description names the BLAS threads the mutants ran with
+    os.environ["OPENBLAS_NUM_THREADS"] = env["OPENBLAS_NUM_THREADS"]
 
     shown = "python benchmarks/mutation_run.py" + (" --fresh" if args.fresh else "")
     shown += "".join(f' "{p}"' for p in args.patterns)
