@@ -199,6 +199,8 @@ class SchurLyapunov:
     def solve(self, C) -> np.ndarray:
         """``X`` (n, n), symmetric, with ``M X + X M^T = C`` (``C`` symmetric, shape (n, n))."""
         Z = self.Z
+        if not Z.size:  # the empty system (dtrsyl refuses empty arrays)
+            return np.zeros((0, 0))
         Y = _lyapunov_quasi_triangular(self.T, Z.T @ np.asarray(C, dtype=float) @ Z)
         X = Z @ Y @ Z.T
         return 0.5 * (X + X.T)
