@@ -101,6 +101,12 @@ class CompiledProblem:
             raise ValueError(f"VA must have shape ({min(kcap, n) + 3}, {n}), got {VA.shape}")
         return pm, _ptr(VA, "VA"), VA.shape[0], n
 
+    def _mem_va(self, mem, VA) -> tuple[int, int, int, int]:
+        # an entry point's VA is required: None would reach the kernel as a NULL basis
+        if not isinstance(VA, np.ndarray):
+            raise TypeError("VA must be a C-contiguous float64 array")
+        return self._mem(mem, VA)
+
     def residual_into(self, mem, U, x, T, F, t=0.0) -> None:
         """``F`` (N NW,) = the stacked stationarity residual of ``U`` (N NW,) at ``x`` (NX,)
         and the time ``t`` for the horizon length ``T``."""
@@ -111,14 +117,14 @@ class CompiledProblem:
     def update(self, mem, VA, x, t, dt) -> float:
         """One real-time update in place at the state ``x`` (NX,); returns ``||F||`` before it
         (NaN or above the bound: nothing changed)."""
-        pm, pv, rows, _ = self._mem(mem, VA)
+        pm, pv, rows, _ = self._mem_va(mem, VA)
         return self.lib.gnc_update(pm, pv, rows, _ptr(x, "x", self.NX), float(t), float(dt))
 
     def closed_loop(self, mem, VA, X, Ucmd, NF, k0, k1, dt, plant) -> int:
         """Steps ``k0 .. k1 - 1`` of the closed loop (``X`` (>= k1 + 1, NX), ``Ucmd``
         (>= k1, NU), ``NF`` (>= k1,), ``plant`` ``[gain, low_0, high_0, ..., method]``,
         method 0 RK4, 1 Euler); returns the first diverged step or ``-1``."""
-        pm, pv, rows, _ = self._mem(mem, VA)
+        pm, pv, rows, _ = self._mem_va(mem, VA)
         k0, k1 = int(k0), int(k1)
         if X.ndim != 2 or X.shape[1] != self.NX or not 0 <= k0 <= k1 < X.shape[0]:
             raise ValueError(f"X must have shape (> {k1}, {self.NX}) and 0 <= k0 <= k1")
@@ -131,7 +137,7 @@ class CompiledProblem:
     def continuation(self, mem, VA, U, x, T_target, steps, inner) -> None:
         """The stabilized continuation in the horizon length at ``x``, ``U`` (N NW,) in place
         (``kernel.c``)."""
-        pm, pv, rows, n = self._mem(mem, VA)
+        pm, pv, rows, n = self._mem_va(mem, VA)
         if self.lib.gnc_continuation(pm, pv, rows, _ptr(U, "U", n), _ptr(x, "x", self.NX),
                                      float(T_target), int(steps), int(inner)) != 0:  # fmt: skip
             raise MemoryError("the continuation's work array could not be allocated")
@@ -151,13 +157,13 @@ class CompiledProblem:
 
     def ms_update(self, mem, VA, XL, x, t, dt) -> float:
         """:meth:`update` by multiple shooting; returns ``||[F, E]||`` before it."""
-        pm, pv, rows, _ = self._mem(mem, VA)
+        pm, pv, rows, _ = self._mem_va(mem, VA)
         return self.lib.gnc_ms_update(pm, pv, rows, self._xl(mem, XL), _ptr(x, "x", self.NX),
                                       float(t), float(dt))  # fmt: skip
 
     def ms_closed_loop(self, mem, VA, XL, X, Ucmd, NF, k0, k1, dt, plant) -> int:
         """:meth:`closed_loop` by multiple shooting."""
-        pm, pv, rows, _ = self._mem(mem, VA)
+        pm, pv, rows, _ = self._mem_va(mem, VA)
         k0, k1 = int(k0), int(k1)
         if X.ndim != 2 or X.shape[1] != self.NX or not 0 <= k0 <= k1 < X.shape[0]:
             raise ValueError(f"X must have shape (> {k1}, {self.NX}) and 0 <= k0 <= k1")
@@ -177,14 +183,14 @@ class CompiledProblem:
 
     def cb_update(self, mem, VA, CB, x, t, dt) -> float:
         """:meth:`update` with the bounds condensed; returns ``||F||`` before it."""
-        pm, pv, rows, _ = self._mem(mem, VA)
+        pm, pv, rows, _ = self._mem_va(mem, VA)
         pc = _ptr(CB, "CB", self.cb_size(int(mem[7]))[0])
         return self.lib.gnc_cb_update(pm, pv, rows, pc, _ptr(x, "x", self.NX), float(t),
                                       float(dt))  # fmt: skip
 
     def cb_closed_loop(self, mem, VA, CB, X, Ucmd, NF, k0, k1, dt, plant) -> int:
         """:meth:`closed_loop` with the bounds condensed."""
-        pm, pv, rows, _ = self._mem(mem, VA)
+        pm, pv, rows, _ = self._mem_va(mem, VA)
         k0, k1 = int(k0), int(k1)
         if X.ndim != 2 or X.shape[1] != self.NX or not 0 <= k0 <= k1 < X.shape[0]:
             raise ValueError(f"X must have shape (> {k1}, {self.NX}) and 0 <= k0 <= k1")
