@@ -266,6 +266,10 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     grid = frequency_grid(ev, cl) if omega is None else np.asarray(omega, dtype=float)
     if np.any(np.abs(ev) <= 1e-12 * scale):
         grid = grid[grid > 0]
+    # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so
+    # those points leave the grid as w = 0 does for an integrator
+    undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
+    grid = grid[np.all(np.abs(grid[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
     # gain crossovers: imaginary eigenvalues of the Hamiltonian of 1 - L(s) L(-s)
     BC = B @ C
     ham = np.block([[-A, BC], [-BC, A]])
