@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import scipy.linalg as sla
 
-from gncrepro.validation import real_matrix, square_matrix
+from gncrepro.validation import real_array, real_matrix, square_matrix
 
 __all__ = ["LoopMargins", "siso_margins", "loop_margins", "frequency_grid"]
 
@@ -251,8 +251,9 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     (True, True)
     """
     A = square_matrix("A", A)
-    B = real_matrix("B", np.reshape(B, (-1, 1)) if np.ndim(B) == 1 else B, rows=A.shape[0])
-    C = real_matrix("C", np.reshape(C, (1, -1)) if np.ndim(C) == 1 else C, cols=A.shape[0])
+    B = real_array("B", B)  # checked before any reshape: [0, 0, True] is refused as [[True]] is
+    B = real_matrix("B", B.reshape(-1, 1) if B.ndim == 1 else B, rows=A.shape[0])
+    C = real_matrix("C", C, cols=A.shape[0])  # a 1-D C becomes the row (1, n)
     n = A.shape[0]
     if B.shape != (n, 1) or C.shape != (1, n):  # one input, one output
         raise ValueError(f"B must be ({n}, 1) and C (1, {n}); got {B.shape} and {C.shape}")
