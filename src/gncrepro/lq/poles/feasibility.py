@@ -158,7 +158,9 @@ def return_difference_check(A, B, poles, n_freq: int = 400) -> ReturnDifference:
             best_lr, best_w = float(val), float(wj)
     c_inf = float(np.sum((p**2).real) - np.sum((ev**2).real))
     scale = float(np.sum(np.abs(p) ** 2)) or 1.0
-    ratio = float(np.exp(np.clip(best_lr, -700.0, 700.0)))
+    # no lower clip: the minimum over w includes w = 0, so it must not exceed ratio_at_zero
+    # (exp underflows to 0 quietly; a clip at -700 reported 1e-304 for a ratio of 0)
+    ratio = float(np.exp(np.clip(best_lr, None, 700.0)))
     if c_inf < -RD_TOL * scale and ratio >= 1 - RD_TOL:
         # the ratio approaches 1 from below as w -> inf: the violation is at high frequency
         return ReturnDifference(False, float(1 + c_inf / (2 * hi**2)), float("inf"), c_inf, r0)
