@@ -26,10 +26,10 @@ def _start(theta):
     return P @ P - A @ P - P @ A
 
 
-@pytest.mark.parametrize("theta", [0.1, 0.3])
+@pytest.mark.parametrize("theta", [0.1, 0.3, 0.5])
 def test_descent_reaches_the_hoffman_wielandt_minimum(theta):
     Q0 = _start(theta)
-    assert np.linalg.eigvalsh(Q0).min() > 1.0  # an admissible start, Q0 > 0
+    assert np.linalg.eigvalsh(Q0).min() > 0.1  # an admissible start, Q0 > 0
     Q, info = least_gain_on_fibre(
         A, np.eye(2), np.eye(2), LAM.astype(complex), Q0, max_steps=10, rtol=1e-10
     )
