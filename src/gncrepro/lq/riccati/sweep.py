@@ -171,6 +171,18 @@ def _as_weights(weights) -> np.ndarray:
     return w
 
 
+def _empty(prepared, size, name):
+    """The results of no weights: empty stacks of the documented shapes, ``K`` (0, m, n) (or
+    ``L`` (0, n, p)) and ``P`` (0, n, n), no records; ``n = 0`` if ``A`` does not convert (the
+    loop over no weights raises nothing)."""
+    try:
+        n = prepared()[0].shape[0]
+    except ValueError:
+        n = 0
+    shape = (n, size) if name == "kalman" else (size, n)
+    return np.zeros((0, *shape)), np.zeros((0, n, n)), []
+
+
 def _sweep(w, size, reference, prepared, name, tols, gain):
     """``[reference(i) for i in range(len(w))]`` (the first error raised as that loop raises
     it), the problems after the first solved on the stacked path where they stay on it.
@@ -180,7 +192,7 @@ def _sweep(w, size, reference, prepared, name, tols, gain):
     ``size`` is the order of the weight matrices; ``gain(Rc, Bs, P)`` forms the gain."""
     k = w.size
     if k == 0:
-        return np.zeros((0, size, 0)), np.zeros((0, 0, 0)), []
+        return _empty(prepared, size, name)
     first = reference(0)
     results = [first] + [None] * (k - 1)
     A, B, Q = prepared()
