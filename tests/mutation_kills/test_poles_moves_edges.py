@@ -37,3 +37,22 @@ def test_linear_branch_of_the_sweep_refuses_by_name_without_warnings(n_angles):
         warnings.simplefilter("error")  # a RuntimeWarning of numpy fails the test
         with pytest.raises(ps.StepwiseFailure, match="finds no nonnegative weight"):
             ps.shift_pair(LAM, Gt, MU, np.eye(2), n_angles=n_angles)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=ps.StepwiseFailure,
+    reason="defect: the uncontrollability test ||G~|| <= 1e-14 max(1, |Lam|) is not "
+    "invariant under scaling G~ (a weak input, G~ = 1e-15 G0, is refused although "
+    "P~ / 1e-15 of the G0 move is a move for it)",
+)
+def test_weak_but_positive_definite_input_weight_is_not_uncontrollable():
+    G0 = np.array([[1.0, 0.2], [0.2, 0.7]])
+    P0, Q0 = ps.shift_pair(LAM, G0, MU, np.eye(2))
+    s = 1e-15
+    Pt, Qt = ps.shift_pair(LAM, s * G0, MU, np.eye(2))
+    # P~ = P0 / s, Q~ = Q0 / s solve the scaled problem (Q~ G~ terms scale the same way):
+    # the least-gain move with BtW = I scales exactly so; 1e-9 relative
+    np.testing.assert_allclose(s * Pt, P0, rtol=1e-9, atol=1e-9 * np.abs(P0).max())
+    ach = np.sort_complex(np.linalg.eigvals(LAM - s * G0 @ Pt))
+    np.testing.assert_allclose(ach, np.sort_complex(MU), rtol=0, atol=1e-9 * 3.2)
