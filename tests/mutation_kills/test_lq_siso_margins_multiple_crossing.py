@@ -58,7 +58,7 @@ def _loop(den_roots):
 def test_a_five_fold_gain_crossover_is_found(den_roots, omega):
     A, B, C, pm_true = _loop(den_roots)
     w = np.array([0.5, 2.0])
-    L = (C @ np.linalg.solve(1j * w[:, None, None] * np.eye(5) - A, np.broadcast_to(B, (2, 5, 1))))
+    L = C @ np.linalg.solve(1j * w[:, None, None] * np.eye(5) - A, np.broadcast_to(B, (2, 5, 1)))
     D = np.prod([x**2 + r**2 for r in den_roots for x in [w]], axis=0)
     # the construction: |L|^2 - 1 = -(w^2 - 1)^5 / D to rounding
     np.testing.assert_allclose(np.abs(L[:, 0, 0]) ** 2 - 1, -((w**2 - 1) ** 5) / D, rtol=1e-10)
@@ -78,6 +78,7 @@ def test_a_zero_at_a_grid_point_is_a_root():
 
     # no candidates: f = -1, 0, 1 on the grid, a sign change through the zero at w = 1
     assert _refine_roots(f, [], np.array([0.0, 1.0, 2.0])) == [1.0]
+
     # and through two zeros in a row (g = 0 on [1, 2]: both ends of the middle cell)
     def g(w):
         w = np.asarray(w, dtype=float)
