@@ -85,8 +85,7 @@ def clear_test_caches() -> int:
     mutmut's recorded run executes every selected test in its own process and forks each
     mutant's run from it, so a test helper's cache filled there (a problem built once per
     process) would hand every mutant the object the unmutated code built, and a mutant of the
-    builder would never run.  The library's own caches are keyed by the problem's content and
-    are left alone."""
+    builder would never run.  The library's own caches: :func:`clear_library_caches`."""
     import functools
     import sys
 
@@ -99,6 +98,39 @@ def clear_test_caches() -> int:
             if isinstance(value, functools._lru_cache_wrapper) and value.cache_info().currsize:
                 value.cache_clear()
                 emptied += 1
+    return emptied
+
+
+#: the library's process caches (module, name): objects made from a problem, by its content
+LIBRARY_CACHES = (
+    ("gncrepro.rhc.codegen", "_LOADED"),
+    ("gncrepro.rhc.codegen", "_EXPRESSIONS"),
+    ("gncrepro.rhc.ocp_numeric", "_MADE"),
+    ("gncrepro.rhc.open_loop", "_OPTIMA"),
+)
+
+
+def clear_library_caches() -> int:
+    """Empty the library's process caches (:data:`LIBRARY_CACHES`) that mutmut's main process
+    filled in its recorded and clean passes; the number emptied.
+
+    A mutant's run is forked from that process, and a cache's key is the problem's content,
+    not the active mutant: a hit hands the mutant what the unmutated code made (its compiled
+    library, lambdified functions, open-loop optimum), so a mutant of the code behind the cache
+    never runs; and ``codegen._LOADED``'s library names its C source in the recorded pass's
+    ``tmp_path``, which pytest has removed a few sessions later, so a test that reads
+    ``ocp.compiled.__file__`` fails on every mutant that leaves the problem's key unchanged
+    (15 equivalent mutants of ``ocp_spec`` and ``constraints`` reported caught by
+    ``test_every_printable_problem_builds_and_equals_numpy[unused_input]``'s
+    ``FileNotFoundError``)."""
+    import sys
+
+    emptied = 0
+    for module, name in LIBRARY_CACHES:
+        cache = getattr(sys.modules.get(module), name, None)
+        if cache:
+            cache.clear()
+            emptied += 1
     return emptied
 
 
@@ -246,13 +278,15 @@ def narrow_args(config) -> None:
 
 
 def order_for_mutant(config, items: list) -> None:
-    """Under a mutant: empty the test modules' caches (:func:`clear_test_caches`), sort
+    """Under a mutant: empty the test modules' and the library's caches
+    (:func:`clear_test_caches`, :func:`clear_library_caches`), sort
     ``items`` fastest first, keep the mutated module's own tests and drop those over the cap
     (in place; :func:`kept_node_ids`)."""
     mutant = _mutant()
     if not mutant:
         return
     clear_test_caches()
+    clear_library_caches()
     if not items:
         return
     by_id = {}
