@@ -101,8 +101,13 @@ def clear_test_caches() -> int:
     return emptied
 
 
-#: the library's process caches (module, name): objects made from a problem, by its content
+#: the library's process caches (module, name) in the mutated packages: objects made from a
+#: problem, by its content, and LAPACK workspace sizes, by order (every module-level dict that
+#: starts empty there; tests/test_mutation_order_library_caches.py finds them in the sources)
 LIBRARY_CACHES = (
+    ("gncrepro.lq.lyapunov", "_GEES_LWORK"),
+    ("gncrepro.lq.poles.kernels", "_LWORK_GEEV"),
+    ("gncrepro.lq.poles.kernels", "_LWORK_GEES"),
     ("gncrepro.rhc.codegen", "_LOADED"),
     ("gncrepro.rhc.codegen", "_EXPRESSIONS"),
     ("gncrepro.rhc.ocp_numeric", "_MADE"),
@@ -112,7 +117,7 @@ LIBRARY_CACHES = (
 
 def clear_library_caches() -> int:
     """Empty the library's process caches (:data:`LIBRARY_CACHES`) that mutmut's main process
-    filled in its recorded and clean passes; the number emptied.
+    filled in its recorded and clean passes (those of modules it imported); the number emptied.
 
     A mutant's run is forked from that process, and a cache's key is the problem's content,
     not the active mutant: a hit hands the mutant what the unmutated code made (its compiled

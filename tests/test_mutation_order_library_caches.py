@@ -7,6 +7,8 @@ import mutation_order as mo
 import numpy as np
 import sympy as sp
 
+import gncrepro.lq.lyapunov  # noqa: F401  (the modules of every listed cache, imported)
+import gncrepro.lq.poles.kernels  # noqa: F401
 from gncrepro.rhc import codegen, ocp_numeric, open_loop
 from gncrepro.rhc.ocp import OCP
 
@@ -15,6 +17,34 @@ def _filled():
     """Fill every cache in :data:`mutation_order.LIBRARY_CACHES` with a marker entry."""
     for module, name in mo.LIBRARY_CACHES:
         getattr(sys.modules[module], name)["marker"] = object()
+
+
+def _empty_module_dicts() -> set[tuple[str, str]]:
+    """(module, name) of each module-level name bound to an empty dict in the mutated packages'
+    sources (pyproject's only_mutate): ``_NAME: ... = {}`` or ``= OrderedDict()``."""
+    import re
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parents[1] / "src"
+    found = set()
+    for pkg in ("gncrepro/lq", "gncrepro/rhc", "gncrepro/models", "gncrepro/pipeline/claims.py"):
+        base = src / pkg
+        for path in [base] if base.suffix else sorted(base.rglob("*.py")):
+            module = ".".join(path.relative_to(src).with_suffix("").parts)
+            text = path.read_text(encoding="utf-8")
+            pattern = (
+                r"^(\w+)\s*(?::[^=\n]*)?=\s*(?:\{\}|dict\(\)|(?:collections\.)?OrderedDict\(\))\s*$"
+            )
+            for name in re.findall(pattern, text, re.M):
+                found.add((module, name))
+    return found
+
+
+def test_every_cache_of_the_mutated_packages_is_listed():
+    # a new module-level cache missing from the list would hand mutants the parent's objects
+    assert _empty_module_dicts() <= set(mo.LIBRARY_CACHES), _empty_module_dicts() - set(
+        mo.LIBRARY_CACHES
+    )
 
 
 def test_every_listed_cache_is_a_dict_of_the_library():
