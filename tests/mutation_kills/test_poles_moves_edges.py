@@ -31,22 +31,20 @@ def test_eigenvalue_ratio_at_the_cutoff_takes_the_one_input_spectral_factor():
 
 
 @pytest.mark.parametrize("n_angles", [2, 16])
-def test_linear_branch_of_the_sweep_refuses_by_name_without_warnings(n_angles):
+def test_an_input_weight_without_a_positive_direction_is_refused_without_warnings(n_angles):
+    # G~ = W^T G W >= 0 by construction; one with no positive eigenvalue reaches no input
+    # direction (as shift_real's g <= 0): refused by name before the sweep
     Gt = -np.diag([1.0, 0.0])
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a RuntimeWarning of numpy fails the test
-        with pytest.raises(ps.StepwiseFailure, match="finds no nonnegative weight"):
+        with pytest.raises(ps.StepwiseFailure, match="uncontrollable"):
             ps.shift_pair(LAM, Gt, MU, np.eye(2), n_angles=n_angles)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ps.StepwiseFailure,
-    reason="defect: the uncontrollability test ||G~|| <= 1e-14 max(1, |Lam|) is not "
-    "invariant under scaling G~ (a weak input, G~ = 1e-15 G0, is refused although "
-    "P~ / 1e-15 of the G0 move is a move for it)",
-)
 def test_weak_but_positive_definite_input_weight_is_not_uncontrollable():
+    # a defect found by the mutation run: ||G~|| <= 1e-14 max(1, |Lam|) refused G~ = 1e-15 G0,
+    # a weak input (R ~ 1e15), as uncontrollable; the test is now scale-free (G~'s largest
+    # eigenvalue > 0, as shift_real's g > 0)
     G0 = np.array([[1.0, 0.2], [0.2, 0.7]])
     P0, Q0 = ps.shift_pair(LAM, G0, MU, np.eye(2))
     s = 1e-15

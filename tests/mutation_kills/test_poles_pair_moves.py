@@ -151,9 +151,15 @@ def test_nearly_rank_one_input_uses_the_spectral_factor():
 def test_negligible_or_small_input_weights():
     Lam = np.array([[-1.0, 1.0], [-1.0, -1.0]])
     mu = np.array([-3 + 1j, -3 - 1j])
-    # G~ below 1e-14 max(1, |Lam|): the pair cannot move (refused, not a huge weight)
-    with pytest.raises(ps.StepwiseFailure, match="uncontrollable"):
-        ps.shift_pair(10 * Lam, 1e-14 * np.eye(2), 10 * mu, np.eye(2))
+    # a weak but positive definite G~ (an input weight R ~ 1e14): the pair moves, with a weight
+    # 1e14 times that of G~ = I (P~ scales as 1 / G~ for BtW = I; to 1e-7: each is the least-gain
+    # search's point, found to about 2e-8 on a flat minimum); eigenvalues to 1e-9 of |mu|
+    P1, _ = ps.shift_pair(Lam, np.eye(2), mu, np.eye(2))
+    Pt, _ = ps.shift_pair(Lam, 1e-14 * np.eye(2), mu, np.eye(2))
+    np.testing.assert_allclose(1e-14 * Pt, P1, rtol=1e-7, atol=1e-7 * np.abs(P1).max())
+    ach = np.sort_complex(np.linalg.eigvals(Lam - 1e-14 * Pt))
+    np.testing.assert_allclose(ach, np.sort_complex(mu), rtol=0, atol=1e-9 * 3.2)
+    # G~ = 0: no input reaches the pair (refused by name)
     with pytest.raises(ps.StepwiseFailure, match="uncontrollable"):
         ps.shift_pair(Lam, np.zeros((2, 2)), mu, np.eye(2))
     # a small but ordinary G~ (entries 0.3): placed

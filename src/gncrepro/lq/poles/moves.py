@@ -156,7 +156,7 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     tau = np.trace(Lam) - (mu[0] + mu[1]).real
     delta = (mu[0] * mu[1]).real
     a = np.array([Gt[0, 0], 2 * Gt[0, 1], Gt[1, 1]])
-    if np.linalg.norm(a) <= 1e-14 * max(1.0, np.abs(Lam).max()):
+    if not wg[1] > 0:  # Gt = W^T G W >= 0 is zero: no input reaches the pair (as shift_real's g)
         raise StepwiseFailure(
             f"eigenvalues {_values(np.linalg.eigvals(Lam))} are uncontrollable; they cannot move"
         )
