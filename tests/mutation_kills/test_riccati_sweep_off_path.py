@@ -36,6 +36,21 @@ def _counting(monkeypatch):
     return calls
 
 
+def _fail_on_call(monkeypatch, name, k, exc):
+    """Replace ``sweep.<name>`` by the real function that raises ``exc`` on its ``k``-th call
+    (the injected failure)."""
+    real = getattr(sweep, name)
+    seen = []
+
+    def failing(*args, **kw):
+        seen.append(1)
+        if len(seen) == k:
+            raise exc
+        return real(*args, **kw)
+
+    monkeypatch.setattr(sweep, name, failing)
+
+
 def _assert_loop(got, weights):
     """The loop's results, bit for bit (the module's claim)."""
     ref = [lqr(A, B, Q, w * np.eye(1)) for w in weights]
@@ -59,16 +74,7 @@ def test_a_refused_weight_of_a_stable_system_raises_the_references_error(monkeyp
 def test_a_failed_initial_schur_solve_goes_to_the_reference(monkeypatch):
     """The stacked initial solve of the second weight fails (injected): that weight is solved by
     ``lqr`` (its results are the loop's), the others stay on the stacked path."""
-    real = sweep.stable_subspace_solution
-    seen = []
-
-    def failing(H, h_norm):
-        seen.append(1)
-        if len(seen) == 2:
-            raise InitialSolveFailed("injected")
-        return real(H, h_norm)
-
-    monkeypatch.setattr(sweep, "stable_subspace_solution", failing)
+    _fail_on_call(monkeypatch, "stable_subspace_solution", 2, InitialSolveFailed("injected"))
     weights = [1.0, 2.0, 3.0, 4.0]
     calls = _counting(monkeypatch)
     got = sweep.lqr_sweep(A, B, Q, weights)
@@ -79,16 +85,7 @@ def test_a_failed_initial_schur_solve_goes_to_the_reference(monkeypatch):
 def test_a_failed_closed_loop_schur_form_goes_to_the_reference(monkeypatch):
     """The stacked Schur form of the second weight's closed loop fails (injected): that weight
     is solved by ``lqr``, the others stay on the stacked path."""
-    real = sweep.real_schur
-    seen = []
-
-    def failing(M, *args, **kw):
-        seen.append(1)
-        if len(seen) == 2:
-            raise np.linalg.LinAlgError("injected")
-        return real(M, *args, **kw)
-
-    monkeypatch.setattr(sweep, "real_schur", failing)
+    _fail_on_call(monkeypatch, "real_schur", 2, np.linalg.LinAlgError("injected"))
     weights = [1.0, 2.0, 3.0, 4.0]
     calls = _counting(monkeypatch)
     got = sweep.lqr_sweep(A, B, Q, weights)
@@ -121,16 +118,7 @@ def test_with_no_state_weight_a_failed_initial_solve_still_goes_to_the_reference
     reach from any start that gives a zero residual, so only the path's bookkeeping (not a later
     check) can send the weight whose initial solve failed (injected) to the reference, as the
     contract requires; the results are the loop's (``lqr`` gives ``P = 0``, ``K = 0``)."""
-    real = sweep.stable_subspace_solution
-    seen = []
-
-    def failing(H, h_norm):
-        seen.append(1)
-        if len(seen) == 1:
-            raise InitialSolveFailed("injected")
-        return real(H, h_norm)
-
-    monkeypatch.setattr(sweep, "stable_subspace_solution", failing)
+    _fail_on_call(monkeypatch, "stable_subspace_solution", 1, InitialSolveFailed("injected"))
     Q0 = np.zeros((3, 3))
     weights = [1.0, 2.0, 3.0]
     calls = _counting(monkeypatch)
