@@ -78,6 +78,46 @@ def cap_seconds() -> float | None:
     return cap if cap > 0 else None
 
 
+#: the test modules among ``sys.modules`` (:func:`_test_modules`), and how many modules there
+#: were when they were found
+_test_module_index: dict[str, object] = {"n_modules": -1, "modules": []}
+
+
+def _test_modules() -> list:
+    """The loaded modules whose file is in tests/, found again only when ``sys.modules`` has
+    changed size since the last search (a look at each of some 3,000 modules' ``__file__``:
+    about 0.02 s, which a mutant forked from a primed process (:func:`prime_for_mutants`) no
+    longer spends)."""
+    import sys
+
+    if _test_module_index["n_modules"] != len(sys.modules):
+        here = str(Path(__file__).resolve().parent)
+        _test_module_index["modules"] = [
+            mod
+            for mod in list(sys.modules.values())
+            if (getattr(mod, "__file__", None) or "").startswith(here)
+        ]
+        _test_module_index["n_modules"] = len(sys.modules)
+    return _test_module_index["modules"]
+
+
+def prime_for_mutants() -> bool:
+    """In mutmut's clean pass (no mutant, in the mutants folder where ``mutmut-stats.json``
+    is): read the recorded durations and find the test modules once, in the process every
+    mutant's run is forked from; whether it did.
+
+    Each mutant then inherits them instead of parsing the 5 MB stats file (0.03 to 0.07 s of a
+    cheap mutant's 0.2 s, measured on the 2-core VM, docs/mutation.md) and looking through
+    every loaded module.  The clean pass runs after mutmut has saved its stats, so the
+    durations are the ones it selects the tests by."""
+    if os.environ.get("MUTANT_UNDER_TEST", None) != "" or not Path("mutmut-stats.json").is_file():
+        return False
+    _durations.clear()
+    _recorded_durations()
+    _test_modules()
+    return True
+
+
 def clear_test_caches() -> int:
     """Empty the ``functools.cache``/``lru_cache`` caches that test modules define; the number
     emptied.
@@ -87,13 +127,9 @@ def clear_test_caches() -> int:
     process) would hand every mutant the object the unmutated code built, and a mutant of the
     builder would never run.  The library's own caches: :func:`clear_library_caches`."""
     import functools
-    import sys
 
-    here = str(Path(__file__).resolve().parent)
     emptied = 0
-    for mod in list(sys.modules.values()):
-        if not (getattr(mod, "__file__", None) or "").startswith(here):
-            continue
+    for mod in _test_modules():
         for value in list(vars(mod).values()):
             if isinstance(value, functools._lru_cache_wrapper) and value.cache_info().currsize:
                 value.cache_clear()
@@ -286,9 +322,10 @@ def order_for_mutant(config, items: list) -> None:
     """Under a mutant: empty the test modules' and the library's caches
     (:func:`clear_test_caches`, :func:`clear_library_caches`), sort
     ``items`` fastest first, keep the mutated module's own tests and drop those over the cap
-    (in place; :func:`kept_node_ids`)."""
+    (in place; :func:`kept_node_ids`).  In mutmut's clean pass: :func:`prime_for_mutants`."""
     mutant = _mutant()
     if not mutant:
+        prime_for_mutants()
         return
     clear_test_caches()
     clear_library_caches()

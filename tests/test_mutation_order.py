@@ -198,3 +198,30 @@ def test_only_under_a_mutant_the_inherited_objects_are_frozen(monkeypatch):
     monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.lyapunov.x_real_schur__mutmut_3")
     assert mutation_order.freeze_inherited_objects() is True
     assert calls == [1]
+
+
+def test_the_clean_pass_primes_what_every_forked_mutant_would_otherwise_read_again(
+    tmp_path, monkeypatch
+):
+    """mutmut's clean pass (no mutant, in its folder) reads the recorded durations and finds the
+    test modules once, so the mutants forked from that process inherit them; outside the mutants
+    folder, or in the recorded (stats) pass, nothing is read."""
+    import sys
+
+    _setup(tmp_path, monkeypatch, {"t::a": 0.25}, mutant="")
+    monkeypatch.setattr(mutation_order, "_test_module_index", {"n_modules": -1, "modules": []})
+    mutation_order.order_for_mutant(SimpleNamespace(hook=_Hook()), [])
+    assert mutation_order._durations == {"t::a": 0.25}
+    assert mutation_order._test_module_index["n_modules"] == len(sys.modules)
+    assert sys.modules["mutation_order"] in mutation_order._test_module_index["modules"]
+    # a later mutant reads nothing: the file may even be gone
+    (tmp_path / "mutmut-stats.json").unlink()
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_3")
+    assert mutation_order.kept_node_ids("gncrepro.lq.x_f__mutmut_3", ["t::a"]) == ["t::a"]
+    assert mutation_order._durations == {"t::a": 0.25}
+    # the recorded pass, and a folder without mutmut's stats, prime nothing
+    monkeypatch.setattr(mutation_order, "_durations", {})
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
+    assert not mutation_order.prime_for_mutants()
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "")
+    assert not mutation_order.prime_for_mutants() and mutation_order._durations == {}
