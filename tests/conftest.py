@@ -65,6 +65,14 @@ def pytest_configure(config):
     narrow_args(config)
 
 
+@pytest.hookimpl(tryfirst=True)
+def pytest_pycollect_makeitem(collector, name, obj):
+    """Under a mutant of a mutation run only: make no items of the tests it does not run."""
+    from mutation_order import collects
+
+    return None if collects(collector, name) else []
+
+
 @pytest.hookimpl(hookwrapper=True)
 def pytest_fixture_setup(fixturedef, request):
     """In a mutation run's recorded pass only: note what each fixture's set-up calls."""

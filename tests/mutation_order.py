@@ -305,17 +305,41 @@ def freeze_inherited_objects() -> bool:
     return True
 
 
+#: under a mutant: the test module (node id) -> the names of its top-level test functions and
+#: classes that the kept node ids name (:func:`narrow_args`); empty: collect everything
+_wanted: dict[str, set[str]] = {}
+
+
 def narrow_args(config) -> None:
     """Under a mutant, before collection: keep only the node ids :func:`kept_node_ids` keeps
     among the command line's (mutmut names each test), so the test files the run would drop
     are not collected at all (a mutant of the Riccati layer is handed about 550 ids, of which
-    it runs about 310: collecting the rest cost 0.3 s a mutant).  Arguments that are not all
-    node ids (a folder, a file) are left alone."""
+    it runs about 310: collecting the rest cost 0.3 s a mutant), and note the test functions
+    they name (:func:`collects`).  Arguments that are not all node ids (a folder, a file) are
+    left alone."""
+    _wanted.clear()
     mutant = _mutant()
     args = config.args
     if not mutant or not args or not all("::" in arg for arg in args):
         return
     args[:] = kept_node_ids(mutant, list(args))
+    for arg in args:
+        path, _, rest = arg.partition("::")
+        _wanted.setdefault(path, set()).add(rest.split("::")[0].split("[")[0])
+
+
+def collects(collector, name: str) -> bool:
+    """Whether ``collector`` (a test module) makes items of its attribute ``name``: under a
+    mutant whose node ids :func:`narrow_args` noted, only the functions and classes they name.
+
+    pytest collects the whole module of a node id and then picks the id's items, so a module
+    of 60 parametrised tests made every item of each for a mutant that runs one; not making
+    the others changes nothing that runs (they were never selected).  Outside a mutant, in a
+    module no id names, and inside a class, everything is collected."""
+    if not _wanted:
+        return True
+    names = _wanted.get(getattr(collector, "nodeid", None))
+    return names is None or name in names or type(collector).__name__ != "Module"
 
 
 def order_for_mutant(config, items: list) -> None:

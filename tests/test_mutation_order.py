@@ -225,3 +225,34 @@ def test_the_clean_pass_primes_what_every_forked_mutant_would_otherwise_read_aga
     assert not mutation_order.prime_for_mutants()
     monkeypatch.setenv("MUTANT_UNDER_TEST", "")
     assert not mutation_order.prime_for_mutants() and mutation_order._durations == {}
+
+
+def test_under_a_mutant_a_module_makes_items_only_of_the_tests_its_ids_name(tmp_path, monkeypatch):
+    """pytest collects the whole module of a node id; under a mutant the module makes no items
+    of the functions no kept id names (they would never be selected), while a class's methods,
+    another module and any run outside a mutant are collected as usual."""
+
+    class Module:  # pytest's collector of a test file, by its class name
+        nodeid = "tests/test_riccati.py"
+
+    class Class:
+        nodeid = "tests/test_riccati.py::TestX"
+
+    durations = {
+        "tests/test_riccati.py::test_a[1-x]": 0.1,
+        "tests/test_riccati.py::TestX::test_m": 0.1,
+        "tests/test_riccati.py::test_slow": 0.9,
+    }
+    _setup(tmp_path, monkeypatch, durations, mutant="gncrepro.lq.riccati.core.x_refine__mutmut_3")
+    mutation_order.narrow_args(SimpleNamespace(args=list(durations)))
+    assert mutation_order.collects(Module(), "test_a")
+    assert mutation_order.collects(Module(), "TestX")
+    assert not mutation_order.collects(Module(), "test_slow")  # over the cap: not kept
+    assert not mutation_order.collects(Module(), "test_other")
+    assert mutation_order.collects(Class(), "test_anything")
+    other = Module()
+    other.nodeid = "tests/test_rhc.py"
+    assert mutation_order.collects(other, "test_other")
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
+    mutation_order.narrow_args(SimpleNamespace(args=list(durations)))
+    assert mutation_order.collects(Module(), "test_other")
