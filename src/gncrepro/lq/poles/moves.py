@@ -150,6 +150,13 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     143-160 (1972); Kalman, "When is a linear control system optimal?", J. Basic Eng. 86(1), 51-60
     (1964) (the 2 x 2 return-difference condition).
     """
+    # The move is covariant (G~ / c: P~ and Q~ times c) and the conic's coefficients scale as
+    # |G~|^2 (overflowing beyond |G~| ~ 1e154): a far-from-unit G~ is solved scaled by the
+    # power of two that makes it near unit (exactly), BtW with it (the same gain increments)
+    e = int(np.frexp(np.abs(Gt).max())[1])
+    if abs(e) > 100:
+        Pt, Qt = shift_pair(Lam, np.ldexp(Gt, -e), mu, np.ldexp(BtW, -e), n_angles)
+        return np.ldexp(Pt, -e), np.ldexp(Qt, -e)
     wg, vg = np.linalg.eigh(0.5 * (Gt + Gt.T))
     if wg[1] > 0 and wg[0] <= 1e-10 * wg[1]:
         return _shift_pair_rank1(Lam, np.sqrt(wg[1]) * vg[:, 1], mu)
