@@ -40,8 +40,9 @@ def _optimum_key(solver, x0, T, w_guess, steps) -> tuple:
 def open_loop_optimum(solver, x0, T: float, w_guess, steps: int = 400) -> dict:
     """Optimal input sequence of the discretised horizon of length ``T`` at ``x0``, by the
     stabilized continuation in the horizon length from ``T = 0`` (an initial-value problem) and
-    Newton polishing.  Sets ``solver.U`` to it (``solver.Udot`` to zero).  A start already
-    solved in this process with the same inputs is reused (:data:`_OPTIMA`).
+    Newton polishing (``solver.newton``: at most 40 iterations, to ``||F|| < 1e-10``).  Sets
+    ``solver.U`` to it (``solver.Udot`` to zero).  A start already solved in this process with
+    the same inputs is reused (:data:`_OPTIMA`).
 
     Returns
     -------

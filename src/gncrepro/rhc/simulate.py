@@ -56,9 +56,9 @@ def start_solver(solver: CGMRES, x0, u0=None, start: str = "given") -> float:
 
     ``start="given"``: every step's unknowns from ``u0`` (:meth:`OCP.step_unknowns`), as
     given; ``"newton"``: then solved by dense Newton at the horizon ``T(0)`` (``1e-12`` if
-    zero); ``"continuation"``: the optimum at ``T(0) > 0`` by the stabilized continuation in
-    the horizon length from ``T = 0`` and Newton polishing
-    (:func:`gncrepro.rhc.open_loop.open_loop_optimum`).
+    zero; at most 50 iterations, to ``||F|| < 1e-12``); ``"continuation"``: the optimum at
+    ``T(0) > 0`` by the stabilized continuation in the horizon length from ``T = 0`` and Newton
+    polishing (:func:`gncrepro.rhc.open_loop.open_loop_optimum`).
 
     Raises
     ------
