@@ -221,7 +221,7 @@ def _minimum_checks(solver, x, T: float, U, ustar, t: float = 0.0) -> dict:
 
 def _bounded_minimum_check(ocp, x, T: float, ustar, t: float = 0.0) -> dict:
     """The bounded optimum against L-BFGS-B on :meth:`OCP.condensed_cost` with the bounds as
-    box constraints (finite-difference gradients), started from it."""
+    box constraints (finite-difference gradients; at most 500 iterations), started from it."""
     from scipy.optimize import minimize
 
     N = ustar.shape[0]
