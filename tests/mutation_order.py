@@ -57,13 +57,23 @@ def _targets(mutant: str) -> tuple[str, ...] | None:
     return None
 
 
+#: mutmut's recorded call graph (``function_dependencies``: each function -> the functions it
+#: was called from) and the functions its recorded pass reached, read with the durations
+_graph: dict[str, object] = {"callers": {}, "reached": frozenset()}
+
+
 def _recorded_durations() -> dict[str, float]:
-    """mutmut's recorded duration per test node id (seconds), read once per process."""
+    """mutmut's recorded duration per test node id (seconds), read once per process (with
+    its call graph, :data:`_graph`)."""
     if not _durations:
         try:
             data = json.loads(Path("mutmut-stats.json").read_text(encoding="utf-8"))
             _durations.update(data.get("duration_by_test", {}))
-        except (OSError, ValueError, AttributeError):
+            _graph["callers"] = {
+                k: tuple(v) for k, v in (data.get("function_dependencies") or {}).items()
+            }
+            _graph["reached"] = frozenset(data.get("tests_by_mangled_function_name") or ())
+        except (OSError, ValueError, AttributeError, TypeError):
             pass
     return _durations
 
@@ -151,7 +161,51 @@ LIBRARY_CACHES = (
 )
 
 
-def clear_library_caches() -> int:
+#: the caches whose entry is a function of its key alone (sympy expressions, compared by
+#: content), made by the one function that reads and fills it (mutmut's name of it) and what that
+#: calls: a mutant of a function the maker never reached in the recorded pass, directly or
+#: through what it calls (mutmut's call graph), finds in them what it would make itself, and keeps
+#: them (:func:`caches_to_clear`).  The others are emptied under every mutant: ``_LOADED``'s
+#: library names a file in a folder pytest may have removed, ``_OPTIMA`` runs a solver whose
+#: code an OCP's closures carry, the LAPACK sizes are cheap to ask again.
+MADE_BY = {
+    ("gncrepro.rhc.codegen", "_EXPRESSIONS"): "gncrepro.rhc.codegen.x__expressions_text",
+    ("gncrepro.rhc.ocp_numeric", "_MADE"): "gncrepro.rhc.ocp_numeric.x_numeric_functions",
+}
+
+
+def _callers_of(function: str) -> set[str]:
+    """``function`` and every function it was called from, directly or not, in mutmut's
+    recorded pass (:data:`_graph`)."""
+    callers = _graph["callers"]
+    seen, todo = {function}, [function]
+    while todo:
+        for caller in callers.get(todo.pop(), ()):
+            if caller not in seen:
+                seen.add(caller)
+                todo.append(caller)
+    return seen
+
+
+def caches_to_clear(mutant: str) -> list[tuple[str, str]]:
+    """The entries of :data:`LIBRARY_CACHES` a mutant's run empties: all, but a cache of
+    :data:`MADE_BY` whose maker the recorded pass reached and that never reached the mutated
+    function (while the maker runs, every function it reaches is recorded as called from it
+    or from a function it reached).  Without a recorded call graph: all."""
+    _recorded_durations()
+    function = re.sub(r"__mutmut_\d+$", "", mutant)
+    reached = _callers_of(function) if _graph["callers"] else None
+    return [
+        entry
+        for entry in LIBRARY_CACHES
+        if reached is None
+        or entry not in MADE_BY
+        or MADE_BY[entry] not in _graph["reached"]
+        or MADE_BY[entry] in reached
+    ]
+
+
+def clear_library_caches(mutant: str | None = None) -> int:
     """Empty the library's process caches (:data:`LIBRARY_CACHES`) that mutmut's main process
     filled in its recorded and clean passes (those of modules it imported); the number emptied.
 
@@ -163,11 +217,11 @@ def clear_library_caches() -> int:
     ``ocp.compiled.__file__`` fails on every mutant that leaves the problem's key unchanged
     (15 equivalent mutants of ``ocp_spec`` and ``constraints`` reported caught by
     ``test_every_printable_problem_builds_and_equals_numpy[unused_input]``'s
-    ``FileNotFoundError``)."""
+    ``FileNotFoundError``).  Under ``mutant``: only those :func:`caches_to_clear` names."""
     import sys
 
     emptied = 0
-    for module, name in LIBRARY_CACHES:
+    for module, name in LIBRARY_CACHES if mutant is None else caches_to_clear(mutant):
         cache = getattr(sys.modules.get(module), name, None)
         if cache:
             cache.clear()
@@ -352,7 +406,7 @@ def order_for_mutant(config, items: list) -> None:
         prime_for_mutants()
         return
     clear_test_caches()
-    clear_library_caches()
+    clear_library_caches(mutant)
     if not items:
         return
     by_id = {}

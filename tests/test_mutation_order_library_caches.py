@@ -84,3 +84,59 @@ def test_a_cleared_lambdify_cache_makes_the_functions_anew():
     # the same expressions: f(x, w, p, t) = u - p at p = 2, u = 0.5 (the weights unused)
     w, prm = [0.5] * len(ocp.spec.w), [1.0] * len(ocp.spec.p)
     np.testing.assert_allclose(again["f"]([2.0], w, prm, 0.0), [-1.5], rtol=0, atol=0)
+
+
+def _graph(monkeypatch, callers, reached):
+    monkeypatch.setattr(mo, "_durations", {"t::a": 0.1})  # read: no file is looked for
+    monkeypatch.setattr(mo, "_graph", {"callers": callers, "reached": frozenset(reached)})
+
+
+def test_a_cache_made_from_its_key_is_kept_for_a_mutant_its_maker_never_reaches(monkeypatch):
+    """``_EXPRESSIONS`` and ``_MADE`` hold what their maker computes from the key alone: a
+    mutant of a function the maker never reached (mutmut's recorded call graph, callee ->
+    callers) would compute the same, so they are kept; one the maker reaches, even through
+    another function, empties them; the other caches are emptied under every mutant."""
+    expressions = ("gncrepro.rhc.codegen", "_EXPRESSIONS")
+    made = ("gncrepro.rhc.ocp_numeric", "_MADE")
+    maker_e, maker_m = mo.MADE_BY[expressions], mo.MADE_BY[made]
+    callers = {
+        "gncrepro.rhc.cexpr.x_helper": ("gncrepro.rhc.codegen.x_inner",),
+        "gncrepro.rhc.codegen.x_inner": (maker_e, "gncrepro.rhc.ocp.xǁOCPǁ__init__"),
+        "gncrepro.rhc.simulate.x_run": ("gncrepro.rhc.closed_loop.x_loop",),
+    }
+    _graph(monkeypatch, callers, {maker_e, maker_m})
+    others = [entry for entry in mo.LIBRARY_CACHES if entry not in mo.MADE_BY]
+    assert mo.caches_to_clear("gncrepro.rhc.simulate.x_run__mutmut_4") == others
+    # reached from _EXPRESSIONS' maker through codegen.x_inner: that one is emptied as well
+    cleared = mo.caches_to_clear("gncrepro.rhc.cexpr.x_helper__mutmut_17")
+    assert expressions in cleared and made not in cleared
+    # the maker itself
+    assert made in mo.caches_to_clear(maker_m + "__mutmut_1")
+    # a maker the recorded pass never reached (renamed, say): its cache is emptied
+    _graph(monkeypatch, callers, {maker_e})
+    assert made in mo.caches_to_clear("gncrepro.rhc.simulate.x_run__mutmut_4")
+    # no call graph recorded: every cache is emptied
+    _graph(monkeypatch, {}, {maker_e, maker_m})
+    assert mo.caches_to_clear("gncrepro.rhc.simulate.x_run__mutmut_4") == list(mo.LIBRARY_CACHES)
+
+
+def test_each_cache_maker_is_the_function_that_reads_and_fills_it():
+    # the argument of MADE_BY holds only for the function whose body holds the cache's lookup
+    # and its filling; a renamed or moved maker must fail here, not keep a cache silently
+    import ast
+    import inspect
+
+    for (module, name), maker in mo.MADE_BY.items():
+        assert maker.startswith(module + ".x_"), maker
+        func = getattr(sys.modules[module], maker[len(module) + 3 :])
+        tree = ast.parse(inspect.getsource(func).strip())
+        names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
+        assert name in names, (maker, name)
+        stores = [
+            n
+            for n in ast.walk(tree)
+            if isinstance(n, ast.Subscript)
+            and isinstance(n.ctx, ast.Store)
+            and getattr(n.value, "id", None) == name
+        ]
+        assert stores, (maker, name)
