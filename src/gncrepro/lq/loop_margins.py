@@ -137,11 +137,18 @@ def frequency_grid(*eigenvalue_sets, points: int = 1500, zero: bool = True) -> n
 
 
 def _response(A, B, C, w):
-    """``C (jwI - A)^-1 B`` for scalar or array ``w`` (SISO: returns complex array)."""
+    """``C (jwI - A)^-1 B`` for scalar or array ``w`` (SISO: returns complex array); ``inf``
+    where ``jwI - A`` is singular (a pole on the axis, e.g. a root refinement converging to an
+    undamped mode's frequency, which is also a zero of ``L(s) - L(-s)``)."""
     w = np.atleast_1d(np.asarray(w, dtype=float))
     n = A.shape[0]
     S = 1j * w[:, None, None] * np.eye(n)[None] - A[None]
-    X = np.linalg.solve(S, np.broadcast_to(B, (w.size, *B.shape)))
+    try:
+        X = np.linalg.solve(S, np.broadcast_to(B, (w.size, *B.shape)))
+    except np.linalg.LinAlgError:  # some jwI - A singular: L is infinite there
+        if w.size == 1:
+            return np.array([complex(np.inf)])
+        return np.concatenate([_response(A, B, C, x) for x in w])
     return (C[None] @ X)[:, 0, 0]
 
 
