@@ -93,7 +93,8 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
         The plant and the gain of ``u = -K x``.
     omega : array_like, shape (N,), optional
         Grid (default :func:`frequency_grid` of the open- and closed-loop eigenvalues; ``0``
-        left out when ``A`` is singular).
+        left out when ``A`` is singular); the frequencies of undamped modes of ``A`` (where
+        ``jwI - A`` is singular) leave it.
     n_refine : int
         How many of the lowest local minima on the grid are refined by a bounded scalar
         search in ``log w`` between their neighbours.
@@ -149,6 +150,11 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
         if np.abs(ev).min() <= 1e-12 * max(1.0, np.abs(A).max()):
             omega = omega[omega > 0]
     omega = np.asarray(omega, dtype=float)
+    # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so
+    # those points leave the grid, as in loop_margins.siso_margins
+    scale = max(1.0, np.abs(ev).max())
+    undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
+    omega = omega[np.all(np.abs(omega[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
     curve = _sigma_min(A, B, K, omega)
     best, wbest = 1.0, np.inf
     j = int(np.argmin(curve))
