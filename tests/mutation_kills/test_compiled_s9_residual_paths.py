@@ -127,12 +127,18 @@ def test_integer_values_are_read_as_floats(solvers, ocp):
     np.testing.assert_array_equal(b.residual_T(np.array(Ui), xi, T_H, TIME), want)
 
 
-def test_wrong_lengths_are_refused_by_name(solvers, U):
-    """A too-short ``U`` or ``x`` array goes to the checked entry point, which refuses it by
-    the array's name (``CompiledProblem.residual_into``), not a broadcast into the buffers."""
-    _, b = solvers
-    n = U.size
-    with pytest.raises(ValueError, match=f"^U must hold at least {n} values"):
-        b.residual_T(U[:-1].copy(), X, T_H, TIME)
-    with pytest.raises(ValueError, match="^x must hold at least 3 values"):
-        b.residual_T(U, X[:2].copy(), T_H, TIME)
+@pytest.mark.parametrize("dU, dx", [(-1, 0), (1, 0), (0, -1), (0, 1), (2, 1)])
+def test_wrong_lengths_are_refused_as_the_reference_refuses_them(solvers, U, dU, dx):
+    """A ``U`` or ``x`` one value short or long (an array, so not the common call) is refused
+    with ``ValueError`` naming both sizes, as the reference refuses it (``reshape(N, nw)``,
+    ``xs[0] = x``), instead of a residual of the first ``N NW`` and ``NX`` values (the fix)."""
+    a, b = solvers
+    Ui = np.resize(U, U.size + dU)
+    xi = np.resize(X, X.size + dx)
+    with pytest.raises(ValueError):
+        a.residual_T(Ui, xi, T_H, TIME)
+    msg = f"^U and x must hold {U.size} and {X.size} values, they hold {Ui.size} and {xi.size}$"
+    with pytest.raises(ValueError, match=msg):
+        b.residual_T(Ui, xi, T_H, TIME)
+    with pytest.raises(ValueError, match=msg):
+        b.residual_T(list(Ui), list(xi), T_H, TIME)

@@ -101,9 +101,11 @@ class CompiledCGMRES(CGMRES):
             self._residual(self._args[0], self._rUp, self._xp, float(T), float(t), self._rFp)
             return self._rF.copy()
         F = np.empty(self._Uv.size)
-        self.mod.residual_into(self.mem, np.ascontiguousarray(U, dtype=float),
-                               np.ascontiguousarray(x, dtype=float), float(T), F,
-                               float(t))  # fmt: skip
+        U, x = np.ascontiguousarray(U, dtype=float), np.ascontiguousarray(x, dtype=float)
+        if U.size != F.size or x.size != self._x.size:  # as the reference, which refuses them
+            raise ValueError(f"U and x must hold {F.size} and {self._x.size} values, "
+                             f"they hold {U.size} and {x.size}")  # fmt: skip
+        self.mod.residual_into(self.mem, U, x, float(T), F, float(t))
         return F
 
     def update(self, x, t, dt):
