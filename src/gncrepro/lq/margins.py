@@ -149,12 +149,18 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
         omega = frequency_grid(ev, np.linalg.eigvals(A - B @ K))
         if np.abs(ev).min() <= 1e-12 * max(1.0, np.abs(A).max()):
             omega = omega[omega > 0]
-    omega = np.asarray(omega, dtype=float)
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    if omega.ndim != 1:
+        raise ValueError(f"omega must be a 1-D grid of frequencies, got shape {omega.shape}")
     # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so
     # those points leave the grid, as in loop_margins.siso_margins
     scale = max(1.0, np.abs(ev).max())
     undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
     omega = omega[np.all(np.abs(omega[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
+    if omega.size == 0:
+        raise ValueError(
+            "omega holds no frequency away from A's undamped modes (where jwI - A is singular)"
+        )
     curve = _sigma_min(A, B, K, omega)
     best, wbest = 1.0, np.inf
     j = int(np.argmin(curve))
