@@ -30,5 +30,5 @@ def test_a_grid_of_only_undamped_mode_frequencies_is_refused_by_name():
 
 
 def test_a_two_dimensional_grid_is_refused_by_name():
-    with pytest.raises(ValueError, match="omega must be a 1-D grid"):
+    with pytest.raises(ValueError, match="omega must be 1-D"):
         return_difference_minimum(A, B, K, omega=np.ones((2, 2)))

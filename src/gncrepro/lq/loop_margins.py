@@ -136,6 +136,22 @@ def frequency_grid(*eigenvalue_sets, points: int = 1500, zero: bool = True) -> n
     return np.unique(np.concatenate(parts))
 
 
+def user_grid(omega, allow_empty: bool = False) -> np.ndarray:
+    """A frequency grid given by the user, checked: ``omega`` as a 1-D float array of finite
+    frequencies ``>= 0`` (rad/s; a scalar is a grid of one point), or a ``ValueError`` naming
+    ``omega`` (a ragged, non-numeric, boolean, complex, 2-D, non-finite or negative one, or
+    an empty one unless ``allow_empty``).
+
+    Returns
+    -------
+    ndarray, shape (N,)
+    """
+    w = real_array("omega", omega, ndim=1, allow_empty=allow_empty)
+    if np.any(w < 0):
+        raise ValueError(f"omega must hold frequencies >= 0 (rad/s), got min {w.min()!r}")
+    return w
+
+
 def _response(A, B, C, w):
     """``C (jwI - A)^-1 B`` for scalar or array ``w`` (SISO: returns complex array); ``inf``
     where ``jwI - A`` is singular (a pole on the axis, e.g. a root refinement converging to an
@@ -225,7 +241,7 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     ------
     ValueError
         Naming the argument: ``A`` not square, ``B``/``C`` of the wrong shape, non-finite
-        entries.
+        entries, ``omega`` not a grid of finite frequencies ``>= 0`` (:func:`user_grid`).
 
     See Also
     --------
@@ -271,7 +287,7 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
         return LoopMargins(nan, nan, nan, [], [], False)
     ev = np.linalg.eigvals(A)
     scale = max(1.0, np.abs(ev).max(), np.abs(cl).max())
-    grid = frequency_grid(ev, cl) if omega is None else np.asarray(omega, dtype=float)
+    grid = frequency_grid(ev, cl) if omega is None else user_grid(omega, allow_empty=True)
     if np.any(np.abs(ev) <= 1e-12 * scale):
         grid = grid[grid > 0]
     # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so

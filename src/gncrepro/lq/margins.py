@@ -15,7 +15,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gncrepro.lq.loop_margins import LoopMargins, frequency_grid, loop_margins, siso_margins
+from gncrepro.lq.loop_margins import (
+    LoopMargins,
+    frequency_grid,
+    loop_margins,
+    siso_margins,
+    user_grid,
+)
 from gncrepro.validation import real_matrix, square_matrix
 
 __all__ = [
@@ -92,9 +98,10 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
     A, B, K : array_like, shapes (n, n), (n, m), (m, n)
         The plant and the gain of ``u = -K x``.
     omega : array_like, shape (N,), optional
-        Grid (default :func:`frequency_grid` of the open- and closed-loop eigenvalues; ``0``
-        left out when ``A`` is singular); the frequencies of undamped modes of ``A`` (where
-        ``jwI - A`` is singular) leave it.
+        Grid (default :func:`frequency_grid` of the open- and closed-loop eigenvalues; a user's
+        is checked by :func:`gncrepro.lq.loop_margins.user_grid`); ``0`` leaves it when ``A``
+        is singular, and so do the frequencies of undamped modes of ``A`` (where ``jwI - A``
+        is singular).
     n_refine : int
         How many of the lowest local minima on the grid are refined by a bounded scalar
         search in ``log w`` between their neighbours.
@@ -113,7 +120,7 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
     ------
     ValueError
         Naming the argument: ``A`` not square, ``B`` or ``K`` of the wrong shape, non-finite
-        entries.
+        entries; ``omega`` not a grid of finite frequencies ``>= 0``, or none left to evaluate.
 
     See Also
     --------
@@ -147,11 +154,10 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
     ev = np.linalg.eigvals(A)
     if omega is None:
         omega = frequency_grid(ev, np.linalg.eigvals(A - B @ K))
-        if np.abs(ev).min() <= 1e-12 * max(1.0, np.abs(A).max()):
-            omega = omega[omega > 0]
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    if omega.ndim != 1:
-        raise ValueError(f"omega must be a 1-D grid of frequencies, got shape {omega.shape}")
+    else:
+        omega = user_grid(omega)
+    if np.abs(ev).min() <= 1e-12 * max(1.0, np.abs(A).max()):
+        omega = omega[omega > 0]  # jwI - A is singular at w = 0
     # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so
     # those points leave the grid, as in loop_margins.siso_margins
     scale = max(1.0, np.abs(ev).max())
