@@ -10,6 +10,8 @@ test ``min eig(Q~) / ||Q~|| >= -1e-12`` is relative: a test made absolute (a flo
 small (a strong input, ``s = 2^60``) and breaks the equivariance.
 """
 
+import warnings
+
 import numpy as np
 import pytest
 from scipy.linalg import solve_continuous_are
@@ -68,3 +70,18 @@ def test_strong_input_move_is_the_riccati_solution_of_a_nonnegative_weight(base_
     np.testing.assert_allclose(s * Pt, Pref, rtol=0, atol=1e-7 * np.abs(Pref).max())
     ach = np.sort_complex(np.linalg.eigvals(L - B @ B.T @ (s * Pt)))
     np.testing.assert_allclose(ach, np.sort_complex(mu), rtol=0, atol=1e-7 * np.abs(mu).max())
+
+
+@pytest.mark.parametrize("e", [540, -540])
+def test_extreme_input_scale_places_the_pair_without_overflow(base_moves, e):
+    # a defect found here: for ||G~|| ~ 2^+-520 the quadratic's coefficients (~ ||G~||^2)
+    # overflowed or underflowed, lines counted as degenerate and the move missed the targets
+    # by O(1) (with numpy's overflow warnings); the search now runs on G~ scaled by a power
+    # of two, so the move is the unit-scale one divided by s (exact, 1e-12 as above)
+    L, B, mu, (P1, Q1) = base_moves[0]
+    s = 2.0**e
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a RuntimeWarning of numpy fails the test
+        Pt, Qt = ps.shift_pair(L, s * (B @ B.T), mu, B.T, n_angles=64)
+    np.testing.assert_allclose(s * Pt, P1, rtol=0, atol=1e-12 * np.abs(P1).max())
+    np.testing.assert_allclose(s * Qt, Q1, rtol=0, atol=1e-12 * np.abs(Q1).max())

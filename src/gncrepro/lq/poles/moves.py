@@ -169,6 +169,13 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
             f"c1^2 - 2 c0 - a1^2 + 2 a0 = {n1sq:.4g} >= 0; this step's failure is not a proof "
             "that no Q >= 0 exists"
         )
+    # The conic problem is homogeneous in G~ (G~ -> s G~: P~ -> P~ / s, Q~ -> Q~ / s): solve it
+    # for G~ scaled by the power of two that brings its largest eigenvalue to [0.5, 1), which
+    # every operation below scales exactly (the same result in the normal range), so that the
+    # quadratic's coefficients (~ ||G~||^2) neither overflow nor underflow (a move missed the
+    # targets by O(1) for ||G~|| ~ 2^+-520)
+    sc = math.ldexp(1.0, -math.frexp(wg[1])[1])
+    Gt, a = sc * Gt, sc * a
     p0 = tau * a / (a @ a)
     _, _, vt = np.linalg.svd(a[None, :])
     E1, E2 = _sym(vt[1]), _sym(vt[2])
@@ -301,4 +308,4 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     Qt, _, _ = evaluate(Pt)
     # Clip rounding-level negative eigenvalues of Q~ (|lambda| <= 1e-12 ||Q~||) to zero.
     wq, vq = np.linalg.eigh(Qt)
-    return Pt, (vq * np.maximum(wq, 0.0)) @ vq.T
+    return sc * Pt, sc * ((vq * np.maximum(wq, 0.0)) @ vq.T)
