@@ -151,11 +151,14 @@ def shift_pair(Lam, Gt, mu, BtW, n_angles: int = 256):
     (1964) (the 2 x 2 return-difference condition).
     """
     # The move is covariant (G~ / c: P~ and Q~ times c) and the conic's coefficients scale as
-    # |G~|^2 (overflowing beyond |G~| ~ 1e154): a far-from-unit G~ is solved scaled by the
-    # power of two that makes it near unit (exactly), BtW with it (the same gain increments)
+    # |G~|^2 (overflowing beyond |G~| ~ 1e154, underflowing below 1e-154); BtW enters only the
+    # gains ||BtW P~||, whose least is the same point for BtW times any c. A far-from-unit G~
+    # or BtW is solved scaled by the powers of two that make each near unit (exactly), and the
+    # move scaled back
     e = int(np.frexp(np.abs(Gt).max())[1])
-    if abs(e) > 100:
-        Pt, Qt = shift_pair(Lam, np.ldexp(Gt, -e), mu, np.ldexp(BtW, -e), n_angles)
+    f = int(np.frexp(np.abs(BtW).max())[1])
+    if abs(e) > 100 or abs(f) > 100:
+        Pt, Qt = shift_pair(Lam, np.ldexp(Gt, -e), mu, np.ldexp(BtW, -f), n_angles)
         return np.ldexp(Pt, -e), np.ldexp(Qt, -e)
     wg, vg = np.linalg.eigh(0.5 * (Gt + Gt.T))
     if wg[1] > 0 and wg[0] <= 1e-10 * wg[1]:
