@@ -9,7 +9,8 @@ sets ``MUTANT_UNDER_TEST`` to the mutant's name, ``...__mutmut_N``) this module
   test catches costs that test's time, not a compile of a C kernel;
 - for a mutant of a module listed in :data:`TARGETS`, keeps only the tests of that module's
   own test files (the Riccati layer's mutants run the Riccati tests, not the C/GMRES tests
-  that happen to solve a Riccati equation on the way);
+  that happen to solve a Riccati equation on the way) and the kill tests
+  (:data:`KILL_TESTS`, whatever their file's name);
 - leaves out the tests whose recorded duration exceeds ``GNCREPRO_MUTATION_MAX_TEST_S``
   seconds (default :data:`DEFAULT_CAP_S`; ``0`` or a negative value: no cap);
 
@@ -48,6 +49,11 @@ TARGETS = (
         ),
     ),
 )
+
+
+#: the kill tests (written against survivors, each fast and aimed at a function): kept for a
+#: mutant of any module, whatever their file is named (``test_compiled_...`` for ``rhc/``)
+KILL_TESTS = "tests/mutation_kills/"
 
 
 def _targets(mutant: str) -> tuple[str, ...] | None:
@@ -263,7 +269,8 @@ def note_kill(nodeid: str) -> None:
 
 def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
     """The node ids a mutant's run keeps (``node_ids`` unchanged when nothing was recorded):
-    those of the mutated module's own test files (:data:`TARGETS`) whose recorded duration is
+    those of the mutated module's own test files (:data:`TARGETS`) and the kill tests
+    (:data:`KILL_TESTS`) whose recorded duration is
     within the cap, or else the fastest of ``node_ids``; in the order the tests that killed
     earlier mutants of the same function (:func:`killers`) first, then fastest first.  The
     order changes no verdict (with ``-x`` any failing test kills, a survivor runs them all),
@@ -278,7 +285,7 @@ def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
         nodeid
         for nodeid in ordered
         if (cap is None or durations.get(nodeid, 0.0) <= cap)
-        and (files is None or nodeid.startswith(files))
+        and (files is None or nodeid.startswith(files) or nodeid.startswith(KILL_TESTS))
     ] or ordered[:1]
     first = {nodeid: rank for rank, nodeid in enumerate(killers(mutant))}
     if first:

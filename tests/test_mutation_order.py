@@ -256,3 +256,23 @@ def test_under_a_mutant_a_module_makes_items_only_of_the_tests_its_ids_name(tmp_
     monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
     mutation_order.narrow_args(SimpleNamespace(args=list(durations)))
     assert mutation_order.collects(Module(), "test_other")
+
+
+def test_the_kill_tests_run_for_a_mutant_of_any_targeted_module_whatever_their_name(
+    tmp_path, monkeypatch
+):
+    """A kill test is aimed at a function and named by its helper (``test_compiled_...`` for a
+    mutant of ``rhc/compiled.py``, ``test_moves_...`` for ``lq/poles/moves.py``): the module
+    filter must not drop it (the run of 18cc9b3 dropped such files, which a check in a fresh
+    process reported as killing)."""
+    durations = {
+        "tests/test_riccati.py::t": 0.1,
+        "tests/mutation_kills/test_compiled_s9_init.py::t": 0.05,
+        "tests/mutation_kills/test_moves_x.py::t": 0.2,
+    }
+    mutant = "gncrepro.rhc.compiled.xǁCompiledCGMRESǁresidual_T__mutmut_6"
+    _setup(tmp_path, monkeypatch, durations, mutant=mutant)
+    assert mutation_order.kept_node_ids(mutant, list(durations)) == [
+        "tests/mutation_kills/test_compiled_s9_init.py::t",
+        "tests/mutation_kills/test_moves_x.py::t",
+    ]
