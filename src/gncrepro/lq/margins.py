@@ -100,8 +100,10 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
     omega : array_like, shape (N,), optional
         Grid (default :func:`frequency_grid` of the open- and closed-loop eigenvalues; a user's
         is checked by :func:`gncrepro.lq.loop_margins.user_grid`); ``0`` leaves it when ``A``
-        is singular, and so do the frequencies of undamped modes of ``A`` (where ``jwI - A``
-        is singular).
+        is singular (an eigenvalue within ``1e-12 max(1, max |A_ij|)`` of 0), and so do the
+        frequencies of undamped modes of ``A``, where ``jwI - A`` is singular (with
+        ``s = max(1, max |eig A|)``: an eigenvalue of magnitude above ``1e-12 s`` and real part
+        within ``1e-12 s`` of 0; every point within ``1e-12 s`` of its ``|Im|`` leaves).
     n_refine : int
         How many of the lowest local minima on the grid are refined by a bounded scalar
         search in ``log w`` between their neighbours.
