@@ -2,7 +2,7 @@
 
 Runs ``mutmut run`` over the configuration in ``pyproject.toml`` (``[tool.mutmut]``: the
 modules, the test selection), timed, then writes ``benchmarks/results/mutation.json`` from
-mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about an hour
+mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 50 minutes
 on two cores.
 
 From the project root, with ``pip install -e .[mutation]`` done (every mutant from scratch; then
