@@ -152,6 +152,16 @@ def user_grid(omega, allow_empty: bool = False) -> np.ndarray:
     return w
 
 
+def off_undamped_modes(grid, ev, scale: float) -> np.ndarray:
+    """``grid`` (N,) without the frequencies of the undamped modes among the eigenvalues ``ev``,
+    where ``jwI - A`` is singular (:func:`frequency_grid` adds them): an eigenvalue of magnitude
+    above ``1e-12 scale`` with real part within ``1e-12 scale`` of 0 is undamped, and every
+    point within ``1e-12 scale`` of its ``|Im|`` leaves."""
+    ev = np.asarray(ev)
+    undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
+    return grid[np.all(np.abs(grid[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
+
+
 def _response(A, B, C, w):
     """``C (jwI - A)^-1 B`` for scalar or array ``w`` (SISO: returns complex array); ``inf``
     where ``jwI - A`` is singular (a pole on the axis, e.g. a root refinement converging to an
@@ -290,10 +300,7 @@ def siso_margins(A, B, C, omega=None) -> LoopMargins:
     grid = frequency_grid(ev, cl) if omega is None else user_grid(omega, allow_empty=True)
     if np.any(np.abs(ev) <= 1e-12 * scale):
         grid = grid[grid > 0]
-    # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so
-    # those points leave the grid as w = 0 does for an integrator
-    undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
-    grid = grid[np.all(np.abs(grid[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
+    grid = off_undamped_modes(grid, ev, scale)  # as w = 0 leaves for an integrator
     # gain crossovers: imaginary eigenvalues of the Hamiltonian of 1 - L(s) L(-s)
     BC = B @ C
     ham = np.block([[-A, BC], [-BC, A]])

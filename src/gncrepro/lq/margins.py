@@ -19,6 +19,7 @@ from gncrepro.lq.loop_margins import (
     LoopMargins,
     frequency_grid,
     loop_margins,
+    off_undamped_modes,
     siso_margins,
     user_grid,
 )
@@ -160,11 +161,7 @@ def return_difference_minimum(A, B, K, omega=None, n_refine: int = 3):
         omega = user_grid(omega)
     if np.abs(ev).min() <= 1e-12 * max(1.0, np.abs(A).max()):
         omega = omega[omega > 0]  # jwI - A is singular at w = 0
-    # undamped modes: jwI - A is singular at their frequencies (frequency_grid adds them), so
-    # those points leave the grid, as in loop_margins.siso_margins
-    scale = max(1.0, np.abs(ev).max())
-    undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
-    omega = omega[np.all(np.abs(omega[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
+    omega = off_undamped_modes(omega, ev, max(1.0, np.abs(ev).max()))
     if omega.size == 0:
         raise ValueError(
             "omega holds no frequency away from A's undamped modes (where jwI - A is singular)"
