@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.optimize  # noqa: F401  (imported by the refinement: here at collection, not in a test)
+from _siso_loops import companion, stable_numerator
 from numpy.polynomial import Polynomial
 
 from gncrepro.lq.loop_margins import _refine_roots, siso_margins
@@ -29,19 +30,8 @@ def _loop(den_roots):
     for r in den_roots:  # |j w - r|^2 = w^2 + r^2 for a real root r
         D = D * Polynomial([r * r, 1.0])
     N = D - Polynomial([-1.0, 1.0]) ** 5  # |n(jw)|^2 in nu = w^2, > 0 on nu >= 0
-    c = N.coef
-    ns = np.zeros(2 * len(c) - 1)  # N(-s^2) in s
-    ns[0::2] = c * (-1.0) ** np.arange(len(c))
-    roots = np.roots(ns[::-1])
-    num = np.real(np.sqrt(c[-1]) * np.poly(roots[roots.real < 0]))
-    n = len(den) - 1  # controllable canonical form of num / den
-    A = np.zeros((n, n))
-    A[0, :] = -den[1:]
-    A[1:, :-1] = np.eye(n - 1)
-    B = np.zeros((n, 1))
-    B[0, 0] = 1.0
-    C = np.zeros((1, n))
-    C[0, n - len(num) :] = num
+    num = stable_numerator(N)
+    A, B, C = companion(num, den)
     L1 = np.polyval(num, 1j) / np.polyval(den, 1j)
     return A, B, C, 180.0 - abs(np.degrees(np.angle(L1)))
 

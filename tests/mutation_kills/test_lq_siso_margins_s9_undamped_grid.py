@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.optimize  # noqa: F401  (imported by the refinement: here at collection, not in a test)
+from _siso_loops import companion, stable_numerator
 from numpy.polynomial import Polynomial
 
 from gncrepro.lq.loop_margins import siso_margins
@@ -26,19 +27,8 @@ def _loop():
     den = np.polymul([1.0, 0.0, W0 * W0], np.poly([-1.0] * 4))
     D = Polynomial([-W0 * W0, 1.0]) ** 2 * Polynomial([1.0, 1.0]) ** 4
     N = D - Polynomial([-1.0, 1.0]) ** 5 * Polynomial([-3.0, 1.0])  # degree 5 in nu
-    c = N.coef
-    ns = np.zeros(2 * len(c) - 1)  # N(-s^2) in s
-    ns[0::2] = c * (-1.0) ** np.arange(len(c))
-    roots = np.roots(ns[::-1])
-    num = np.real(np.sqrt(c[-1]) * np.poly(roots[roots.real < 0]))
-    n = len(den) - 1  # controllable canonical form of num / den
-    A = np.zeros((n, n))
-    A[0, :] = -den[1:]
-    A[1:, :-1] = np.eye(n - 1)
-    B = np.zeros((n, 1))
-    B[0, 0] = 1.0
-    C = np.zeros((1, n))
-    C[0, n - len(num) :] = num
+    num = stable_numerator(N)
+    A, B, C = companion(num, den)
     return A, B, C, num, den
 
 

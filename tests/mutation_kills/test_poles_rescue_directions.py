@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.signal  # noqa: F401 (the placement rescue imports it lazily)
-from scipy.linalg import solve_continuous_are
+from _rescue_systems import pole_error, touching_system
 
 from gncrepro.lq.poles import PoleAssignmentNotFound
 from gncrepro.lq.poles import rescue as rs
@@ -25,32 +25,18 @@ from gncrepro.lq.poles.newton import NewtonResult
 def touching():
     # a weight with Q0 X = 0 and its LQR poles; Q1 off them by ~1e-3, still with Q1 X = 0
     rng = np.random.default_rng(4)
-    A, B = rng.normal(size=(4, 4)), rng.normal(size=(4, 2))
-    X = rng.normal(size=(4, 1))
-    C = rng.normal(size=(4, 3))
-    C -= X @ np.linalg.lstsq(X, C, rcond=None)[0]
-    Q0 = C @ C.T
-    P0 = solve_continuous_are(A, B, Q0, np.eye(2))
-    tg = np.linalg.eigvals(A - B @ B.T @ P0)
-    tg = np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
+    A, B, Q0, X, tg = touching_system(rng)
     E = rng.normal(size=(4, 3))
     E -= X @ np.linalg.lstsq(X, E, rcond=None)[0]
     Q1 = Q0 + 1e-3 * E @ E.T
     return A, B, X, tg, Q1
 
 
-def _pole_error(A, B, Q, tg):
-    P = solve_continuous_are(A, B, Q, np.eye(B.shape[1]))
-    lam = np.linalg.eigvals(A - B @ B.T @ P)
-    err = np.abs(lam[:, None] - tg[None, :]) / np.maximum(1, abs(tg))[None, :]
-    return max(err.min(axis=0).max(), err.min(axis=1).max())
-
-
 def _accept(A, B, X, tg):
     # the caller's independent check: poles to 1e-8 and the touching directions annihilated
     def accept(Q):
         scale = max(1.0, np.abs(Q).max())
-        return _pole_error(A, B, Q, tg) <= 1e-8 and np.abs(Q @ X).max() <= 1e-10 * scale
+        return pole_error(A, B, Q, tg) <= 1e-8 and np.abs(Q @ X).max() <= 1e-10 * scale
 
     return accept
 
@@ -58,7 +44,7 @@ def _accept(A, B, X, tg):
 @pytest.mark.parametrize("converged", [True, False])
 def test_newton_plan_polish_keeps_the_touching_directions(touching, monkeypatch, converged):
     A, B, X, tg, Q1 = touching
-    assert _pole_error(A, B, Q1, tg) > 1e-5  # the stand-in's weight misses: it needs the polish
+    assert pole_error(A, B, Q1, tg) > 1e-5  # the stand-in's weight misses: it needs the polish
 
     def stand_in(*args, **kw):
         if converged:
@@ -72,7 +58,7 @@ def test_newton_plan_polish_keeps_the_touching_directions(touching, monkeypatch,
         A, B, np.eye(2), tg, X, None, _accept(A, B, X, tg), pole_tol=1e-8
     )
     assert label == "newton"
-    assert _pole_error(A, B, Q, tg) <= 1e-8
+    assert pole_error(A, B, Q, tg) <= 1e-8
     assert np.abs(Q @ X).max() <= 1e-10 * np.abs(Q).max()  # Q X = 0 kept by the polish
     assert tried[-1] == {"start": "newton", "converged": True}
 

@@ -16,43 +16,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.signal  # noqa: F401 (loaded at collection: the placement rescue imports it lazily)
+from _rescue_systems import canonical, lqr_system, pole_error, touching_system
 from scipy.linalg import solve_continuous_are
 
 from gncrepro.lq.poles import PoleAssignmentNotFound, special
 from gncrepro.lq.poles.rescue import _polish, rescued_weight
-
-
-def _canonical(tg):
-    return np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
-
-
-def _system(seed=1, n=4, m=2):
-    rng = np.random.default_rng(seed)
-    A, B = rng.normal(size=(n, n)), rng.normal(size=(n, m))
-    C = rng.normal(size=(n, n))
-    Q0 = C @ C.T
-    P0 = solve_continuous_are(A, B, Q0, np.eye(m))
-    return A, B, Q0, _canonical(np.linalg.eigvals(A - B @ B.T @ P0))
-
-
-def _touching_system():
-    # a weight with Q0 X = 0 (C's columns made orthogonal to X) and its LQR poles
-    rng = np.random.default_rng(4)
-    A, B = rng.normal(size=(4, 4)), rng.normal(size=(4, 2))
-    X = rng.normal(size=(4, 1))
-    C = rng.normal(size=(4, 3))
-    C -= X @ np.linalg.lstsq(X, C, rcond=None)[0]
-    Q0 = C @ C.T
-    P0 = solve_continuous_are(A, B, Q0, np.eye(2))
-    return A, B, Q0, X, _canonical(np.linalg.eigvals(A - B @ B.T @ P0))
-
-
-def _pole_error(A, B, Q, tg):
-    """Largest relative distance between scipy's LQR poles of Q and the targets (both ways)."""
-    P = solve_continuous_are(A, B, Q, np.eye(B.shape[1]))
-    lam = np.linalg.eigvals(A - B @ B.T @ P)
-    err = np.abs(lam[:, None] - tg[None, :]) / np.maximum(1, abs(tg))[None, :]
-    return max(err.min(axis=0).max(), err.min(axis=1).max())
 
 
 def _annihilates(Q, X):
@@ -67,13 +35,13 @@ def _psd(Q):
 
 
 def test_polish_returns_the_least_residual_weight_only_within_the_cap():
-    A, B, Q0, tg = _system()
+    A, B, Q0, tg = lqr_system()
     Qoff = Q0 * 1.01  # poles 3e-3 off
     # one iteration per solver does not converge (quadratic: about 1e-5 left)
     Q1 = _polish(A, B, np.eye(2), tg, np.zeros((4, 0)), Qoff, 10.0, max_iter=1)
     assert Q1 is not None and _psd(Q1)
-    e1 = _pole_error(A, B, Q1, tg)
-    e0 = _pole_error(A, B, Qoff, tg)
+    e1 = pole_error(A, B, Q1, tg)
+    e0 = pole_error(A, B, Qoff, tg)
     # the least-residual weight is better than the start by far (a Newton step from 3e-3)
     assert e1 < 1e-2 * e0 and e1 > 1e-9
     # a cap of pole_tol / 10 below its residual: nothing is returned (the residual max|r_k|
@@ -83,10 +51,10 @@ def test_polish_returns_the_least_residual_weight_only_within_the_cap():
 
 
 def test_polish_keeps_the_touching_directions():
-    A, B, Q0, X, tg = _touching_system()
+    A, B, Q0, X, tg = touching_system(np.random.default_rng(4))
     Q = _polish(A, B, np.eye(2), tg, X, Q0 * 1.001, 1e-8, max_iter=3)
     assert Q is not None and _psd(Q) and _annihilates(Q, X)
-    assert _pole_error(A, B, Q, tg) <= 1e-9  # converged (to the per-pole floor, 1e-13 here)
+    assert pole_error(A, B, Q, tg) <= 1e-9  # converged (to the per-pole floor, 1e-13 here)
 
 
 class _Accept:
@@ -102,7 +70,7 @@ class _Accept:
             return False
         if not (_psd(Q) and _annihilates(Q, self.X)):
             return False
-        return _pole_error(self.A, self.B, Q, self.tg) <= 1e-8
+        return pole_error(self.A, self.B, Q, self.tg) <= 1e-8
 
 
 def _labels(tried):
@@ -110,7 +78,7 @@ def _labels(tried):
 
 
 def test_rescues_keep_the_touching_directions_of_the_first_weight():
-    A, B, Q0, X, tg = _touching_system()
+    A, B, Q0, X, tg = touching_system(np.random.default_rng(4))
     Qoff = Q0 * 1.001
     # the polish of the first weight, with X
     acc = _Accept(A, B, tg, X)
@@ -125,7 +93,7 @@ def test_rescues_keep_the_touching_directions_of_the_first_weight():
 
 
 def test_least_residual_weight_is_polished_with_the_touching_directions():
-    A, B, Q0, X, tg = _touching_system()
+    A, B, Q0, X, tg = touching_system(np.random.default_rng(4))
     Qoff = Q0 * 1.001
     # no first weight: the Newton method with X (its polish and its weight), without X (the
     # same two), then the least-residual weight as is and polished: refuse the first five
@@ -135,16 +103,16 @@ def test_least_residual_weight_is_polished_with_the_touching_directions():
     )
     assert len(acc.seen) == 6 and acc.seen[4] is Qoff
     assert label == "least-residual Newton weight" and _annihilates(Q, X)
-    assert _pole_error(A, B, Q, tg) <= 1e-8
+    assert pole_error(A, B, Q, tg) <= 1e-8
 
 
 def test_placement_start_success_is_recorded_and_names_its_given_weight():
-    A, B, Q0, tg = _system(5)
+    A, B, Q0, tg = lqr_system(5)
     acc = _Accept(A, B, tg, np.zeros((4, 0)))
     Q, label, tried = rescued_weight(
         A, B, np.eye(2), tg, np.zeros((4, 0)), None, acc, pole_tol=1e-8
     )
-    assert label == "newton from the placement gain" and _pole_error(A, B, Q, tg) <= 1e-8
+    assert label == "newton from the placement gain" and pole_error(A, B, Q, tg) <= 1e-8
     assert tried[-1] == {"start": "newton from the placement gain", "converged": True}
     # the Newton method started from the placement weight: its first start is that weight
     newton = [t for t in tried if "iterations" in t]
@@ -160,7 +128,7 @@ def test_refusal_without_any_newton_start():
     C = rng.normal(size=(3, 3))
     Q0 = C @ C.T
     P0 = solve_continuous_are(A, B, Q0, np.eye(2))
-    tg = _canonical(np.linalg.eigvals(A - B @ B.T @ P0))
+    tg = canonical(np.linalg.eigvals(A - B @ B.T @ P0))
     never = lambda Q: False  # noqa: E731
     with pytest.raises(PoleAssignmentNotFound) as e:
         rescued_weight(A, B, np.eye(2), tg, np.zeros((3, 0)), Q0 * 1.001, never, pole_tol=1e-8)
@@ -170,7 +138,7 @@ def test_refusal_without_any_newton_start():
 
 
 def test_newton_or_rescue_hands_the_rescue_the_callers_request(monkeypatch):
-    A, B, Q0, tg = _system(2)
+    A, B, Q0, tg = lqr_system(2)
     Qoff = Q0 * 1.001
 
     def failing_newton(*args, **kwargs):  # the Newton method failing with a near weight
@@ -184,4 +152,4 @@ def test_newton_or_rescue_hands_the_rescue_the_callers_request(monkeypatch):
     # the least-residual weight refused as is (3e-4 off), accepted polished
     assert info["method"] == "newton (least-residual Newton weight)"
     assert len(acc.seen) == 2 and acc.seen[0] is Qoff
-    assert _pole_error(A, B, Q, tg) <= 1e-8
+    assert pole_error(A, B, Q, tg) <= 1e-8

@@ -9,33 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.linalg import solve_continuous_are
+from _rescue_systems import lqr_system, pole_error
 
 from gncrepro.lq.poles import rescue as rs
 
 
-def _system(seed=1, n=4, m=2):
-    rng = np.random.default_rng(seed)
-    A, B = rng.normal(size=(n, n)), rng.normal(size=(n, m))
-    C = rng.normal(size=(n, n))
-    Q0 = C @ C.T
-    P0 = solve_continuous_are(A, B, Q0, np.eye(m))
-    tg = np.linalg.eigvals(A - B @ B.T @ P0)
-    tg = np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
-    return A, B, Q0, tg
-
-
-def _pole_error(A, B, Q, tg):
-    """Largest relative distance from scipy's LQR poles of ``Q`` to the targets (both ways)."""
-    P = solve_continuous_are(A, B, Q, np.eye(B.shape[1]))
-    lam = np.linalg.eigvals(A - B @ B.T @ P)
-    err = np.abs(lam[:, None] - tg[None, :]) / np.maximum(1, abs(tg))[None, :]
-    return max(err.min(axis=0).max(), err.min(axis=1).max())
-
-
 @pytest.fixture(scope="module")
 def system():
-    return _system()
+    return lqr_system()
 
 
 @pytest.mark.parametrize("error", [FloatingPointError, ValueError, np.linalg.LinAlgError])
@@ -50,7 +31,7 @@ def test_a_failing_gauss_newton_is_skipped_for_levenberg_marquardt(system, monke
     # the next solver (LM) converges from poles 3e-3 off: to the per-pole floor, far below
     # pole_tol = 1e-8 (scipy's poles of Q, independent of the iteration's own solver)
     assert Q is not None
-    assert _pole_error(A, B, Q, tg) <= 1e-9
+    assert pole_error(A, B, Q, tg) <= 1e-9
 
 
 def test_every_solver_gets_the_polish_stall_window(system, monkeypatch):
@@ -69,7 +50,7 @@ def test_every_solver_gets_the_polish_stall_window(system, monkeypatch):
     # one iteration each: none converges, so all three run (docstring: each with POLISH_WINDOW)
     Q = rs._polish(A, B, np.eye(2), tg, np.zeros((4, 0)), Q0 * 1.01, 10.0, max_iter=1)
     assert seen == [rs.POLISH_WINDOW] * 3
-    assert Q is not None and _pole_error(A, B, Q, tg) < 1e-2 * _pole_error(A, B, Q0 * 1.01, tg)
+    assert Q is not None and pole_error(A, B, Q, tg) < 1e-2 * pole_error(A, B, Q0 * 1.01, tg)
 
 
 def test_a_residual_equal_to_the_cap_is_within_it(system, monkeypatch):

@@ -6,6 +6,7 @@ the poles of scipy's solve_continuous_are of the candidate within pole_tol of th
 import numpy as np
 import pytest
 import scipy.signal  # noqa: F401 (loaded at collection: the placement rescue imports it lazily)
+from _rescue_systems import lqr_system, touching_system
 from scipy.linalg import solve_continuous_are
 
 from gncrepro.lq.poles import PoleAssignmentNotFound
@@ -13,17 +14,6 @@ from gncrepro.lq.poles.rescue import PerPoleProblem, _polish, needs_zero_weight,
 from gncrepro.lq.poles.special import acceptor, newton_or_rescue, refined_or_first, zero_weight
 
 TOL = 1e-8
-
-
-def _system(seed=1, n=4, m=2):
-    rng = np.random.default_rng(seed)
-    A, B = rng.normal(size=(n, n)), rng.normal(size=(n, m))
-    C = rng.normal(size=(n, n))
-    Q0 = C @ C.T
-    P0 = solve_continuous_are(A, B, Q0, np.eye(m))
-    tg = np.linalg.eigvals(A - B @ B.T @ P0)
-    tg = np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
-    return A, B, Q0, tg
 
 
 def _places(A, B, Q, tg, tol=TOL):
@@ -54,7 +44,7 @@ def _labels(tried):
 
 
 def test_polish_takes_a_nearby_weight_to_the_targets():
-    A, B, Q0, tg = _system()
+    A, B, Q0, tg = lqr_system()
     Qoff = Q0 * (1 + 1e-5)  # misses the targets by ~1e-6
     assert not _places(A, B, Qoff, tg)
     Qp = _polish(A, B, np.eye(2), tg, np.zeros((4, 0)), Qoff, TOL)
@@ -68,7 +58,7 @@ def test_polish_takes_a_nearby_weight_to_the_targets():
 
 
 def test_rescues_run_in_the_documented_order_until_one_passes():
-    A, B, Q0, tg = _system(2)
+    A, B, Q0, tg = lqr_system(2)
     X = np.zeros((4, 0))
     Qoff = Q0 * (1 + 1e-5)
     # refuse the polish; one input is not the case, X is empty: next is the least-residual
@@ -81,7 +71,7 @@ def test_rescues_run_in_the_documented_order_until_one_passes():
     assert _labels(tried) == ["polish", "least-residual Newton weight"]
     assert [t["converged"] for t in tried if "iterations" not in t] == [False, True]
     # single input: the Newton method from the first weight comes after the polish
-    A1, B1, Q1, tg1 = _system(3, m=1)
+    A1, B1, Q1, tg1 = lqr_system(3, m=1)
     acc = Accept(A1, B1, tg1, refuse=1)
     Q, label, tried = rescued_weight(
         A1, B1, np.eye(1), tg1, np.zeros((4, 0)), Q1 * (1 + 1e-5), acc, pole_tol=TOL,
@@ -96,15 +86,7 @@ def test_touching_directions_first_then_without_them():
     # targets of a weight that annihilates X (Q0 X = 0): the Newton method with X built in
     # places them; refusing its two candidates (polished and as is) moves on to the Newton
     # method without X
-    rng = np.random.default_rng(4)
-    A, B = rng.normal(size=(4, 4)), rng.normal(size=(4, 2))
-    X = rng.normal(size=(4, 1))
-    C = rng.normal(size=(4, 3))
-    C -= X @ np.linalg.lstsq(X, C, rcond=None)[0]
-    Q0 = C @ C.T
-    P0 = solve_continuous_are(A, B, Q0, np.eye(2))
-    tg = np.linalg.eigvals(A - B @ B.T @ P0)
-    tg = np.concatenate([tg[tg.imag == 0], tg[tg.imag > 0], np.conj(tg[tg.imag > 0])])
+    A, B, _, X, tg = touching_system(np.random.default_rng(4))
     acc = Accept(A, B, tg)
     Q, label, tried = rescued_weight(A, B, np.eye(2), tg, X, None, acc, pole_tol=TOL)
     assert label == "newton" and _places(A, B, Q, tg)
@@ -116,7 +98,7 @@ def test_touching_directions_first_then_without_them():
 
 
 def test_placement_gain_start_is_the_last_rescue_and_then_the_refusal():
-    A, B, Q0, tg = _system(5)
+    A, B, Q0, tg = lqr_system(5)
     X = np.zeros((4, 0))
     acc = Accept(A, B, tg)
     # no first weight, no touching directions (the caller's Newton run failed): straight to
@@ -145,7 +127,7 @@ def test_placement_gain_start_is_the_last_rescue_and_then_the_refusal():
 def test_per_pole_floor_uses_the_nearest_eigenvalue_and_the_cap():
     from gncrepro.lq.poles.newton import scaled_problem, unknowns_from
 
-    A, B, Q0, tg = _system(6)
+    A, B, Q0, tg = lqr_system(6)
     prob, D, _ = scaled_problem(A, B, np.eye(2), tg)
     tight = PerPoleProblem(prob.A, prob.B, prob.t)
     M = unknowns_from(tight, D, Q0)
@@ -206,7 +188,7 @@ def test_acceptor_is_false_only_for_the_named_error():
 
 
 def test_refined_or_first_skips_and_keeps_the_first_when_the_refinement_misses():
-    A, B, Q0, tg = _system(7)
+    A, B, Q0, tg = lqr_system(7)
     X = np.zeros((4, 0))
     first = {"ok": True}
     Q, chk, info = refined_or_first(
@@ -234,7 +216,7 @@ def test_refined_or_first_skips_and_keeps_the_first_when_the_refinement_misses()
 
 
 def test_newton_or_rescue_reports_the_method():
-    A, B, Q0, tg = _system(8)
+    A, B, Q0, tg = lqr_system(8)
     acc = Accept(A, B, tg)
     Q, info = newton_or_rescue(A, B, np.eye(2), tg, np.zeros((4, 0)), [], acc, TOL)
     assert info["method"] == "newton" and info["tried"] and _places(A, B, Q, tg)
@@ -246,7 +228,7 @@ def test_a_failed_newton_runs_least_residual_weight_is_tried_and_polished(monkey
     # polished (accepted); the failed run's starts are kept in ``tried``
     from gncrepro.lq.poles import rescue
 
-    A, B, Q0, tg = _system(9, m=1)
+    A, B, Q0, tg = lqr_system(9, m=1)
     near = Q0 * (1 + 1e-5)
     fake_tried = [{"start": "fake (LM)", "iterations": 7, "residual": 3e-6, "converged": False}]
     calls = []

@@ -36,6 +36,24 @@ def _counting(monkeypatch):
     return calls
 
 
+def _spoil_first_correction(monkeypatch, spoil):
+    """Make ``spoil(dP)`` change (in place, on a copy) the first stacked Newton correction
+    ``sweep._lyapunov_solve`` returns; the list of its calls (one entry each) is returned."""
+    real = sweep._lyapunov_solve
+    seen = []
+
+    def spoiled(T, Z, C, ok):
+        dP = real(T, Z, C, ok)
+        seen.append(1)
+        if len(seen) == 1:
+            dP = dP.copy()
+            spoil(dP)
+        return dP
+
+    monkeypatch.setattr(sweep, "_lyapunov_solve", spoiled)
+    return seen
+
+
 def _fail_on_call(monkeypatch, name, k, exc):
     """Replace ``sweep.<name>`` by the real function that raises ``exc`` on its ``k``-th call
     (the injected failure)."""
@@ -135,18 +153,11 @@ def test_a_refinement_step_not_kept_goes_to_the_reference(monkeypatch):
     initial one, yet within ``residual_tol``): the step is not kept, so that weight is solved by
     ``lqr`` (its results are the loop's), although the spoiled solution would pass the later
     checks; the others stay stacked."""
-    real = sweep._lyapunov_solve
-    seen = []
 
-    def spoiled(T, Z, C, ok):
-        dP = real(T, Z, C, ok)
-        seen.append(1)
-        if len(seen) == 1:
-            dP = dP.copy()
-            dP[1] += 1e-12
-        return dP
+    def spoil(dP):
+        dP[1] += 1e-12
 
-    monkeypatch.setattr(sweep, "_lyapunov_solve", spoiled)
+    seen = _spoil_first_correction(monkeypatch, spoil)
     weights = [1.0, 2.0, 3.0, 4.0]
     calls = _counting(monkeypatch)
     got = sweep.lqr_sweep(A, B, Q, weights)
@@ -158,18 +169,11 @@ def test_a_refinement_step_not_kept_goes_to_the_reference(monkeypatch):
 def test_a_non_finite_correction_sends_only_its_weight_to_the_reference(monkeypatch):
     """The first stacked Newton correction of the second weight is made NaN (injected): that
     weight alone leaves the path (it is solved by ``lqr``), the others stay stacked."""
-    real = sweep._lyapunov_solve
-    seen = []
 
-    def spoiled(T, Z, C, ok):
-        dP = real(T, Z, C, ok)
-        seen.append(1)
-        if len(seen) == 1:
-            dP = dP.copy()
-            dP[1, 0, 0] = np.nan
-        return dP
+    def spoil(dP):
+        dP[1, 0, 0] = np.nan
 
-    monkeypatch.setattr(sweep, "_lyapunov_solve", spoiled)
+    _spoil_first_correction(monkeypatch, spoil)
     weights = [1.0, 2.0, 3.0, 4.0]
     calls = _counting(monkeypatch)
     got = sweep.lqr_sweep(A, B, Q, weights)
