@@ -91,26 +91,26 @@ class CompiledProblem:
         """Floats of ``mem`` for ``N`` steps and Krylov dimensions up to ``kcap``."""
         return int(self.lib.gnc_memory_size(int(N), int(kcap)))
 
-    def _mem(self, mem, VA=None) -> tuple[int, int, int, int]:
+    def _mem(self, mem) -> tuple[int, int]:
+        """``mem``'s address (checked to hold the problem's floats) and the unknowns ``N NW``."""
         N, kcap = int(mem[7]), int(mem[8])
-        n = N * self.NW
-        pm = _ptr(mem, "mem", self.memory_size(N, kcap))
-        if VA is None:
-            return pm, 0, 0, n
+        return _ptr(mem, "mem", self.memory_size(N, kcap)), N * self.NW
+
+    def _mem_va(self, mem, VA) -> tuple[int, int, int, int]:
+        """:meth:`_mem` and the Krylov basis ``VA`` of an entry point that needs one: its
+        address and rows (required: ``None`` would reach the kernel as a NULL basis)."""
+        if not isinstance(VA, np.ndarray):
+            raise TypeError("VA must be a C-contiguous float64 array")
+        pm, n = self._mem(mem)
+        kcap = int(mem[8])
         if VA.ndim != 2 or VA.shape[1] != n or VA.shape[0] < min(kcap, n) + 3:
             raise ValueError(f"VA must have shape ({min(kcap, n) + 3}, {n}), got {VA.shape}")
         return pm, _ptr(VA, "VA"), VA.shape[0], n
 
-    def _mem_va(self, mem, VA) -> tuple[int, int, int, int]:
-        # an entry point's VA is required: None would reach the kernel as a NULL basis
-        if not isinstance(VA, np.ndarray):
-            raise TypeError("VA must be a C-contiguous float64 array")
-        return self._mem(mem, VA)
-
     def residual_into(self, mem, U, x, T, F, t=0.0) -> None:
         """``F`` (N NW,) = the stacked stationarity residual of ``U`` (N NW,) at ``x`` (NX,)
         and the time ``t`` for the horizon length ``T``."""
-        pm, _, _, n = self._mem(mem)
+        pm, n = self._mem(mem)
         self.lib.gnc_residual_into(pm, _ptr(U, "U", n), _ptr(x, "x", self.NX), float(T),
                                    float(t), _ptr(F, "F", n))  # fmt: skip
 
@@ -152,7 +152,7 @@ class CompiledProblem:
 
     def ms_consistent(self, mem, XL, x, t) -> None:
         """The states and costates of ``XL`` consistent with ``mem``'s ``U`` at ``x``, ``t``."""
-        pm, _, _, _ = self._mem(mem)
+        pm, _ = self._mem(mem)
         self.lib.gnc_ms_consistent(pm, self._xl(mem, XL), _ptr(x, "x", self.NX), float(t))
 
     def ms_update(self, mem, VA, XL, x, t, dt) -> float:
