@@ -32,22 +32,12 @@ from pathlib import Path
 DEFAULT_CAP_S = 0.5
 CAP_ENV = "GNCREPRO_MUTATION_MAX_TEST_S"
 _durations: dict[str, float] = {}
-#: mutated module prefix -> the test files (path prefixes) that target it; first match wins
+#: mutated module prefix -> the test files (path prefixes) that target it, first match wins (the
+#: kill tests, :data:`KILL_TESTS`, run for every module)
 TARGETS = (
-    (
-        "gncrepro.lq.riccati.",
-        ("tests/test_riccati", "tests/test_carex", "tests/mutation_kills/test_riccati"),
-    ),
-    ("gncrepro.lq.poles.", ("tests/test_poles", "tests/mutation_kills/test_poles")),
-    (
-        "gncrepro.rhc.",
-        (
-            "tests/test_rhc",
-            "tests/test_tether",
-            "tests/test_timings",
-            "tests/mutation_kills/test_rhc",
-        ),
-    ),
+    ("gncrepro.lq.riccati.", ("tests/test_riccati", "tests/test_carex")),
+    ("gncrepro.lq.poles.", ("tests/test_poles",)),
+    ("gncrepro.rhc.", ("tests/test_rhc", "tests/test_tether", "tests/test_timings")),
 )
 
 
