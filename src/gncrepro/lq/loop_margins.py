@@ -153,10 +153,9 @@ def user_grid(omega, allow_empty: bool = False) -> np.ndarray:
 
 
 def off_undamped_modes(grid, ev, scale: float) -> np.ndarray:
-    """``grid`` (N,) without the frequencies of the undamped modes among the eigenvalues ``ev``,
-    where ``jwI - A`` is singular (:func:`frequency_grid` adds them): an eigenvalue of magnitude
-    above ``1e-12 scale`` with real part within ``1e-12 scale`` of 0 is undamped, and every
-    point within ``1e-12 scale`` of its ``|Im|`` leaves."""
+    """``grid`` (N,) without the frequencies of the undamped modes of ``ev`` (``jwI - A``
+    singular): ``|ev| > 1e-12 scale`` and ``|Re ev| <= 1e-12 scale``; points within ``1e-12 scale``
+    of such an ``|Im ev|`` leave (:func:`frequency_grid` adds them)."""
     ev = np.asarray(ev)
     undamped = np.abs(ev.imag[(np.abs(ev.real) <= 1e-12 * scale) & (np.abs(ev) > 1e-12 * scale)])
     return grid[np.all(np.abs(grid[:, None] - undamped[None, :]) > 1e-12 * scale, axis=1)]
