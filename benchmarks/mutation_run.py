@@ -2,7 +2,7 @@
 
 Runs ``mutmut run`` over the configuration in ``pyproject.toml`` (``[tool.mutmut]``: the
 modules, the test selection), timed, then writes ``benchmarks/results/mutation.json`` from
-mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 50 minutes
+mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 40 minutes
 on two cores.
 
 From the project root, with ``pip install -e .[mutation]`` done (every mutant from scratch; then
@@ -30,6 +30,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+#: mutmut's workers: twice the 2-core VM's cores.  Each mutant is a forked process that mutmut's
+#: main process starts, waits for and records one at a time, so with one worker a core a core
+#: waits between mutants: the models' 999 mutants ran at 13.4 mutants/s with 2 workers, 16.7
+#: with 4 and 16.7 with 6, the same verdicts (docs/mutation.md)
+DEFAULT_WORKERS = 4
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 
@@ -50,7 +55,10 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fresh", action="store_true", help="delete mutants/ and check every mutant")
     ap.add_argument(
-        "--max-children", type=int, default=2, help="parallel mutant workers (default: 2)"
+        "--max-children",
+        type=int,
+        default=DEFAULT_WORKERS,
+        help=f"parallel mutant workers (default: {DEFAULT_WORKERS})",
     )
     ap.add_argument("patterns", nargs="*", help="mutmut run's mutant name patterns (default: all)")
     args = ap.parse_args(argv)
@@ -76,7 +84,7 @@ def main(argv=None) -> int:
 
     shown = "python benchmarks/mutation_run.py" + (" --fresh" if args.fresh else "")
     shown += "".join(f' "{p}"' for p in args.patterns)
-    summary = ["--wall-s", f"{wall:.1f}", "--command", shown]
+    summary = ["--wall-s", f"{wall:.1f}", "--command", shown, "--workers", str(args.max_children)]
     return mutation_summary.main(summary + (["--fresh"] if args.fresh else []))
 
 

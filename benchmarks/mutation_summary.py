@@ -184,6 +184,7 @@ def main(argv=None) -> int:
         "--fresh", action="store_true", help="the run checked every mutant from scratch"
     )
     ap.add_argument("--commit", default=None, help="the commit the run tested (default: HEAD)")
+    ap.add_argument("--workers", type=int, default=None, help="mutmut's --max-children in the run")
     ap.add_argument(
         "--wall",
         action="append",
@@ -225,7 +226,12 @@ def main(argv=None) -> int:
     caught = sum(m["killed"] + m["timeouts"] for m in modules.values())
     full_run = previous.get("full_run")
     if args.fresh:
-        full_run = {"commit": commit, "wall_s": args.wall_s, "date_utc": machine()["date_utc"]}
+        full_run = {
+            "commit": commit,
+            "wall_s": args.wall_s,
+            "workers": args.workers,
+            "date_utc": machine()["date_utc"],
+        }
     doc = {
         "full_run": full_run,
         "commit": commit,
@@ -233,6 +239,7 @@ def main(argv=None) -> int:
         "tool_version": version("mutmut"),
         "command": args.command,
         "wall_s": args.wall_s,
+        "workers": args.workers,
         "max_test_s": _cap(),
         "timeout_multiplier": _timeout_multiplier(),
         "machine": machine(),

@@ -218,7 +218,8 @@ def mutation(d: dict, table) -> list[str]:
         out += [
             f"The last run from scratch (`python benchmarks/mutation_run.py --fresh`, commit "
             f"{full['commit']}, {full['date_utc']} UTC) took {full['wall_s'] / 60:.0f} min on "
-            f"{d['machine'].get('cores', '?')} cores.",
+            f"{d['machine'].get('cores', '?')} cores"
+            + (f", with {full['workers']} mutmut workers." if full.get("workers") else "."),
             "",
         ]
     out += table(head, rows)

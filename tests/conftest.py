@@ -59,7 +59,8 @@ OPT_IN = ("slow", "cluster")
 def pytest_configure(config):
     """Under a mutant of a mutation run only (docs/mutation.md): leave the inherited objects to
     the parent (no garbage collection walks them) and collect only the tests it runs."""
-    from mutation_order import freeze_inherited_objects, narrow_args
+    from mutation_collect import narrow_args
+    from mutation_order import freeze_inherited_objects
 
     freeze_inherited_objects()
     narrow_args(config)
@@ -68,9 +69,17 @@ def pytest_configure(config):
 @pytest.hookimpl(tryfirst=True)
 def pytest_pycollect_makeitem(collector, name, obj):
     """Under a mutant of a mutation run only: make no items of the tests it does not run."""
-    from mutation_order import collects
+    from mutation_collect import collects
 
     return None if collects(collector, name) else []
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_ignore_collect(collection_path, config):
+    """Under a mutant of a mutation run only: skip the files and folders it does not run."""
+    from mutation_collect import ignores
+
+    return True if ignores(collection_path) else None
 
 
 @pytest.hookimpl(hookwrapper=True)

@@ -27,6 +27,7 @@ import os
 import re
 from collections import Counter
 from pathlib import Path
+from types import ModuleType
 
 #: tests that took longer than this in mutmut's recorded run are left out of each mutant's run
 DEFAULT_CAP_S = 0.5
@@ -84,27 +85,28 @@ def cap_seconds() -> float | None:
     return cap if cap > 0 else None
 
 
-#: the test modules among ``sys.modules`` (:func:`_test_modules`), and how many modules there
-#: were when they were found
-_test_module_index: dict[str, object] = {"n_modules": -1, "modules": []}
+#: the test modules among ``sys.modules`` (:func:`_test_modules`), by name, and the modules
+#: looked at so far (name -> module)
+_test_module_index: dict[str, dict] = {"seen": {}, "modules": {}}
 
 
 def _test_modules() -> list:
-    """The loaded modules whose file is in tests/, found again only when ``sys.modules`` has
-    changed size since the last search (a look at each of some 3,000 modules' ``__file__``:
-    about 0.02 s, which a mutant forked from a primed process (:func:`prime_for_mutants`) no
-    longer spends)."""
+    """The loaded modules whose file is in tests/; only the modules added or replaced in
+    ``sys.modules`` since the last call are looked at (a look at each of some 3,000 modules'
+    ``__file__`` costs about 0.01 s, which a mutant forked from a primed process,
+    :func:`prime_for_mutants`, no longer spends: the tests import more after the priming)."""
     import sys
 
-    if _test_module_index["n_modules"] != len(sys.modules):
-        here = str(Path(__file__).resolve().parent)
-        _test_module_index["modules"] = [
-            mod
-            for mod in list(sys.modules.values())
-            if (getattr(mod, "__file__", None) or "").startswith(here)
-        ]
-        _test_module_index["n_modules"] = len(sys.modules)
-    return _test_module_index["modules"]
+    here = str(Path(__file__).resolve().parent)
+    seen, found = _test_module_index["seen"], _test_module_index["modules"]
+    loaded = dict(sys.modules)
+    for name in [name for name in found if loaded.get(name) is not found[name]]:
+        del found[name]
+    for name, mod in loaded.items():
+        if seen.get(name) is not mod and (getattr(mod, "__file__", None) or "").startswith(here):
+            found[name] = mod
+    _test_module_index["seen"] = loaded
+    return list(found.values())
 
 
 def prime_for_mutants() -> bool:
@@ -124,9 +126,40 @@ def prime_for_mutants() -> bool:
     return True
 
 
-def clear_test_caches() -> int:
+def _modules_that_run(modules: list, files: frozenset[str]) -> list:
+    """Of the test modules ``modules``: those a mutant's run can call into, when it runs only
+    the test files ``files`` (paths from the root, as in a node id, which a module's
+    ``__file__`` ends with; empty: all of ``modules``): those files, every
+    module that is not a test file (``conftest.py``, the shared ``_*.py`` set-up), and, again
+    and again, each module one of these takes an object from (``from test_x import _problem``)
+    or imports whole."""
+    if not files:
+        return modules
+    by_name = {mod.__name__: mod for mod in modules}
+    ends = tuple("/" + path.replace(os.sep, "/") for path in files)
+    run = {
+        id(mod): mod
+        for mod in modules
+        if mod.__file__.replace(os.sep, "/").endswith(ends)
+        or not Path(mod.__file__).name.startswith("test_")
+    }
+    todo = list(run.values())
+    while todo:
+        for value in list(vars(todo.pop()).values()):
+            name = getattr(
+                value, "__name__" if isinstance(value, ModuleType) else "__module__", None
+            )
+            other = by_name.get(name) if isinstance(name, str) else None
+            if other is not None and id(other) not in run:
+                run[id(other)] = other
+                todo.append(other)
+    return list(run.values())
+
+
+def clear_test_caches(files: frozenset[str] = frozenset()) -> int:
     """Empty the ``functools.cache``/``lru_cache`` caches that test modules define; the number
-    emptied.
+    emptied.  Given the test files a mutant's run has kept (paths from the root), only those of
+    the modules it can call into (:func:`_modules_that_run`): the others' tests do not run.
 
     mutmut's recorded run executes every selected test in its own process and forks each
     mutant's run from it, so a test helper's cache filled there (a problem built once per
@@ -135,7 +168,7 @@ def clear_test_caches() -> int:
     import functools
 
     emptied = 0
-    for mod in _test_modules():
+    for mod in _modules_that_run(_test_modules(), files):
         for value in list(vars(mod).values()):
             if isinstance(value, functools._lru_cache_wrapper) and value.cache_info().currsize:
                 value.cache_clear()
@@ -356,43 +389,6 @@ def freeze_inherited_objects() -> bool:
     return True
 
 
-#: under a mutant: the test module (node id) -> the names of its top-level test functions and
-#: classes that the kept node ids name (:func:`narrow_args`); empty: collect everything
-_wanted: dict[str, set[str]] = {}
-
-
-def narrow_args(config) -> None:
-    """Under a mutant, before collection: keep only the node ids :func:`kept_node_ids` keeps
-    among the command line's (mutmut names each test), so the test files the run would drop
-    are not collected at all (a mutant of the Riccati layer is handed about 550 ids, of which
-    it runs about 310: collecting the rest cost 0.3 s a mutant), and note the test functions
-    they name (:func:`collects`).  Arguments that are not all node ids (a folder, a file) are
-    left alone."""
-    _wanted.clear()
-    mutant = _mutant()
-    args = config.args
-    if not mutant or not args or not all("::" in arg for arg in args):
-        return
-    args[:] = kept_node_ids(mutant, list(args))
-    for arg in args:
-        path, _, rest = arg.partition("::")
-        _wanted.setdefault(path, set()).add(rest.split("::")[0].split("[")[0])
-
-
-def collects(collector, name: str) -> bool:
-    """Whether ``collector`` (a test module) makes items of its attribute ``name``: under a
-    mutant whose node ids :func:`narrow_args` noted, only the functions and classes they name.
-
-    pytest collects the whole module of a node id and then picks the id's items, so a module
-    of 60 parametrised tests made every item of each for a mutant that runs one; not making
-    the others changes nothing that runs (they were never selected).  Outside a mutant, in a
-    module no id names, and inside a class, everything is collected."""
-    if not _wanted:
-        return True
-    names = _wanted.get(getattr(collector, "nodeid", None))
-    return names is None or name in names or type(collector).__name__ != "Module"
-
-
 def order_for_mutant(config, items: list) -> None:
     """Under a mutant: empty the test modules' and the library's caches
     (:func:`clear_test_caches`, :func:`clear_library_caches`), sort
@@ -402,15 +398,20 @@ def order_for_mutant(config, items: list) -> None:
     if not mutant:
         prime_for_mutants()
         return
-    clear_test_caches()
+    from mutation_collect import kept_files
+
+    clear_test_caches(kept_files())
     clear_library_caches(mutant)
     if not items:
         return
-    by_id = {}
-    for item in items:
-        by_id.setdefault(item.nodeid, []).append(item)
-    kept_ids = kept_node_ids(mutant, list(by_id))
-    keep = [item for nodeid in kept_ids for item in by_id[nodeid]]
+    from mutation_collect import selected
+
+    keep = selected(items)
+    if keep is None:  # not narrowed (a file or a folder on the command line)
+        by_id = {}
+        for item in items:
+            by_id.setdefault(item.nodeid, []).append(item)
+        keep = [item for nodeid in kept_node_ids(mutant, list(by_id)) for item in by_id[nodeid]]
     kept = {id(item) for item in keep}
     drop = [item for item in items if id(item) not in kept]
     if drop:

@@ -99,29 +99,6 @@ def test_under_a_mutant_the_test_modules_caches_are_emptied(tmp_path, monkeypatc
     assert outside.kept.cache_info().currsize == 1
 
 
-def test_under_a_mutant_only_the_kept_node_ids_are_collected(tmp_path, monkeypatch):
-    durations = {
-        "tests/test_rhc.py::t": 0.1,
-        "tests/test_riccati.py::slow": 0.9,
-        "tests/test_riccati.py::b": 0.3,
-        "tests/test_riccati.py::a": 0.2,
-    }
-    _setup(tmp_path, monkeypatch, durations, mutant="gncrepro.lq.riccati.core.x_refine__mutmut_3")
-    config = SimpleNamespace(args=list(durations))
-    mutation_order.narrow_args(config)
-    # another module's test and the one over the 0.5 s cap are not even collected
-    assert config.args == ["tests/test_riccati.py::a", "tests/test_riccati.py::b"]
-    # a folder or a file on the command line (not mutmut's node ids) is left alone
-    config = SimpleNamespace(args=["tests/test_riccati.py::a", "tests"])
-    mutation_order.narrow_args(config)
-    assert config.args == ["tests/test_riccati.py::a", "tests"]
-    # outside a mutant nothing changes
-    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
-    config = SimpleNamespace(args=list(durations))
-    mutation_order.narrow_args(config)
-    assert config.args == list(durations)
-
-
 def test_the_tests_that_killed_a_functions_mutants_run_first_for_its_next_mutants(
     tmp_path, monkeypatch
 ):
@@ -209,11 +186,14 @@ def test_the_clean_pass_primes_what_every_forked_mutant_would_otherwise_read_aga
     import sys
 
     _setup(tmp_path, monkeypatch, {"t::a": 0.25}, mutant="")
-    monkeypatch.setattr(mutation_order, "_test_module_index", {"n_modules": -1, "modules": []})
+    monkeypatch.setattr(mutation_order, "_test_module_index", {"seen": {}, "modules": {}})
     mutation_order.order_for_mutant(SimpleNamespace(hook=_Hook()), [])
     assert mutation_order._durations == {"t::a": 0.25}
-    assert mutation_order._test_module_index["n_modules"] == len(sys.modules)
-    assert sys.modules["mutation_order"] in mutation_order._test_module_index["modules"]
+    assert mutation_order._test_module_index["seen"].keys() == sys.modules.keys()
+    assert (
+        mutation_order._test_module_index["modules"]["mutation_order"]
+        is sys.modules["mutation_order"]
+    )
     # a later mutant reads nothing: the file may even be gone
     (tmp_path / "mutmut-stats.json").unlink()
     monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_3")
@@ -225,37 +205,6 @@ def test_the_clean_pass_primes_what_every_forked_mutant_would_otherwise_read_aga
     assert not mutation_order.prime_for_mutants()
     monkeypatch.setenv("MUTANT_UNDER_TEST", "")
     assert not mutation_order.prime_for_mutants() and mutation_order._durations == {}
-
-
-def test_under_a_mutant_a_module_makes_items_only_of_the_tests_its_ids_name(tmp_path, monkeypatch):
-    """pytest collects the whole module of a node id; under a mutant the module makes no items
-    of the functions no kept id names (they would never be selected), while a class's methods,
-    another module and any run outside a mutant are collected as usual."""
-
-    class Module:  # pytest's collector of a test file, by its class name
-        nodeid = "tests/test_riccati.py"
-
-    class Class:
-        nodeid = "tests/test_riccati.py::TestX"
-
-    durations = {
-        "tests/test_riccati.py::test_a[1-x]": 0.1,
-        "tests/test_riccati.py::TestX::test_m": 0.1,
-        "tests/test_riccati.py::test_slow": 0.9,
-    }
-    _setup(tmp_path, monkeypatch, durations, mutant="gncrepro.lq.riccati.core.x_refine__mutmut_3")
-    mutation_order.narrow_args(SimpleNamespace(args=list(durations)))
-    assert mutation_order.collects(Module(), "test_a")
-    assert mutation_order.collects(Module(), "TestX")
-    assert not mutation_order.collects(Module(), "test_slow")  # over the cap: not kept
-    assert not mutation_order.collects(Module(), "test_other")
-    assert mutation_order.collects(Class(), "test_anything")
-    other = Module()
-    other.nodeid = "tests/test_rhc.py"
-    assert mutation_order.collects(other, "test_other")
-    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
-    mutation_order.narrow_args(SimpleNamespace(args=list(durations)))
-    assert mutation_order.collects(Module(), "test_other")
 
 
 def test_the_kill_tests_run_for_a_mutant_of_any_targeted_module_whatever_their_name(
@@ -276,3 +225,40 @@ def test_the_kill_tests_run_for_a_mutant_of_any_targeted_module_whatever_their_n
         "tests/mutation_kills/test_compiled_s9_init.py::t",
         "tests/mutation_kills/test_moves_x.py::t",
     ]
+
+
+def test_a_mutant_empties_the_caches_of_the_test_modules_its_kept_files_can_call_into(
+    tmp_path, monkeypatch
+):
+    """Only the kept files' modules, what they take objects from (``from test_b import _p``,
+    again and again) and the modules that are not test files (shared set-up) can run, so only
+    their caches are emptied; another test file's cache is left to its tests, which do not run."""
+    import functools
+    import types
+
+    def module(name, **attrs):
+        mod = types.ModuleType(name)
+        mod.__file__ = str(tmp_path / "tests" / f"{name}.py")
+        vars(mod).update(attrs)
+        return mod
+
+    def cache(owner):
+        fn = functools.cache(lambda: object())
+        fn.__module__ = owner
+        fn()
+        return fn
+
+    b_p, c_p, d_p = cache("test_b"), cache("test_c"), cache("test_d")
+    b = module("test_b", _p=b_p, helper=module)
+    c = module("test_c", _p=c_p)
+    d = module("test_d", _p=d_p)
+    shared = module("_shared", d=d)  # a whole module imported by the set-up
+    a = module("test_a", _p=b_p)  # kept: takes test_b's builder
+    mods = [a, b, c, d, shared]
+    run = mutation_order._modules_that_run(mods, frozenset({"tests/test_a.py"}))
+    assert sorted(mod.__name__ for mod in run) == ["_shared", "test_a", "test_b", "test_d"]
+    assert mutation_order._modules_that_run(mods, frozenset()) == mods  # not narrowed: all
+    monkeypatch.setattr(mutation_order, "_test_modules", lambda: mods)
+    assert mutation_order.clear_test_caches(frozenset({"tests/test_a.py"})) == 2
+    emptied = [mod._p.cache_info().currsize == 0 for mod in (b, c, d)]
+    assert emptied == [True, False, True]  # test_c's tests do not run
