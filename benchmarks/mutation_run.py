@@ -2,7 +2,7 @@
 
 Runs ``mutmut run`` over the configuration in ``pyproject.toml`` (``[tool.mutmut]``: the
 modules, the test selection), timed, then writes ``benchmarks/results/mutation.json`` from
-mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 40 minutes
+mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 50 minutes
 on two cores.
 
 From the project root, with ``pip install -e .[mutation]`` done (every mutant from scratch; then
@@ -30,11 +30,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-#: mutmut's workers: twice the 2-core VM's cores.  Each mutant is a forked process that mutmut's
-#: main process starts, waits for and records one at a time, so with one worker a core a core
-#: waits between mutants: the models' 999 mutants ran at 13.4 mutants/s with 2 workers, 16.7
-#: with 4 and 16.7 with 6, the same verdicts (docs/mutation.md)
-DEFAULT_WORKERS = 4
+#: mutmut's workers, one a core of the 2-core VM.  Four were faster for cheap mutants (the models'
+#: 999 at 16.7 mutants/s against 13.4 with two) but slower for the costly ones, which share the
+#: cores' caches: the run of 06003ae with four took 3,184 s, its rhc mutants and Riccati
+#: survivors 20 to 90 % more per mutant than with two (docs/mutation.md)
+DEFAULT_WORKERS = 2
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 
@@ -83,6 +83,8 @@ def main(argv=None) -> int:
     os.environ["OPENBLAS_NUM_THREADS"] = env["OPENBLAS_NUM_THREADS"]
 
     shown = "python benchmarks/mutation_run.py" + (" --fresh" if args.fresh else "")
+    if args.max_children != DEFAULT_WORKERS:
+        shown += f" --max-children {args.max_children}"
     shown += "".join(f' "{p}"' for p in args.patterns)
     summary = ["--wall-s", f"{wall:.1f}", "--command", shown, "--workers", str(args.max_children)]
     return mutation_summary.main(summary + (["--fresh"] if args.fresh else []))
