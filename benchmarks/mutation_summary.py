@@ -55,11 +55,36 @@ def listed_equivalents(path: Path = EQUIVALENT) -> set[str]:
     """The mutant names ``tests/equivalent_mutants.md`` argues to be equivalent, in full
     (``gncrepro.<section>.<name>``): a backticked ``name__mutmut_N`` under a ``## gncrepro.X``
     heading, the backticked ``_M`` that follow it (the same function), and ``_M`` to ``_K``."""
+    return _names(path.read_text(encoding="utf-8").splitlines())
+
+
+def practically_equivalent(path: Path = EQUIVALENT) -> set[str]:
+    """The names of :func:`listed_equivalents` in an entry (a ``- `` item and its lines) that
+    calls any of its mutants "practically equivalent" (a difference a test could see only in
+    the original's last bits): an upper bound of those argued so, as an entry can argue others
+    strictly beside them."""
+    import re
+
+    names: set[str] = set()
+    heading, entry = "", []
+    for line in [*path.read_text(encoding="utf-8").splitlines(), "## end"]:
+        if line.startswith(("## ", "- ")) and entry:
+            if re.search(r"practically\s+equivalent", " ".join(entry), re.IGNORECASE):
+                names |= _names([heading, *entry])
+            entry = []
+        if line.startswith("## "):
+            heading = line
+        elif line.startswith("- ") or entry:
+            entry.append(line)
+    return names
+
+
+def _names(lines) -> set[str]:
     import re
 
     names: set[str] = set()
     section, current = "", ""
-    for line in path.read_text(encoding="utf-8").splitlines():
+    for line in lines:
         if line.startswith("## "):
             section = line[3:].strip() if line[3:].startswith("gncrepro.") else ""
             current = ""
@@ -124,6 +149,7 @@ def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
                 "killed_or_timeout": sum(per_file[k] for k in CAUGHT),
             }
     equivalent = listed_equivalents(equivalents)
+    practical = practically_equivalent(equivalents)
     out = {}
     for name, _ in GROUPS:
         if name not in modules:
@@ -153,6 +179,14 @@ def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
         # are no bug a test could catch, so they leave the denominator
         out[name]["score_without_equivalents"] = (
             (killed + c["timeout"]) / (checked - argued) if checked > argued else None
+        )
+        # the strict score: the survivors in "practically equivalent" entries count against it
+        survivors = set(modules[name]["survivors"])
+        practically = len(survivors & equivalent & practical)
+        out[name]["survivors_practically_equivalent"] = practically
+        strict = argued - practically
+        out[name]["score_strict"] = (
+            (killed + c["timeout"]) / (checked - strict) if checked > strict else None
         )
     return out
 

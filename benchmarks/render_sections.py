@@ -187,8 +187,16 @@ def mutation(d: dict, table) -> list[str]:
             if rest is None:  # a record from before the field
                 rest = (m["killed"] + m["timeouts"]) / (m["mutants"] - m["not_checked"] - listed)
             unargued = m.get("survivors_unargued")
-            score += f" ({100 * rest:.1f} % without the {listed} listed equivalent" + (
-                f"; {len(unargued)} unargued)" if unargued is not None else ")"
+            strict = m.get("score_strict")
+            score += (
+                f" ({100 * rest:.1f} % without the {listed} listed equivalent"
+                + (
+                    f", {100 * strict:.1f} % with the {m['survivors_practically_equivalent']} "
+                    'in "practically equivalent" entries counted'
+                    if strict is not None
+                    else ""
+                )
+                + (f"; {len(unargued)} unargued)" if unargued is not None else ")")
             )
         counts = [m[k] for k in ("mutants", "killed", "timeouts", "survived", "no_tests")]
         wall = m.get("wall_s")

@@ -14,18 +14,26 @@ import mutation_summary  # noqa: E402
 STATUS = {0: "survived", 1: "killed"}
 
 
+def _folder(tmp_path, n: int, equivalents: str) -> Path:
+    """A mutants folder of ``x_refine``'s mutants 1 to ``n`` (even: survived, odd: killed) and
+    an equivalents file of ``equivalents`` under the Riccati core's heading (returned)."""
+    meta = tmp_path / "src" / "gncrepro" / "lq" / "riccati" / "core.py.meta"
+    meta.parent.mkdir(parents=True)
+    codes = {f"gncrepro.lq.riccati.core.x_refine__mutmut_{k}": k % 2 for k in range(1, n + 1)}
+    meta.write_text(json.dumps({"exit_code_by_key": codes}))
+    listed = tmp_path / "equivalent_mutants.md"
+    listed.write_text("# Equivalent\n\n## gncrepro.lq.riccati.core\n\n" + equivalents)
+    return listed
+
+
 @pytest.fixture
 def mutants(tmp_path, monkeypatch):
     monkeypatch.setattr(mutation_summary, "_status", STATUS.__getitem__)
-    meta = tmp_path / "src" / "gncrepro" / "lq" / "riccati" / "core.py.meta"
-    meta.parent.mkdir(parents=True)
-    codes = {f"gncrepro.lq.riccati.core.x_refine__mutmut_{k}": k % 2 for k in range(1, 7)}
-    meta.write_text(json.dumps({"exit_code_by_key": codes}))
-    listed = tmp_path / "equivalent_mutants.md"
     # _2 and _4 survived (even: exit 0), _3 was killed, _5 to _6 mixes both
-    listed.write_text(
-        "# Equivalent\n\n## gncrepro.lq.riccati.core\n\n"
-        "- `x_refine__mutmut_2`, `_3`: an argument.\n- `x_refine__mutmut_5` to `_6`: another.\n"
+    listed = _folder(
+        tmp_path,
+        6,
+        "- `x_refine__mutmut_2`, `_3`: an argument.\n- `x_refine__mutmut_5` to `_6`: another.\n",
     )
     return mutation_summary.collect(tmp_path, listed)["lq/riccati"]
 
@@ -40,3 +48,26 @@ def test_argued_survivors_leave_the_denominator_and_caught_ones_are_flagged(muta
     # 3 caught of 6 checked; without the 2 argued survivors 3 of 4 (exact fractions)
     assert mutants["score"] == 0.5
     assert mutants["score_without_equivalents"] == 0.75
+
+
+def test_survivors_in_practically_equivalent_entries_count_against_the_strict_score(
+    tmp_path, monkeypatch
+):
+    """An entry (a ``- `` item, with its continuation lines) that calls a mutant "practically
+    equivalent" concedes a test could tell it apart by the last bits: its survivors leave the
+    usual score's denominator but count against the strict one."""
+    monkeypatch.setattr(mutation_summary, "_status", STATUS.__getitem__)
+    listed = _folder(
+        tmp_path,
+        8,
+        "- `x_refine__mutmut_2`: exact, whatever the input.\n"
+        "- `x_refine__mutmut_4`, `_6`: the last bits only;\n  Practically\n  equivalent.\n"
+        "- `x_refine__mutmut_8`: exact again.\n",
+    )
+    name = "gncrepro.lq.riccati.core.x_refine__mutmut_{}".format
+    assert mutation_summary.practically_equivalent(listed) == {name(4), name(6)}
+    m = mutation_summary.collect(tmp_path, listed)["lq/riccati"]
+    assert m["survivors_listed_equivalent"] == 4 and m["survivors_practically_equivalent"] == 2
+    # 4 caught of 8 checked: all 4 argued out 4/4; only the 2 strict ones out 4/6 (exact)
+    assert m["score_without_equivalents"] == 1.0
+    assert m["score_strict"] == 4 / 6
