@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import subprocess
 import sys
 from collections import defaultdict
@@ -63,8 +64,6 @@ def practically_equivalent(path: Path = EQUIVALENT) -> set[str]:
     calls any of its mutants "practically equivalent" (a difference a test could see only in
     the original's last bits): an upper bound of those argued so, as an entry can argue others
     strictly beside them."""
-    import re
-
     names: set[str] = set()
     heading, entry = "", []
     for line in [*path.read_text(encoding="utf-8").splitlines(), "## end"]:
@@ -80,8 +79,6 @@ def practically_equivalent(path: Path = EQUIVALENT) -> set[str]:
 
 
 def _names(lines) -> set[str]:
-    import re
-
     names: set[str] = set()
     section, current = "", ""
     for line in lines:

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from mutation_order import _mutant, kept_node_ids
+from mutation_order import _mutant, in_order, kept_node_ids
 
 #: under a mutant (:func:`narrow_args`): the kept node ids in run order, the test functions and
 #: classes each test file's ids name (file node id -> names), and the absolute paths collected
@@ -87,17 +87,11 @@ def collects(collector, name: str) -> bool:
 def kept_files() -> frozenset[str]:
     """The test files of the kept ids (paths from the root, as in a node id); empty when
     nothing was narrowed."""
-    return frozenset(_state["wanted"]) if _state["kept"] else frozenset()
+    return frozenset(_state["wanted"])
 
 
 def selected(items: list) -> list | None:
     """Under narrowed arguments: the collected ``items`` whose node id is a kept id, in the
     kept order (a parametrised test's other cases, which the file brought in, are not among
     them); ``None`` when nothing was narrowed."""
-    kept = _state["kept"]
-    if not kept:
-        return None
-    by_id: dict[str, list] = {}
-    for item in items:
-        by_id.setdefault(item.nodeid, []).append(item)
-    return [item for nodeid in kept for item in by_id.get(nodeid, ())]
+    return in_order(items, _state["kept"]) if _state["kept"] else None

@@ -389,6 +389,15 @@ def freeze_inherited_objects() -> bool:
     return True
 
 
+def in_order(items: list, node_ids: list[str]) -> list:
+    """The ``items`` whose node id is among ``node_ids``, in that order (an id's items in
+    their collected order)."""
+    by_id: dict[str, list] = {}
+    for item in items:
+        by_id.setdefault(item.nodeid, []).append(item)
+    return [item for nodeid in node_ids for item in by_id.get(nodeid, ())]
+
+
 def order_for_mutant(config, items: list) -> None:
     """Under a mutant: empty the test modules' and the library's caches
     (:func:`clear_test_caches`, :func:`clear_library_caches`), sort
@@ -408,10 +417,7 @@ def order_for_mutant(config, items: list) -> None:
 
     keep = selected(items)
     if keep is None:  # not narrowed (a file or a folder on the command line)
-        by_id = {}
-        for item in items:
-            by_id.setdefault(item.nodeid, []).append(item)
-        keep = [item for nodeid in kept_node_ids(mutant, list(by_id)) for item in by_id[nodeid]]
+        keep = in_order(items, kept_node_ids(mutant, list(dict.fromkeys(i.nodeid for i in items))))
     kept = {id(item) for item in keep}
     drop = [item for item in items if id(item) not in kept]
     if drop:
