@@ -58,12 +58,32 @@ OPT_IN = ("slow", "cluster")
 
 def pytest_configure(config):
     """Under a mutant of a mutation run only (docs/mutation.md): leave the inherited objects to
-    the parent (no garbage collection walks them) and collect only the tests it runs."""
+    the parent (no garbage collection walks them) and collect only the tests it runs.  In its
+    recorded pass only: note which lines each test runs (``mutation_lines``)."""
     from mutation_collect import narrow_args
+    from mutation_lines import start_recording
     from mutation_order import freeze_inherited_objects
 
     freeze_inherited_objects()
     narrow_args(config)
+    start_recording(config)
+
+
+def pytest_unconfigure(config):
+    """In a mutation run's recorded pass only: keep which tests ran which lines."""
+    from mutation_lines import finish_recording
+
+    finish_recording(config)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """In a mutation run's recorded pass only: credit the lines a test runs to it."""
+    from mutation_lines import enter, leave
+
+    enter(item.nodeid)
+    yield
+    leave()
 
 
 @pytest.hookimpl(tryfirst=True)
@@ -85,19 +105,24 @@ def pytest_ignore_collect(collection_path, config):
 @pytest.hookimpl(hookwrapper=True)
 def pytest_fixture_setup(fixturedef, request):
     """In a mutation run's recorded pass only: note what each fixture's set-up calls."""
+    from mutation_lines import enter, fixture_context, leave
     from mutation_order import begin_fixture_setup, end_fixture_setup
 
     saved = begin_fixture_setup()
+    enter(fixture_context(fixturedef))
     yield
+    leave()
     end_fixture_setup(fixturedef, saved)
 
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_runtest_call(item):
     """In a mutation run's recorded pass only: credit a test with what its fixtures called."""
+    from mutation_lines import note_fixtures
     from mutation_order import credit_fixtures
 
     credit_fixtures(item)
+    note_fixtures(item)
 
 
 def pytest_runtest_logreport(report):

@@ -13,6 +13,9 @@ sets ``MUTANT_UNDER_TEST`` to the mutant's name, ``...__mutmut_N``) this module
   (:data:`KILL_TESTS`, whatever their file's name);
 - leaves out the tests whose recorded duration exceeds ``GNCREPRO_MUTATION_MAX_TEST_S``
   seconds (default :data:`DEFAULT_CAP_S`; ``0`` or a negative value: no cap);
+- leaves out the tests that, in the recorded pass, ran the mutated function but not the
+  statement the mutant changes (:mod:`mutation_lines`): with the same inputs they take the
+  same path under the mutant, so this changes no verdict;
 
 unless none would be left: then it keeps the fastest of the tests mutmut selected, so no mutant
 is left untested by these filters.  They change verdicts only for a mutant that nothing but a
@@ -28,6 +31,9 @@ import re
 from collections import Counter
 from pathlib import Path
 from types import ModuleType
+
+from mutation_lines import prime as prime_lines
+from mutation_lines import tests_reaching
 
 #: tests that took longer than this in mutmut's recorded run are left out of each mutant's run
 DEFAULT_CAP_S = 0.5
@@ -123,6 +129,7 @@ def prime_for_mutants() -> bool:
     _durations.clear()
     _recorded_durations()
     _test_modules()
+    prime_lines(tuple(name for _, name in LIBRARY_CACHES))
     return True
 
 
@@ -293,8 +300,10 @@ def note_kill(nodeid: str) -> None:
 def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
     """The node ids a mutant's run keeps (``node_ids`` unchanged when nothing was recorded):
     those of the mutated module's own test files (:data:`TARGETS`) and the kill tests
-    (:data:`KILL_TESTS`) whose recorded duration is
-    within the cap, or else the fastest of ``node_ids``; in the order the tests that killed
+    (:data:`KILL_TESTS`) whose recorded duration is within the cap, less those the recorded
+    pass saw run its function but not the statement it changes
+    (:func:`mutation_lines.tests_reaching`: the same inputs take the same path), or else the
+    fastest of ``node_ids``; in the order the tests that killed
     earlier mutants of the same function (:func:`killers`) first, then fastest first.  The
     order changes no verdict (with ``-x`` any failing test kills, a survivor runs them all),
     only how soon a killed mutant stops."""
@@ -309,7 +318,12 @@ def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
         for nodeid in ordered
         if (cap is None or durations.get(nodeid, 0.0) <= cap)
         and (files is None or nodeid.startswith(files) or nodeid.startswith(KILL_TESTS))
-    ] or ordered[:1]
+    ]
+    reach = tests_reaching(mutant)
+    if reach is not None:
+        ran, recorded = reach
+        kept = [nodeid for nodeid in kept if nodeid in ran or nodeid not in recorded]
+    kept = kept or ordered[:1]
     first = {nodeid: rank for rank, nodeid in enumerate(killers(mutant))}
     if first:
         kept.sort(key=lambda nodeid: first.get(nodeid, len(first)))

@@ -127,7 +127,7 @@ def test_a_mutants_pytest_session_runs_the_kept_ids_in_order_and_collects_nothin
     a test over the cap and a file that fails on import (never collected) change nothing."""
     tests = tmp_path / "tests"
     (tests / "other").mkdir(parents=True)
-    for name in ("conftest.py", "mutation_order.py", "mutation_collect.py"):
+    for name in ("conftest.py", "mutation_order.py", "mutation_collect.py", "mutation_lines.py"):
         shutil.copy(HERE / name, tests / name)
     (tests / "test_x.py").write_text(_TESTS)
     (tests / "test_broken.py").write_text("raise RuntimeError('collected')\n")
