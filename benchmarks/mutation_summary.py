@@ -206,6 +206,15 @@ def _cap():
     return cap_seconds()
 
 
+def _by_line() -> bool:
+    """Whether the selection by line was on (tests/mutation_lines.py: a mutant ran only the
+    tests that ran its statement in the recorded pass)."""
+    sys.path.insert(0, str(ROOT / "tests"))
+    from mutation_lines import enabled
+
+    return enabled()
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mutants", default=str(ROOT / "mutants"), help="mutmut's mutants folder")
@@ -272,6 +281,7 @@ def main(argv=None) -> int:
         "wall_s": args.wall_s,
         "workers": args.workers,
         "max_test_s": _cap(),
+        "by_line": _by_line(),
         "timeout_multiplier": _timeout_multiplier(),
         "machine": machine(),
         "modules": modules,

@@ -215,7 +215,13 @@ def mutation(d: dict, table) -> list[str]:
         f"killed ({total})."
         + (
             " Each mutant ran its selected tests fastest first, leaving out those that took "
-            f"over {d['max_test_s']:g} s in the recorded run (tests/mutation_order.py)."
+            f"over {d['max_test_s']:g} s in the recorded run (tests/mutation_order.py)"
+            + (
+                " and those that did not run the statement it changes there "
+                "(tests/mutation_lines.py)."
+                if d.get("by_line")
+                else "."
+            )
             if d.get("max_test_s")
             else ""
         ),

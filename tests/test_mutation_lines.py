@@ -282,3 +282,15 @@ def test_a_test_that_never_ran_the_mutated_statement_is_not_kept(tmp_path, monke
     assert mutation_order.kept_node_ids("pkg.x_f__mutmut_2", ids) == ["tests/t.py::a"]
     # a mutant the record says nothing about keeps every test, fastest first
     assert mutation_order.kept_node_ids("pkg.x_f__mutmut_3", ids) == ids
+
+
+def test_the_recording_runs_only_in_the_recorded_pass_and_can_be_turned_off(monkeypatch):
+    """No other pytest run starts coverage.py; GNCREPRO_MUTATION_BY_LINE=0 keeps mutmut's
+    selection by function in a mutation run too."""
+    monkeypatch.setattr(mutation_lines, "_rec", dict(mutation_lines._rec, cov=None))
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_1")
+    assert not mutation_lines.start_recording(object())
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
+    monkeypatch.setenv(mutation_lines.SWITCH_ENV, "0")
+    assert not mutation_lines.start_recording(object())
+    assert not mutation_lines.finish_recording(object())

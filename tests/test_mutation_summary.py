@@ -71,3 +71,24 @@ def test_survivors_in_practically_equivalent_entries_count_against_the_strict_sc
     # 4 caught of 8 checked: all 4 argued out 4/4; only the 2 strict ones out 4/6 (exact)
     assert m["score_without_equivalents"] == 1.0
     assert m["score_strict"] == 4 / 6
+
+
+def test_the_rendered_record_says_whether_mutants_ran_only_the_tests_of_their_statement():
+    """benchmarks.md states the selection the run used: the cap always, the selection by line
+    (tests/mutation_lines.py) only when the record says it was on."""
+    import render_sections
+
+    module = {"mutants": 2, "killed": 1, "timeouts": 0, "survived": 1, "no_tests": 0,
+              "not_checked": 0, "score": 0.5, "files": {}, "survivors": []}  # fmt: skip
+    total = {"killed_or_timeout": 1, "checked": 2, "score": 0.5}
+    record = {"tool": "mutmut", "tool_version": "3", "commit": "abc", "command": "run",
+              "max_test_s": 0.5, "modules": {"models": module}, "total": total}  # fmt: skip
+
+    def table(head, rows):
+        return [" | ".join(head)] + [" | ".join(r) for r in rows]
+
+    with_lines = "\n".join(render_sections.mutation(dict(record, by_line=True), table))
+    without = "\n".join(render_sections.mutation(record, table))
+    assert "did not run the statement it changes there (tests/mutation_lines.py)." in with_lines
+    assert "mutation_lines" not in without
+    assert "over 0.5 s in the recorded run (tests/mutation_order.py)." in without
