@@ -59,26 +59,27 @@ OPT_IN = ("slow", "cluster")
 def pytest_configure(config):
     """Under a mutant of a mutation run only (docs/mutation.md): leave the inherited objects to
     the parent (no garbage collection walks them) and collect only the tests it runs.  In its
-    recorded pass only: note which lines each test runs (``mutation_lines``)."""
+    clean pass only: note which lines each test runs (``mutation_lines``)."""
     from mutation_collect import narrow_args
     from mutation_lines import start_recording
-    from mutation_order import freeze_inherited_objects
+    from mutation_order import empty_caches_for_line_record, freeze_inherited_objects
 
     freeze_inherited_objects()
     narrow_args(config)
-    start_recording(config)
+    start_recording(config, empty_caches_for_line_record)
 
 
 def pytest_unconfigure(config):
-    """In a mutation run's recorded pass only: keep which tests ran which lines."""
+    """In a mutation run's clean pass only: keep which tests ran which lines."""
     from mutation_lines import finish_recording
+    from mutation_order import cache_names
 
-    finish_recording(config)
+    finish_recording(config, cache_names())
 
 
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_protocol(item, nextitem):
-    """In a mutation run's recorded pass only: credit the lines a test runs to it."""
+    """In a mutation run's clean pass only: credit the lines a test runs to it."""
     from mutation_lines import enter, leave
 
     enter(item.nodeid)
@@ -104,7 +105,8 @@ def pytest_ignore_collect(collection_path, config):
 
 @pytest.hookimpl(hookwrapper=True)
 def pytest_fixture_setup(fixturedef, request):
-    """In a mutation run's recorded pass only: note what each fixture's set-up calls."""
+    """In a mutation run's recorded pass only: note what each fixture's set-up calls (in its
+    clean pass: the lines it runs)."""
     from mutation_lines import enter, fixture_context, leave
     from mutation_order import begin_fixture_setup, end_fixture_setup
 
@@ -117,7 +119,8 @@ def pytest_fixture_setup(fixturedef, request):
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_runtest_call(item):
-    """In a mutation run's recorded pass only: credit a test with what its fixtures called."""
+    """In a mutation run's recorded (and clean) pass only: credit a test with what its fixtures
+    called (and the lines they ran)."""
     from mutation_lines import note_fixtures
     from mutation_order import credit_fixtures
 

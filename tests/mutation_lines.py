@@ -1,26 +1,26 @@
-"""Which tests ran each statement of the mutated functions in a mutation run's recorded pass
+"""Which tests ran each statement of the mutated functions in a mutation run's clean pass
 (docs/mutation.md); no effect on any other pytest run.
 
 mutmut hands each mutant the tests that *called* the mutated function in its recorded pass.
 Many of them never run the mutated statement (another branch, an early return): with the same
 inputs, such a test takes the same path under the mutant and cannot tell it apart.  This module
 
-- records, during mutmut's recorded pass (``MUTANT_UNDER_TEST=stats``, in mutmut's main
-  process), with coverage.py (a dependency of mutmut), the lines each test ran in the mutated
-  functions, a fixture's set-up credited to every test that uses the fixture
-  (:func:`start_recording` ... :func:`finish_recording`);
+- records, during mutmut's clean pass (``MUTANT_UNDER_TEST`` empty, in mutmut's main process,
+  after its recorded pass, from the same cold caches), with coverage.py (a dependency of
+  mutmut), the lines each test ran in the mutated functions, a fixture's set-up credited to
+  every test that uses the fixture (:func:`start_recording` ... :func:`finish_recording`);
 - maps them to the lines of the original source (mutmut runs a copy of each function, its
   ``__mutmut_orig``, elsewhere in the mutated file), checking the copy's text line by line;
 - answers, under a mutant, which of the recorded tests ran the statement that holds the
   mutated code (:func:`tests_reaching`), from the span mutmut notes for each mutant.
 
-The record lives in the main process only, which every mutant's run is forked from: a run from
-scratch uses it, a run that loads mutmut's saved stats has none for the tests it does not record
-again, and keeps those tests.  It says nothing (``None``: keep every test) for a mutant in its
+The record lives in the main process only, which every mutant's run is forked from, and covers
+the tests the clean pass ran (every test of a mutated function; a test it did not run is kept).
+It says nothing (``None``: keep every test) for a mutant in its
 function's signature (defaults are evaluated at import), in a statement without code of its own,
 in a function whose copy does not match the source, or in a function that reads one of the
 library's process caches (:data:`mutation_order.LIBRARY_CACHES`): a mutant's run empties them,
-so such a function can run lines under a mutant that it skipped in the recorded pass.
+so such a function can run lines under a mutant that it skipped in the clean pass.
 """
 
 from __future__ import annotations
@@ -53,18 +53,25 @@ def _recording() -> bool:
     return _rec["cov"] is not None
 
 
-def start_recording(config) -> bool:
-    """In mutmut's recorded pass, at ``pytest_configure``: start coverage.py on ``src/`` of
-    the mutants folder (the working directory), no config file, no data file; whether it did."""
-    if os.environ.get("MUTANT_UNDER_TEST") != "stats" or _recording() or not enabled():
+def start_recording(config, empty_caches=None) -> bool:
+    """In mutmut's clean pass, at ``pytest_configure``: call ``empty_caches`` (so the tests run
+    from the same cold caches as in the recorded pass), then start coverage.py on ``src/`` of
+    the mutants folder (the working directory), no config file, no data file; whether it did.
+
+    Not in the recorded pass: coverage.py makes the tests 2.5 times slower (median), and mutmut
+    keeps that pass's durations, which the cap on a test's duration reads
+    (:func:`mutation_order.cap_seconds`)."""
+    if os.environ.get("MUTANT_UNDER_TEST", None) != "" or _recording() or not enabled():
+        return False
+    src = Path("src").resolve()
+    if not src.is_dir() or not Path("mutmut-stats.json").is_file():
         return False
     try:
         import coverage
     except ImportError:
         return False
-    src = Path("src").resolve()
-    if not src.is_dir():
-        return False
+    if empty_caches is not None:
+        empty_caches()
     cov = coverage.Coverage(data_file=None, config_file=False, source=[str(src)], branch=False)
     _rec.update(cov=cov, owner=config, stack=[], tests=set(), uses={})
     cov.start()
@@ -177,9 +184,10 @@ def _match_copies(module, path: Path, root: Path, mutated_lines: list[str]) -> d
     return mapped
 
 
-def finish_recording(config) -> bool:
-    """At the end of the recorded pass (``pytest_unconfigure`` of the config that started it):
-    stop coverage.py and add what it saw to the record; whether it did."""
+def finish_recording(config, cache_names: tuple[str, ...] = ()) -> bool:
+    """At the end of the clean pass (``pytest_unconfigure`` of the config that started it):
+    stop coverage.py, add what it saw to the record and find each mutant's statement
+    (:func:`prime`, with ``cache_names``); whether it did."""
     if not _recording() or config is not _rec["owner"]:
         return False
     import sys
@@ -203,7 +211,11 @@ def finish_recording(config) -> bool:
     for test, fixtures in _rec["uses"].items():
         for fixture in fixtures:
             users.setdefault(fixture, set()).add(test)
-    data = cov.get_data()
+    import warnings
+
+    with warnings.catch_warnings():  # "no data was collected": no mutated function ran
+        warnings.simplefilter("ignore")
+        data = cov.get_data()
     for file in data.measured_files():
         owner = by_file.get(str(Path(file).resolve()))
         if not owner:
@@ -220,6 +232,7 @@ def finish_recording(config) -> bool:
                     tests |= users.get(context, set())
     _index["tests"] |= _rec["tests"]
     _rec.update(cov=None, owner=None, stack=[], tests=set(), uses={})
+    prime(cache_names)
     return True
 
 
@@ -265,8 +278,8 @@ def _reads_a_cache(original_lines: list[str], lines: set[int], names: tuple[str,
 
 
 def prime(cache_names: tuple[str, ...] = ()) -> int:
-    """In mutmut's clean pass (its main process, after the recorded pass, in the mutants
-    folder): the original lines of the statement each mutant of a recorded function changes,
+    """At the end of mutmut's clean pass (its main process, in the mutants folder): the
+    original lines of the statement each mutant of a recorded function changes,
     from the spans mutmut notes (``src/**/*.py.meta``); the number of mutants with lines.
     Functions whose source names one of ``cache_names`` get none (module docstring)."""
     if not _index["lines"]:
@@ -296,8 +309,8 @@ def prime(cache_names: tuple[str, ...] = ()) -> int:
 
 
 def tests_reaching(mutant: str) -> tuple[set[str], set[str]] | None:
-    """Under a mutant: (the recorded tests that ran the statement it changes, every test the
-    record covers), or ``None`` when the record cannot tell (module docstring): then every
+    """Under a mutant: (the tests that ran the statement it changes in the clean pass, every
+    test the record covers), or ``None`` when the record cannot tell (module docstring): then every
     test may reach it."""
     lines = _index["statements"].get(mutant)
     if not lines:

@@ -13,8 +13,8 @@ sets ``MUTANT_UNDER_TEST`` to the mutant's name, ``...__mutmut_N``) this module
   (:data:`KILL_TESTS`, whatever their file's name);
 - leaves out the tests whose recorded duration exceeds ``GNCREPRO_MUTATION_MAX_TEST_S``
   seconds (default :data:`DEFAULT_CAP_S`; ``0`` or a negative value: no cap);
-- leaves out the tests that, in the recorded pass, ran the mutated function but not the
-  statement the mutant changes (:mod:`mutation_lines`): with the same inputs they take the
+- leaves out the tests that ran the mutated function but not the statement the mutant changes
+  (recorded in mutmut's clean pass, :mod:`mutation_lines`): with the same inputs they take the
   same path under the mutant, so this changes no verdict;
 
 unless none would be left: then it keeps the fastest of the tests mutmut selected, so no mutant
@@ -32,7 +32,6 @@ from collections import Counter
 from pathlib import Path
 from types import ModuleType
 
-from mutation_lines import prime as prime_lines
 from mutation_lines import tests_reaching
 
 #: tests that took longer than this in mutmut's recorded run are left out of each mutant's run
@@ -129,7 +128,6 @@ def prime_for_mutants() -> bool:
     _durations.clear()
     _recorded_durations()
     _test_modules()
-    prime_lines(tuple(name for _, name in LIBRARY_CACHES))
     return True
 
 
@@ -241,6 +239,19 @@ def caches_to_clear(mutant: str) -> list[tuple[str, str]]:
     ]
 
 
+def empty_caches_for_line_record() -> None:
+    """Before mutmut's clean pass records which tests run which lines
+    (:mod:`mutation_lines`): empty every test-module and library cache the recorded pass
+    filled, so each test runs as it did there, and as under a mutant."""
+    clear_test_caches()
+    clear_library_caches()
+
+
+def cache_names() -> tuple[str, ...]:
+    """The names of :data:`LIBRARY_CACHES` (a function that reads one gets no line record)."""
+    return tuple(name for _, name in LIBRARY_CACHES)
+
+
 def clear_library_caches(mutant: str | None = None) -> int:
     """Empty the library's process caches (:data:`LIBRARY_CACHES`) that mutmut's main process
     filled in its recorded and clean passes (those of modules it imported); the number emptied.
@@ -300,7 +311,7 @@ def note_kill(nodeid: str) -> None:
 def kept_node_ids(mutant: str, node_ids: list[str]) -> list[str]:
     """The node ids a mutant's run keeps (``node_ids`` unchanged when nothing was recorded):
     those of the mutated module's own test files (:data:`TARGETS`) and the kill tests
-    (:data:`KILL_TESTS`) whose recorded duration is within the cap, less those the recorded
+    (:data:`KILL_TESTS`) whose recorded duration is within the cap, less those mutmut's clean
     pass saw run its function but not the statement it changes
     (:func:`mutation_lines.tests_reaching`: the same inputs take the same path), or else the
     fastest of ``node_ids``; in the order the tests that killed

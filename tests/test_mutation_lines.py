@@ -136,7 +136,12 @@ sys.path[:0] = ["src", "tests"]
 os.environ["MUTANT_UNDER_TEST"] = "stats"
 assert pytest.main(["-p", "no:cacheprovider", "--rootdir=.", "-q", "tests/test_m.py"]) == 0
 import mutation_lines
-mutation_lines.prime(("_CACHE",))
+assert not mutation_lines._index["lines"]  # the recorded pass records no lines
+open("mutmut-stats.json", "w").write("{}")
+os.environ["MUTANT_UNDER_TEST"] = ""  # the clean pass does
+import mutation_order
+mutation_order.LIBRARY_CACHES = (("pkg.mod", "_CACHE"),)
+assert pytest.main(["-p", "no:cacheprovider", "--rootdir=.", "-q", "tests/test_m.py"]) == 0
 out = {}
 for name in sys.argv[1:]:
     reach = mutation_lines.tests_reaching(name)
@@ -150,9 +155,10 @@ def _span(line):
 
 
 def test_a_recorded_pass_tells_which_tests_ran_each_mutated_statement(tmp_path):
-    """The real thing: pytest in a mutmut-like mutants folder, in the recorded pass, with
-    coverage.py: each test's lines, a module fixture's set-up credited to both tests that use
-    it, mapped from mutmut's copies back to the source, per mutated statement."""
+    """The real thing: pytest in a mutmut-like mutants folder, its recorded pass and then its
+    clean pass with coverage.py: each test's lines, a module fixture's set-up credited to both
+    tests that use it, mapped from mutmut's copies back to the source, per mutated statement;
+    a function that reads a library cache (here ``_CACHE``) gets no record."""
     (tmp_path / "src" / "pkg").mkdir(parents=True)
     (tmp_path / "src" / "pkg" / "__init__.py").write_text("")
     (tmp_path / "src" / "pkg" / "mod.py").write_text(_SOURCE)
@@ -284,13 +290,28 @@ def test_a_test_that_never_ran_the_mutated_statement_is_not_kept(tmp_path, monke
     assert mutation_order.kept_node_ids("pkg.x_f__mutmut_3", ids) == ids
 
 
-def test_the_recording_runs_only_in_the_recorded_pass_and_can_be_turned_off(monkeypatch):
-    """No other pytest run starts coverage.py; GNCREPRO_MUTATION_BY_LINE=0 keeps mutmut's
-    selection by function in a mutation run too."""
+def test_the_recording_runs_only_in_the_clean_pass_and_can_be_turned_off(tmp_path, monkeypatch):
+    """Only mutmut's clean pass, in a mutants folder, starts coverage.py (after emptying the
+    caches); GNCREPRO_MUTATION_BY_LINE=0 keeps mutmut's selection by function there too."""
+    (tmp_path / "src").mkdir()
+    (tmp_path / "mutmut-stats.json").write_text("{}")
+    monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(mutation_lines, "_rec", dict(mutation_lines._rec, cov=None))
-    monkeypatch.setenv("MUTANT_UNDER_TEST", "gncrepro.lq.x_f__mutmut_1")
-    assert not mutation_lines.start_recording(object())
-    monkeypatch.setenv("MUTANT_UNDER_TEST", "stats")
+    monkeypatch.setattr(
+        mutation_lines, "_index", {k: type(v)() for k, v in mutation_lines._index.items()}
+    )
+    emptied = []
+    config = object()
+    for under in ("gncrepro.lq.x_f__mutmut_1", "stats"):  # a mutant; the recorded pass
+        monkeypatch.setenv("MUTANT_UNDER_TEST", under)
+        assert not mutation_lines.start_recording(config, lambda u=under: emptied.append(u))
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "")  # the clean pass
     monkeypatch.setenv(mutation_lines.SWITCH_ENV, "0")
-    assert not mutation_lines.start_recording(object())
-    assert not mutation_lines.finish_recording(object())
+    assert not mutation_lines.start_recording(config, lambda: emptied.append("off"))
+    assert not emptied
+    monkeypatch.delenv(mutation_lines.SWITCH_ENV)
+    assert mutation_lines.start_recording(config, lambda: emptied.append("clean"))
+    assert emptied == ["clean"]
+    assert not mutation_lines.finish_recording(object())  # another session's end: not its own
+    assert mutation_lines.finish_recording(config)
+    assert not mutation_lines._recording()
