@@ -70,11 +70,13 @@ def pytest_configure(config):
 
 
 def pytest_unconfigure(config):
-    """In a mutation run's clean pass only: keep which tests ran which lines."""
+    """In a mutation run's clean pass only: keep which tests ran which lines, then give the
+    free heap back before mutmut forks the mutants' runs from this process."""
     from mutation_lines import finish_recording
-    from mutation_order import cache_names
+    from mutation_order import cache_names, release_free_memory
 
     finish_recording(config, cache_names())
+    release_free_memory()
 
 
 @pytest.hookimpl(hookwrapper=True)

@@ -131,6 +131,30 @@ def prime_for_mutants() -> bool:
     return True
 
 
+def release_free_memory() -> bool:
+    """At the end of mutmut's clean pass (no mutant, in the mutants folder where
+    ``mutmut-stats.json`` is): collect the garbage and hand the C heap's free pages back to the
+    system (glibc's ``malloc_trim``; elsewhere only the collection); whether it trimmed.
+
+    Every mutant's run is forked from this process.  On the 2-core VM a fork and its child's
+    exit cost about 0.12 ms a megabyte of the parent's resident heap (its page tables are
+    copied, then torn down), and after the recorded and the clean passes a third of that heap
+    is free memory malloc keeps: trimming took a parent from 621 to 371 MB and its fork and
+    exit from 62 to 49 ms (docs/mutation.md).  Nothing a test sees changes."""
+    if os.environ.get("MUTANT_UNDER_TEST", None) != "" or not Path("mutmut-stats.json").is_file():
+        return False
+    import ctypes
+    import gc
+
+    gc.collect()
+    try:
+        trim = ctypes.CDLL(None).malloc_trim
+    except (OSError, AttributeError):  # not glibc
+        return False
+    trim(0)
+    return True
+
+
 def _modules_that_run(modules: list, files: frozenset[str]) -> list:
     """Of the test modules ``modules``: those a mutant's run can call into, when it runs only
     the test files ``files`` (paths from the root, as in a node id, which a module's

@@ -1,6 +1,8 @@
 """The mutation run's test order and cap (tests/mutation_order.py, docs/mutation.md)."""
 
 import json
+import os
+from pathlib import Path
 from types import SimpleNamespace
 
 import mutation_order
@@ -262,3 +264,37 @@ def test_a_mutant_empties_the_caches_of_the_test_modules_its_kept_files_can_call
     assert mutation_order.clear_test_caches(frozenset({"tests/test_a.py"})) == 2
     emptied = [mod._p.cache_info().currsize == 0 for mod in (b, c, d)]
     assert emptied == [True, False, True]  # test_c's tests do not run
+
+
+def _resident_mb() -> float:
+    fields = Path("/proc/self/statm").read_text().split()
+    return int(fields[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+
+@pytest.mark.skipif(
+    not Path("/proc/self/statm").is_file() or os.confstr("CS_GNU_LIBC_VERSION") is None,
+    reason="needs Linux's /proc and glibc's malloc_trim",
+)
+def test_the_clean_pass_gives_the_free_heap_back_before_the_forks(tmp_path, monkeypatch):
+    """mutmut forks every mutant's run from the process of its clean pass; the pages malloc
+    keeps free there cost each fork and exit their page tables.  At the end of the clean pass
+    (no mutant, in the mutants folder) the free heap is handed back: 100 MB of 1 KB blocks
+    (above pymalloc's 512 bytes, so glibc's), freed, are resident until then and gone after
+    (at least 60 MB of the 100: glibc keeps a little of each arena)."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "mutmut-stats.json").write_text("{}")
+    # under a mutant, in mutmut's recorded pass and outside a mutants folder: nothing
+    for name in ("gncrepro.lq.x_f__mutmut_3", "stats"):
+        monkeypatch.setenv("MUTANT_UNDER_TEST", name)
+        assert not mutation_order.release_free_memory()
+    monkeypatch.setenv("MUTANT_UNDER_TEST", "")
+    (tmp_path / "mutmut-stats.json").unlink()
+    assert not mutation_order.release_free_memory()
+    (tmp_path / "mutmut-stats.json").write_text("{}")
+    blocks = [bytearray(1024) for _ in range(100 * 1024)]
+    keep = bytearray(1024)  # allocated last: the heap's top stays in use, as in a real pass
+    del blocks
+    before = _resident_mb()
+    assert mutation_order.release_free_memory()
+    assert before - _resident_mb() >= 60.0
+    del keep
