@@ -34,8 +34,10 @@ def ocp(tmp_path_factory):
     problem = OCP.from_sympy([a, b], [u], f, l, a**2 + b**2, u_bounds=[(-1, 1)], bound="dummy",
                              project_dummy=True, params={k: 1.0, k2: 1.0}, t=t,
                              cache_dir=tmp_path_factory.mktemp("cache"))  # fmt: skip
+    # lambdified first: a mutant that breaks the numpy reference fails here, before the compile
+    # (about 1.3 s of the set-up on the 2-core VM)
+    make_solver(problem, ST, "numpy").residual_T(np.zeros(9), np.zeros(2), 1.0)
     problem.compiled  # noqa: B018  (built once, in the fixture's setup)
-    make_solver(problem, ST, "numpy").residual_T(np.zeros(9), np.zeros(2), 1.0)  # lambdified
     return problem
 
 

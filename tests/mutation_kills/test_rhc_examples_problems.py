@@ -3,7 +3,8 @@
 ``_pendubot_dynamics``): each problem's dynamics, stage and terminal cost evaluated at random
 points against a numpy transcription of its docstring's equations (the pendubot's
 accelerations by ``np.linalg.solve`` of its mass matrix), its bounds, weights, settings and
-set-up, and each task check on hand-made runs.  Built once per module (sympy), evaluated in
+set-up, and each task check on hand-made runs.  Each problem is built (sympy) and lambdified
+once per process, when a test first asks for it, and evaluated in
 the tests (``rtol=1e-12``: the same formulas in another order, rounding of terms of order up
 to 1e3)."""
 
@@ -12,6 +13,7 @@ import types
 
 import numpy as np
 import pytest
+from _examples_built import Built
 
 from gncrepro.rhc import examples
 
@@ -20,17 +22,16 @@ RT = 1e-12
 
 
 @functools.cache
-def _examples():
-    out = {name: build() for name, build in examples.EXAMPLES.items()}
-    for ex in out.values():  # lambdified here
-        ex.ocp.stage_cost(np.zeros(ex.ocp.nx), np.zeros(ex.ocp.nu))
-        ex.ocp.hu(np.zeros(ex.ocp.nx), np.zeros(ex.ocp.nw), np.zeros(ex.ocp.nx))
-    return out
+def _example(name):
+    ex = examples.EXAMPLES[name]()
+    ex.ocp.stage_cost(np.zeros(ex.ocp.nx), np.zeros(ex.ocp.nu))  # lambdified here
+    ex.ocp.hu(np.zeros(ex.ocp.nx), np.zeros(ex.ocp.nw), np.zeros(ex.ocp.nx))
+    return ex
 
 
 @pytest.fixture(scope="module")
 def exs():
-    return _examples()
+    return Built(_example)
 
 
 def quad(e, w):

@@ -3,13 +3,15 @@
 real symbols (``spec.user_symbols``: the names a row is printed with, e.g. in
 ``check_printable``'s message), and the edges of the hexacopter's and the mobile robot's task
 checks (strict inequalities of their docstrings, the last 5 s including its first sample, the
-position error per sample, the body's z axis from roll and pitch).  Built once per module."""
+position error per sample, the body's z axis from roll and pitch).  Each problem is built once
+per module, when a test first asks for it."""
 
 import types
 
 import numpy as np
 import pytest
 import sympy as sp
+from _examples_built import Built
 
 from gncrepro.rhc import examples
 
@@ -24,7 +26,7 @@ NAMES = {
 
 @pytest.fixture(scope="module")
 def exs():
-    return {name: build() for name, build in examples.EXAMPLES.items()}
+    return Built()
 
 
 @pytest.mark.parametrize("name", sorted(NAMES))
