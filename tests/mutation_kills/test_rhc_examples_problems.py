@@ -4,16 +4,15 @@
 points against a numpy transcription of its docstring's equations (the pendubot's
 accelerations by ``np.linalg.solve`` of its mass matrix), its bounds, weights, settings and
 set-up, and each task check on hand-made runs.  Each problem is built (sympy) and lambdified
-once per process, when a test first asks for it, and evaluated in
+once per module, by its own fixture (a test of one example builds that one), and evaluated in
 the tests (``rtol=1e-12``: the same formulas in another order, rounding of terms of order up
 to 1e3)."""
 
-import functools
 import types
 
 import numpy as np
 import pytest
-from _examples_built import Built
+from _examples_built import example_fixture
 
 from gncrepro.rhc import examples
 
@@ -21,7 +20,6 @@ G = 9.80665
 RT = 1e-12
 
 
-@functools.cache
 def _example(name):
     ex = examples.EXAMPLES[name]()
     ex.ocp.stage_cost(np.zeros(ex.ocp.nx), np.zeros(ex.ocp.nu))  # lambdified here
@@ -29,9 +27,16 @@ def _example(name):
     return ex
 
 
+cartpole = example_fixture("cartpole", _example)
+pendubot = example_fixture("pendubot", _example)
+hexacopter = example_fixture("hexacopter", _example)
+mobilerobot = example_fixture("mobilerobot", _example)
+
+
 @pytest.fixture(scope="module")
-def exs():
-    return Built(_example)
+def exs(cartpole, pendubot, hexacopter, mobilerobot):
+    """Every example, by name (for the tests that loop over them)."""
+    return {ex.name: ex for ex in (cartpole, pendubot, hexacopter, mobilerobot)}
 
 
 def quad(e, w):
@@ -106,8 +111,8 @@ def check_problem(ocp, f, stage, phi, nu, rng, scale=1.0, times=(0.0,)):
             assert ocp.terminal_cost(x, t) == pytest.approx(phi(x, t), rel=RT)
 
 
-def test_cartpole(exs):
-    ex = exs["cartpole"]
+def test_cartpole(cartpole):
+    ex = cartpole
     e = lambda x: [x[0], x[1] - np.pi, x[2], x[3]]  # noqa: E731
     q = [2.5, 10.0, 0.01, 0.01]
     check_problem(ex.ocp, lambda x, u, t: cartpole_f(x, u),
@@ -119,8 +124,8 @@ def test_cartpole(exs):
                                                          (0.01,), 10.0)  # fmt: skip
 
 
-def test_pendubot(exs):
-    ex = exs["pendubot"]
+def test_pendubot(pendubot):
+    ex = pendubot
     e = lambda x: [x[0] - np.pi, x[1], x[2], x[3]]  # noqa: E731
     q = [1.0, 1.0, 0.1, 0.1]
     check_problem(ex.ocp, lambda x, u, t: pendubot_f(x, u),
@@ -132,8 +137,8 @@ def test_pendubot(exs):
                                                          (0.01,), 10.0)  # fmt: skip
 
 
-def test_hexacopter(exs):
-    ex = exs["hexacopter"]
+def test_hexacopter(hexacopter):
+    ex = hexacopter
     hover = HEX["m"] * G / 6
     check_problem(ex.ocp, lambda x, u, t: hex_f(x, u),
                   lambda x, u, t: quad(hex_err(x, t), HEX_Q) + quad(u - hover, [0.01] * 6),
@@ -145,11 +150,11 @@ def test_hexacopter(exs):
     assert ex.u0 == pytest.approx((hover,) * 6, rel=1e-15)
 
 
-def test_mobilerobot(exs):
+def test_mobilerobot(mobilerobot):
     """Also the obstacles' inequality rows: ``mu - g - sqrt(mu^2 + g^2 + 0.1^2)`` with ``g =
     R^2 - (X - X_c)^2 - (Y - Y_c)^2`` (the last two of the 8 unknowns: 2 inputs, 2 x 2 bound
     multipliers, 2 obstacle multipliers), and ``H_x`` with the multipliers' share."""
-    ex = exs["mobilerobot"]
+    ex = mobilerobot
     ocp = ex.ocp
     check_problem(ocp, lambda x, u, t: np.array([u[0] * np.cos(x[2]), u[0] * np.sin(x[2]), u[1]]),
                   lambda x, u, t: robot_state_cost(x, t)
@@ -216,10 +221,10 @@ def test_swing_up_checks(exs):
         assert exs[name].check(run_of(t, bad))["success"] is True
 
 
-def test_hexacopter_check(exs):
+def test_hexacopter_check(hexacopter):
     """On the reference with the body level: error 0, success; 0.3 m off or rolled by 0.7 rad
     (``cos 0.7 = 0.76 < 0.8``) in the last 5 s fails; earlier, anything goes."""
-    check = exs["hexacopter"].check
+    check = hexacopter.check
     t = np.arange(0, 10.01, 0.5)
     x = np.zeros((t.size, 12))
     x[:, :3] = np.stack([np.sin(2 * t), 1 - np.cos(2 * t), 5 + 2 * np.sin(t)], axis=1)
@@ -242,11 +247,11 @@ def test_hexacopter_check(exs):
     assert check(run_of(t, x))["success"] is True
 
 
-def test_mobilerobot_check(exs):
+def test_mobilerobot_check(mobilerobot):
     """Clearance from both obstacles along the run (a path along ``Y = 1`` clears the first
     by 0.276 at its closest), the final error from ``(0.4 t_end, 0)`` below 0.05 in each
     coordinate."""
-    check = exs["mobilerobot"].check
+    check = mobilerobot.check
     t = np.linspace(0, 10, 11)
     x = np.zeros((t.size, 3))
     x[:, 0], x[:, 1] = 0.4 * t, 1.0

@@ -4,14 +4,14 @@ real symbols (``spec.user_symbols``: the names a row is printed with, e.g. in
 ``check_printable``'s message), and the edges of the hexacopter's and the mobile robot's task
 checks (strict inequalities of their docstrings, the last 5 s including its first sample, the
 position error per sample, the body's z axis from roll and pitch).  Each problem is built once
-per module, when a test first asks for it."""
+per module, by a fixture of its own (a test of one example builds that one)."""
 
 import types
 
 import numpy as np
 import pytest
 import sympy as sp
-from _examples_built import Built
+from _examples_built import example_fixture
 
 from gncrepro.rhc import examples
 
@@ -24,14 +24,19 @@ NAMES = {
 }
 
 
-@pytest.fixture(scope="module")
-def exs():
-    return Built()
+hexacopter = example_fixture("hexacopter")
+mobilerobot = example_fixture("mobilerobot")
 
 
-@pytest.mark.parametrize("name", sorted(NAMES))
-def test_each_problem_is_stated_in_its_real_variables(exs, name):
-    spec = exs[name].ocp.spec
+@pytest.fixture(scope="module", params=sorted(NAMES))
+def named(request):
+    """(name, example) of each example in turn, each built once for the module."""
+    return request.param, examples.EXAMPLES[request.param]()
+
+
+def test_each_problem_is_stated_in_its_real_variables(named):
+    name, ex = named
+    spec = ex.ocp.spec
     user = [s for _, s in spec.user_symbols]
     assert user == list(sp.symbols(NAMES[name], real=True))  # names and assumptions
 
@@ -47,8 +52,8 @@ def _hexacopter_run():
     return t, x
 
 
-def test_hexacopter_check_edges(exs):
-    check = exs["hexacopter"].check
+def test_hexacopter_check_edges(hexacopter):
+    check = hexacopter.check
     t, x = _hexacopter_run()
     assert check(run_of(t, x))["success"] is True
     first = np.flatnonzero(t == 5.0)[0]  # the first sample of the last 5 s counts
@@ -85,8 +90,8 @@ def test_hexacopter_check_edges(exs):
     assert out["min_body_z_up"] == 0.8 and out["success"] is False
 
 
-def test_mobilerobot_final_error_of_exactly_5_cm_is_no_success(exs):
-    check = exs["mobilerobot"].check
+def test_mobilerobot_final_error_of_exactly_5_cm_is_no_success(mobilerobot):
+    check = mobilerobot.check
     t = np.linspace(0.0, 10.0, 11)
     x = np.zeros((t.size, 3))
     x[:, 0] = 0.4 * t
