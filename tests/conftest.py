@@ -62,11 +62,15 @@ def pytest_configure(config):
     clean pass only: note which lines each test runs (``mutation_lines``)."""
     from mutation_collect import narrow_args
     from mutation_lines import start_recording
-    from mutation_order import empty_caches_for_line_record, freeze_inherited_objects
+    from mutation_order import (
+        clear_test_caches,
+        empty_caches_for_line_record,
+        freeze_inherited_objects,
+    )
 
     freeze_inherited_objects()
     narrow_args(config)
-    start_recording(config, empty_caches_for_line_record)
+    start_recording(config, empty_caches_for_line_record, clear_test_caches)
 
 
 def pytest_unconfigure(config):

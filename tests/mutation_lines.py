@@ -38,7 +38,7 @@ SWITCH_ENV = "GNCREPRO_MUTATION_BY_LINE"
 
 #: the recording in progress: the coverage object and the config that started it, the context
 #: stack (test id, then fixtures being set up), the tests that ran, the fixtures each test uses
-_rec: dict = {"cov": None, "owner": None, "stack": [], "tests": set(), "uses": {}}
+_rec: dict = {"cov": None, "owner": None, "stack": [], "tests": set(), "uses": {}, "each": None}
 #: the record: function key -> original line -> test ids; the tests recorded; function key ->
 #: (original file, lines with code of the copy); mutant -> the original lines of its statement
 _index: dict = {"lines": {}, "tests": set(), "functions": {}, "statements": {}}
@@ -53,10 +53,19 @@ def _recording() -> bool:
     return _rec["cov"] is not None
 
 
-def start_recording(config, empty_caches=None) -> bool:
+def start_recording(config, empty_caches=None, before_each_test=None) -> bool:
     """In mutmut's clean pass, at ``pytest_configure``: call ``empty_caches`` (so the tests run
     from the same cold caches as in the recorded pass), then start coverage.py on ``src/`` of
     the mutants folder (the working directory), no config file, no data file; whether it did.
+    ``before_each_test`` is called as each test starts, before its fixtures are set up.
+
+    The test modules' own caches (:func:`mutation_order.clear_test_caches`, the intended
+    ``before_each_test``) must be emptied there: a helper cached in a test module and called by
+    two fixtures runs once, during the first one's set-up, so its lines would be credited to
+    that fixture's tests alone; mutmut's clean pass runs its tests in an order that changes
+    from run to run (a set of node ids), so which tests those are would change too, and a
+    mutant that only the other fixture's tests catch survives one run and is killed in the
+    next (``rhc.ocp_spec.canonical_spec`` mutants 188 and 189: docs/mutation.md).
 
     Not in the recorded pass: coverage.py makes the tests 2.5 times slower (median), and mutmut
     keeps that pass's durations, which the cap on a test's duration reads
@@ -73,7 +82,7 @@ def start_recording(config, empty_caches=None) -> bool:
     if empty_caches is not None:
         empty_caches()
     cov = coverage.Coverage(data_file=None, config_file=False, source=[str(src)], branch=False)
-    _rec.update(cov=cov, owner=config, stack=[], tests=set(), uses={})
+    _rec.update(cov=cov, owner=config, stack=[], tests=set(), uses={}, each=before_each_test)
     cov.start()
     return True
 
@@ -86,6 +95,8 @@ def enter(context: str) -> None:
     """Lines run from now on are credited to ``context`` (a test's node id, or a fixture's
     ``fixture:<id>``), until :func:`leave`."""
     if _recording():
+        if "::" in context and _rec["each"] is not None:
+            _rec["each"]()
         _rec["stack"].append(context)
         if "::" in context:
             _rec["tests"].add(context)
@@ -231,7 +242,7 @@ def finish_recording(config, cache_names: tuple[str, ...] = ()) -> bool:
                 else:
                     tests |= users.get(context, set())
     _index["tests"] |= _rec["tests"]
-    _rec.update(cov=None, owner=None, stack=[], tests=set(), uses={})
+    _rec.update(cov=None, owner=None, stack=[], tests=set(), uses={}, each=None)
     prime(cache_names)
     return True
 

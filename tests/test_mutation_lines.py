@@ -99,6 +99,8 @@ def x_h__mutmut_orig(a):
 '''
 
 _TESTS = """
+import functools
+
 import pytest
 from pkg.mod import K, f, g, h
 
@@ -106,6 +108,29 @@ from pkg.mod import K, f, g, h
 @pytest.fixture(scope="module")
 def negative():
     return f(-1)
+
+
+@functools.cache
+def _built():
+    return f(-2)
+
+
+@pytest.fixture(scope="module")
+def first():
+    return _built()
+
+
+@pytest.fixture(scope="module")
+def second():
+    return _built()
+
+
+def test_first(first):
+    assert first == -4
+
+
+def test_second(second):
+    assert second == -4
 
 
 def test_positive():
@@ -157,7 +182,8 @@ def _span(line):
 def test_a_recorded_pass_tells_which_tests_ran_each_mutated_statement(tmp_path):
     """The real thing: pytest in a mutmut-like mutants folder, its recorded pass and then its
     clean pass with coverage.py: each test's lines, a module fixture's set-up credited to both
-    tests that use it, mapped from mutmut's copies back to the source, per mutated statement;
+    tests that use it, a helper cached in the test module credited to both fixtures that call
+    it, mapped from mutmut's copies back to the source, per mutated statement;
     a function that reads a library cache (here ``_CACHE``) gets no record."""
     (tmp_path / "src" / "pkg").mkdir(parents=True)
     (tmp_path / "src" / "pkg" / "__init__.py").write_text("")
@@ -194,14 +220,23 @@ def test_a_recorded_pass_tells_which_tests_ran_each_mutated_statement(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     got = json.loads(out.stdout.split("RESULT", 1)[1])
     t = "tests/test_m.py::"
-    every = sorted(t + n for n in ("test_k", "test_negative", "test_negative_again",
-                                   "test_nothing", "test_positive"))  # fmt: skip
+    every = sorted(t + n for n in ("test_first", "test_k", "test_negative",
+                                   "test_negative_again", "test_nothing", "test_positive",
+                                   "test_second"))  # fmt: skip
+    # a helper cached in the test module and called by two fixtures' set-ups runs for each:
+    # the clean pass empties the test modules' caches before every test (in mutmut's
+    # clean pass the tests run in an order that changes from run to run, so the first caller,
+    # the only one the helper's lines would be credited to, changes too)
+    built = [t + "test_first", t + "test_second"]
     assert got["pkg.mod.x_f__mutmut_1"] == [
-        [t + "test_negative", t + "test_negative_again", t + "test_positive"],
+        sorted([t + "test_negative", t + "test_negative_again", t + "test_positive", *built]),
         every,
     ]
     assert got["pkg.mod.x_f__mutmut_2"] == [[t + "test_positive"], every]
-    assert got["pkg.mod.x_f__mutmut_3"] == [[t + "test_negative", t + "test_negative_again"], every]
+    assert got["pkg.mod.x_f__mutmut_3"] == [
+        sorted([t + "test_negative", t + "test_negative_again", *built]),
+        every,
+    ]
     assert got["pkg.mod.xǁKǁm__mutmut_1"] == [[], every]
     # the record cannot tell: every test may reach these
     assert got["pkg.mod.x_f__mutmut_4"] is None
