@@ -99,8 +99,15 @@ def _names(lines) -> set[str]:
     return names
 
 
-#: mutmut's statuses of a mutant some test told apart from the code
-CAUGHT = ("killed", "caught by type check", "segfault", "timeout")
+#: mutmut's statuses of a mutant some test told apart from the code, and ``aborted``
+CAUGHT = ("killed", "caught by type check", "segfault", "aborted", "timeout")
+#: the exit code of a mutant's run that ended by SIGABRT.  mutmut 3.10 counts a run killed by
+#: SIGSEGV (-11) or SIGKILL (-9) as a segfault (caught) but leaves SIGABRT "suspicious"; it is
+#: the same kind of end: the mutated code crashed the process the clean pass ran in without
+#: fault (the mutants of ``CompiledProblem._mem`` that drop the check of ``mem``'s size let
+#: the C kernel write past it, and glibc's heap checks abort the process, where an earlier run
+#: saw the test fail first: docs/mutation.md)
+ABORTED = -6
 
 
 def _group(rel: str) -> str | None:
@@ -113,7 +120,7 @@ def _group(rel: str) -> str | None:
 def _status(code) -> str:
     from mutmut.stats import status_by_exit_code
 
-    return status_by_exit_code[code]
+    return "aborted" if code == ABORTED else status_by_exit_code[code]
 
 
 def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
@@ -128,7 +135,8 @@ def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
             continue
         codes = json.loads(meta.read_text())["exit_code_by_key"]
         m = modules.setdefault(
-            group, {"files": {}, "counts": defaultdict(int), "survivors": [], "caught": []}
+            group,
+            {"files": {}, "counts": defaultdict(int), "survivors": [], "caught": [], "aborted": []},
         )
         per_file = defaultdict(int)
         for name, code in codes.items():
@@ -139,6 +147,8 @@ def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
                 m["survivors"].append(name)
             elif status in CAUGHT:
                 m["caught"].append(name)
+                if status == "aborted":
+                    m["aborted"].append(name)
         if codes:  # per file: mutants, checked, killed or timed out
             m["files"][rel] = {
                 "mutants": len(codes),
@@ -153,7 +163,7 @@ def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
             continue
         c = modules[name]["counts"]
         total = sum(c.values())
-        killed = c["killed"] + c["caught by type check"] + c["segfault"]
+        killed = c["killed"] + c["caught by type check"] + c["segfault"] + c["aborted"]
         checked = total - c["not checked"] - c["skipped"]
         out[name] = {
             "files": modules[name]["files"],
@@ -163,6 +173,7 @@ def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:
             "timeouts": c["timeout"],
             "no_tests": c["no tests"],
             "suspicious": c["suspicious"],
+            "aborted": sorted(modules[name]["aborted"]),
             "not_checked": c["not checked"],
             "score": (killed + c["timeout"]) / checked if checked else None,
             "survivors": sorted(modules[name]["survivors"]),

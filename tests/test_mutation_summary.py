@@ -50,6 +50,23 @@ def test_argued_survivors_leave_the_denominator_and_caught_ones_are_flagged(muta
     assert mutants["score_without_equivalents"] == 0.75
 
 
+def test_a_run_that_ends_by_sigabrt_is_a_crash_caught_and_named(tmp_path):
+    """mutmut leaves a mutant whose run ends by SIGABRT (exit code -6) "suspicious", which the
+    record would count as a survivor; it is a crash of the mutated code, as the segfaults
+    mutmut counts as caught: caught, and listed by name (``aborted``)."""
+    meta = tmp_path / "src" / "gncrepro" / "rhc" / "clib.py.meta"
+    meta.parent.mkdir(parents=True)
+    name = "gncrepro.rhc.clib.xǁCompiledProblemǁ_mem__mutmut_{}".format
+    codes = {name(1): 1, name(2): -6, name(3): -11, name(4): 0}
+    meta.write_text(json.dumps({"exit_code_by_key": codes}))
+    listed = tmp_path / "equivalent_mutants.md"
+    listed.write_text("# Equivalent\n")
+    rhc = mutation_summary.collect(tmp_path, listed)["rhc"]
+    assert rhc["aborted"] == [name(2)] and rhc["suspicious"] == 0
+    assert rhc["killed"] == 3 and rhc["survivors"] == [name(4)]
+    assert rhc["score"] == 0.75  # 3 caught of 4
+
+
 def test_survivors_in_practically_equivalent_entries_count_against_the_strict_score(
     tmp_path, monkeypatch
 ):
