@@ -2,8 +2,8 @@
 
 Runs ``mutmut run`` over the configuration in ``pyproject.toml`` (``[tool.mutmut]``: the
 modules, the test selection), timed, then writes ``benchmarks/results/mutation.json`` from
-mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 50 minutes
-on two cores.
+mutmut's records (:mod:`mutation_summary`).  Not part of ``.ci/run``: it takes about 52 minutes
+on two cores (3,133 s for the record of 987e07d).
 
 From the project root, with ``pip install -e .[mutation]`` done (every mutant from scratch; then
 the record rendered into docs/benchmarks.md):
