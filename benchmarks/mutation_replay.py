@@ -18,9 +18,10 @@ sibling forked after it and changed by ``--variant``:
 
 Each mutant runs in both, in a random order, with the arguments mutmut gives pytest; the
 script prints the killed and surviving mutants' times per variant and any verdict that differs
-(there should be none), and writes them to ``benchmarks/results/mutation_replay.json``.  The
-numbers are wall times on whatever else the machine runs: pair them, do not compare them with
-another run's.
+(there should be none), and writes them to ``mutation_replay.json`` in the mutants folder
+(git-ignored, beside the run it replays: a replay is no record of the project's).  The numbers
+are wall times on whatever else the machine runs: pair them, do not compare them with another
+run's.
 """
 
 from __future__ import annotations
@@ -179,8 +180,9 @@ def main(argv=None) -> int:
         print(f"{variant}: {summary[variant]}")
     summary["verdicts_that_differ"] = differ
     print(f"verdicts that differ: {len(differ)}")
-    out = ROOT / "benchmarks" / "results" / "mutation_replay.json"
+    out = mutants / "mutation_replay.json"
     out.write_text(json.dumps({"summary": summary, "rows": rows}, indent=1) + "\n")
+    print(f"wrote {out}")
     return 0
 
 
