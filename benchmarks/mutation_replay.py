@@ -98,7 +98,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.sample < 1:
         ap.error(f"--sample must be a positive number of mutants, got {args.sample}")
-    mutants = Path(args.mutants)
+    mutants = Path(args.mutants).resolve()
     if not (mutants / "mutmut-stats.json").is_file():
         ap.error(f"{mutants} has no mutmut-stats.json: run benchmarks/mutation_run.py first")
     os.chdir(mutants)
