@@ -117,10 +117,15 @@ def _group(rel: str) -> str | None:
     return None
 
 
-def _status(code) -> str:
+def _mutmut_status(code) -> str:
     from mutmut.stats import status_by_exit_code
 
-    return "aborted" if code == ABORTED else status_by_exit_code[code]
+    return status_by_exit_code[code]
+
+
+def _status(code) -> str:
+    """mutmut's status of exit code ``code``, but ``aborted`` for :data:`ABORTED`."""
+    return "aborted" if code == ABORTED else _mutmut_status(code)
 
 
 def collect(mutants_dir: Path, equivalents: Path = EQUIVALENT) -> dict:

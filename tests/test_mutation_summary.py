@@ -50,10 +50,14 @@ def test_argued_survivors_leave_the_denominator_and_caught_ones_are_flagged(muta
     assert mutants["score_without_equivalents"] == 0.75
 
 
-def test_a_run_that_ends_by_sigabrt_is_a_crash_caught_and_named(tmp_path):
+def test_a_run_that_ends_by_sigabrt_is_a_crash_caught_and_named(tmp_path, monkeypatch):
     """mutmut leaves a mutant whose run ends by SIGABRT (exit code -6) "suspicious", which the
     record would count as a survivor; it is a crash of the mutated code, as the segfaults
     mutmut counts as caught: caught, and listed by name (``aborted``)."""
+    # mutmut's own statuses of the other codes (mutmut.stats.status_by_exit_code; mutmut is
+    # not in the test extra)
+    statuses = {**STATUS, -11: "segfault", -6: "suspicious"}
+    monkeypatch.setattr(mutation_summary, "_mutmut_status", statuses.__getitem__)
     meta = tmp_path / "src" / "gncrepro" / "rhc" / "clib.py.meta"
     meta.parent.mkdir(parents=True)
     name = "gncrepro.rhc.clib.xǁCompiledProblemǁ_mem__mutmut_{}".format
