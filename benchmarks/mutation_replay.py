@@ -85,8 +85,7 @@ def _change(variant: str) -> None:
         sympy.core.cache.clear_cache()
         mutation_order.clear_test_caches()
         mutation_order.clear_library_caches()
-    gc.collect()
-    mutation_order.release_free_memory()
+    mutation_order.release_free_memory()  # collects the garbage first
 
 
 def main(argv=None) -> int:

@@ -114,6 +114,12 @@ def _test_modules() -> list:
     return list(found.values())
 
 
+def _in_clean_pass() -> bool:
+    """Whether this is mutmut's clean pass: no mutant, in the mutants folder (where
+    ``mutmut-stats.json`` is), in the process every mutant's run is forked from."""
+    return os.environ.get("MUTANT_UNDER_TEST", None) == "" and Path("mutmut-stats.json").is_file()
+
+
 def prime_for_mutants() -> bool:
     """In mutmut's clean pass (no mutant, in the mutants folder where ``mutmut-stats.json``
     is): read the recorded durations and find the test modules once, in the process every
@@ -123,7 +129,7 @@ def prime_for_mutants() -> bool:
     cheap mutant's 0.2 s, measured on the 2-core VM, docs/mutation.md) and looking through
     every loaded module.  The clean pass runs after mutmut has saved its stats, so the
     durations are the ones it selects the tests by."""
-    if os.environ.get("MUTANT_UNDER_TEST", None) != "" or not Path("mutmut-stats.json").is_file():
+    if not _in_clean_pass():
         return False
     _durations.clear()
     _recorded_durations()
@@ -141,7 +147,7 @@ def release_free_memory() -> bool:
     copied, then torn down), and after the recorded and the clean passes a third of that heap
     is free memory malloc keeps: trimming took a parent from 621 to 371 MB and its fork and
     exit from 62 to 49 ms (docs/mutation.md).  Nothing a test sees changes."""
-    if os.environ.get("MUTANT_UNDER_TEST", None) != "" or not Path("mutmut-stats.json").is_file():
+    if not _in_clean_pass():
         return False
     import ctypes
     import gc
